@@ -1,0 +1,1 @@
+"""Subcommands of the ``eyels`` CLI, one module each."""
