@@ -1,0 +1,95 @@
+"""What the controller may see: image-space features, all in pixels (u right, v down).
+
+Perception (oracle, classical or YOLO) fills :class:`Features`; the controller never sees 3D truth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Line2D:
+    """An image line through ``point_px`` with unit ``direction`` pointing trocar → tip."""
+
+    point_px: np.ndarray  # (2,)
+    direction: np.ndarray  # (2,) unit
+
+    def distance_px(self, p_px: np.ndarray) -> float:
+        """Perpendicular distance of a point to the (infinite) line."""
+        d = np.asarray(p_px, dtype=float) - self.point_px
+        return float(abs(d[0] * self.direction[1] - d[1] * self.direction[0]))
+
+    def intersect(self, other: Line2D) -> tuple[np.ndarray | None, float]:
+        """Intersection point and the sine of the angle between the lines (0 = parallel)."""
+        a, b = self.direction, other.direction
+        sin_angle = float(a[0] * b[1] - a[1] * b[0])
+        if abs(sin_angle) < 1e-9:
+            return None, sin_angle
+        d = other.point_px - self.point_px
+        t = (d[0] * b[1] - d[1] * b[0]) / sin_angle
+        return self.point_px + t * a, sin_angle
+
+    def as_list(self) -> list[float]:
+        return [*map(float, self.point_px), *map(float, self.direction)]
+
+
+def line_through(p_from_px: np.ndarray, p_to_px: np.ndarray) -> Line2D | None:
+    """The line from one point to another, directed toward ``p_to_px`` (None if they coincide)."""
+    a, b = np.asarray(p_from_px, dtype=float), np.asarray(p_to_px, dtype=float)
+    d = b - a
+    n = float(np.hypot(d[0], d[1]))
+    if not np.isfinite(n) or n < 1e-9:
+        return None
+    return Line2D(b, d / n)
+
+
+@dataclass(frozen=True)
+class Features:
+    """One frame's features. ``None`` means "not visible / not detected".
+
+    ``needle_trocar_px`` is the trocar as estimated from the image (least-squares intersection of
+    the needle lines seen so far, :mod:`app.perception.trocar`), never taken from truth; None until
+    two distinct lines have been seen.
+    """
+
+    target_px: np.ndarray
+    light_tip_px: np.ndarray
+    target_shadow_px: np.ndarray | None
+    needle_tip_px: np.ndarray | None = None
+    needle_line: Line2D | None = None
+    needle_shadow_tip_px: np.ndarray | None = None
+    needle_shadow_line: Line2D | None = None
+    needle_trocar_px: np.ndarray | None = None
+    target_type: str = "retinal"  # known to the operator who placed the target
+    confidence: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def needle_visible(self) -> bool:
+        return self.needle_tip_px is not None and self.needle_line is not None
+
+    @property
+    def shadow_visible(self) -> bool:
+        return self.needle_shadow_tip_px is not None and self.needle_shadow_line is not None
+
+    def to_json(self) -> dict:
+        def pt(p):
+            return None if p is None else [round(float(v), 3) for v in p]
+
+        def ln(line):
+            return None if line is None else [round(v, 5) for v in line.as_list()]
+
+        return {
+            "target_px": pt(self.target_px),
+            "target_shadow_px": pt(self.target_shadow_px),
+            "light_tip_px": pt(self.light_tip_px),
+            "needle_tip_px": pt(self.needle_tip_px),
+            "needle_line": ln(self.needle_line),
+            "needle_shadow_tip_px": pt(self.needle_shadow_tip_px),
+            "needle_shadow_line": ln(self.needle_shadow_line),
+            "needle_trocar_px": pt(self.needle_trocar_px),
+            "target_type": self.target_type,
+            "confidence": {k: round(v, 4) for k, v in self.confidence.items()},
+        }
