@@ -1,0 +1,70 @@
+"""The controller's interface: image features in, one decision (with its reasons) out."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from app.control.config import ControllerConfig
+from app.perception.features import Features
+from app.sim.state import NeedleCommand
+
+# Phases a decision can report (the paper's major steps plus the ways an approach can stop).
+PHASES = (
+    "horizontal_alignment",
+    "shadow_enabling",
+    "shadow_alignment",
+    "insertion",
+    "safety",
+    "landed",
+    "light_correction_needed",
+    "no_needle",
+    "stuck",
+)
+STOP = NeedleCommand()
+
+
+@dataclass(frozen=True)
+class Decision:
+    phase: str
+    situation: str | None  # the paper's Fig. case_analysis "a".."f", "safety", or None
+    command: NeedleCommand
+    numbers: dict[str, float] = field(default_factory=dict)  # the measurements that led to it
+    explanation: str = ""  # one sentence a surgeon can read
+    done: bool = False  # handed off to iOCT (landed) or given up
+
+    def to_json(self) -> dict:
+        c = self.command
+        return {
+            "phase": self.phase,
+            "situation": self.situation,
+            "command": {"dr_mm": c.dr_mm, "dh_deg": c.dh_deg, "dv_deg": c.dv_deg},
+            "numbers": {k: round(float(v), 4) for k, v in self.numbers.items()},
+            "explanation": self.explanation,
+            "done": self.done,
+        }
+
+
+class Controller(Protocol):
+    name: str
+
+    def reset(self) -> None: ...
+
+    def decide(self, f: Features) -> Decision: ...
+
+
+CONTROLLERS = ("paper", "eyels+")
+
+
+def make_controller(name: str, config: ControllerConfig | None = None) -> Controller:
+    """A fresh controller by name ("paper" | "eyels+"); ValueError naming the allowed ones."""
+    cfg = config or ControllerConfig()
+    if name == "paper":
+        from app.control.paper import PaperController
+
+        return PaperController(cfg)
+    if name == "eyels+":
+        from app.control.eyels_plus import EyeLSPlusController
+
+        return EyeLSPlusController(cfg)
+    raise ValueError(f"controller: unknown {name!r} (allowed: {', '.join(CONTROLLERS)})")

@@ -1,0 +1,157 @@
+"""The EyeLS controller as the paper states it (Sections Method, Decision Making, Algorithm 1).
+
+One fixed-size motion per step. Priority order, top first:
+  1. no needle in view                   → stop (nothing to steer by)
+  2. Algo-1 line 3: tip and shadow both on theirs → hand off to iOCT (Fig. e / f)
+  3. Algo-1 lines 6–7, safety: ‖p_n − p_ns‖ ≤ σ_app → retract and rotate up
+  4. Algo-1 line 1, horizontal alignment kept throughout (angle-based far, distance-based close)
+  5. shadow enabling (Fig. a): insert to σ_close, then rotate down; insertions compensate
+  6. shadow alignment: p_esp vs p_ts along the light→target line (Fig. b, c), insertion (Fig. d)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+from app.control.base import STOP, Decision
+from app.control.config import ControllerConfig
+from app.control.measure import Measures, measure
+from app.perception.features import Features
+from app.sim.state import NeedleCommand
+
+
+def _sign(x: float) -> float:
+    return 1.0 if x >= 0 else -1.0
+
+
+def shadow_hidden_by_needle(f: Features, m: Measures, collinear_sin: float) -> bool:
+    """Light tip, needle tip and needle line almost collinear: the shadow falls under the needle."""
+    lx, ly = float(f.light_tip_px[0]), float(f.light_tip_px[1])
+    nx, ny = float(f.needle_tip_px[0]), float(f.needle_tip_px[1])
+    dist = math.hypot(nx - lx, ny - ly)
+    if dist < 1e-9:
+        return True
+    d = f.needle_line.direction
+    return abs((nx - lx) * float(d[1]) - (ny - ly) * float(d[0])) / dist < collinear_sin
+
+
+class PaperController:
+    name = "paper"
+
+    def __init__(self, config: ControllerConfig | None = None) -> None:
+        self.config = config or ControllerConfig()
+        self.reset()
+
+    def reset(self) -> None:
+        # The one thing remembered: how far the shadow tip was from the needle tip when last
+        # seen. A shadow that vanishes right beside the tip has slid under the needle, i.e. tip
+        # and shadow meet: the safety rule must still fire (see :meth:`inferred_overlap`).
+        self._last_d_n_ns_px: float | None = None
+
+    def inferred_overlap(self, f: Features, m: Measures) -> Measures:
+        """Measures with ``d_n_ns_px = 0`` when the shadow just disappeared under the needle tip."""
+        if m.d_n_ns_px is not None:
+            self._last_d_n_ns_px = m.d_n_ns_px
+            return m
+        last = self._last_d_n_ns_px
+        if last is not None and last <= 4 * self.config.sigma_app_px:
+            return replace(m, d_n_ns_px=0.0)
+        self._last_d_n_ns_px = None
+        return m
+
+    # -- the rules, each returning a Decision or None when it does not apply -----------------
+    def landing(self, f: Features, m: Measures, sigma_app_px: float) -> Decision | None:
+        if m.d_ns_ts_px is None or m.d_n_t_px > sigma_app_px or m.d_ns_ts_px > sigma_app_px:
+            return None
+        retinal = f.target_type == "retinal"
+        return Decision(
+            "landed", "f" if retinal else "e", STOP, m.numbers(),
+            f"Tip on the target and its shadow on the target's shadow: handing off to iOCT "
+            f"({'retinal' if retinal else 'floating'} target).",
+            done=True,
+        )
+
+    def safety(self, m: Measures, sigma_app_px: float, scale: float = 1.0) -> Decision | None:
+        if m.d_n_ns_px is None or m.d_n_ns_px > sigma_app_px:
+            return None
+        c = self.config
+        return Decision(
+            "safety", "safety", NeedleCommand(-c.step_r_mm * scale, 0.0, c.step_v_deg * scale),
+            m.numbers(), "Tip is about to meet its shadow before the target: retracting and rotating up.",
+        )
+
+    def horizontal(self, m: Measures) -> Decision | None:
+        c = self.config
+        if not m.trocar_based:
+            why = "No trocar estimate yet: a small horizontal turn along the tip-based heading."
+        elif m.d_n_t_px > c.sigma_close_px:
+            if abs(m.angle_deg) <= c.sigma_align_ang_deg:
+                return None
+            why = f"Needle heads {m.angle_deg:+.1f}° off the target: rotating horizontally."
+        else:
+            if abs(m.line_offset_px) <= c.sigma_align_dis_px:
+                return None
+            why = f"Target is {m.line_offset_px:+.1f} px off the needle line: rotating horizontally."
+        err = m.angle_deg if m.d_n_t_px > c.sigma_close_px or not m.trocar_based else m.line_offset_px
+        return Decision("horizontal_alignment", None, NeedleCommand(0.0, _sign(err) * c.step_h_deg, 0.0),
+                        m.numbers(), why)
+
+    def shadow_enabling(self, f: Features, m: Measures) -> Decision:
+        c = self.config
+        if m.d_n_t_px > c.sigma_close_px:
+            cmd = NeedleCommand(_sign(m.ahead_px) * c.step_r_mm, 0.0, 0.0)
+            why = "No needle shadow yet: moving the tip toward the target along its axis."
+        else:
+            cmd = NeedleCommand(0.0, 0.0, -c.step_v_deg)
+            why = "No needle shadow yet and the tip is close: rotating down to bring the shadow out."
+        return Decision("shadow_enabling", "a", cmd, m.numbers(), why)
+
+    def light_correction(self, m: Measures, why: str) -> Decision:
+        # Hook for issue 7: a manual or automatic light move resumes the approach from here.
+        return Decision("light_correction_needed", None, STOP, m.numbers(), why)
+
+    def shadow_alignment(self, f: Features, m: Measures) -> Decision:
+        c = self.config
+        if m.d_lp_esp_px is None or (m.esp_sin is not None and m.esp_sin < c.collinear_sin):
+            return self.light_correction(
+                m, "Light, needle and its shadow are almost in line: move the light to separate them.")
+        diff = m.d_lp_esp_px - m.d_lp_ts_px
+        if abs(diff) <= c.sigma_app_px:
+            ahead = self.behind_target(f, m)
+            cmd = NeedleCommand((1.0 if ahead else -1.0) * c.step_r_mm, 0.0, 0.0)
+            why = ("Shadow trajectory passes the target shadow: inserting." if ahead
+                   else "Shadow trajectory passes the target shadow, tip past the target: retracting.")
+            return Decision("insertion", "d", cmd, m.numbers(), why)
+        if diff > 0:  # d_lp_ts < d_lp_esp: the trajectory passes above the target
+            return Decision("shadow_alignment", "c", NeedleCommand(0.0, 0.0, -c.step_v_deg), m.numbers(),
+                            "Needle trajectory passes above the target: rotating down.")
+        return Decision("shadow_alignment", "b", NeedleCommand(0.0, 0.0, c.step_v_deg), m.numbers(),
+                        "Needle trajectory passes below the target: rotating up.")
+
+    @staticmethod
+    def behind_target(f: Features, m: Measures) -> bool:
+        """Algo-1 line 9: d(nrcm→n) < d(nrcm→t), or the tip-based test before a trocar estimate."""
+        if f.needle_trocar_px is None:
+            return m.ahead_px > 0
+        c, n, t = f.needle_trocar_px, f.needle_tip_px, f.target_px
+        return math.hypot(*(n - c)) < math.hypot(*(t - c))
+
+    def decide(self, f: Features) -> Decision:
+        c = self.config
+        if not f.needle_visible:
+            return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
+        m = self.inferred_overlap(f, measure(f))
+        for rule in (lambda: self.landing(f, m, c.sigma_app_px), lambda: self.safety(m, c.sigma_app_px),
+                     lambda: self.horizontal(m)):
+            d = rule()
+            if d is not None:
+                return d
+        if f.target_shadow_px is None:
+            return self.light_correction(m, "The target's shadow is not lit: move the light over the target.")
+        if m.d_n_ns_px is None:
+            if m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(f, m, c.collinear_sin):
+                return self.light_correction(
+                    m, "The needle shadow hides under the needle: move the light to separate them.")
+            return self.shadow_enabling(f, m)
+        return self.shadow_alignment(f, m)

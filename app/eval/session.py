@@ -1,0 +1,186 @@
+"""The one session loop that autorun, the benchmark, the dashboard and the tests share.
+
+perceive → decide → robot, one step at a time, with the outcome decided here:
+"landed" (handed off to iOCT), "failed" (with a reason), "stuck" (ran out of steps).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from app.config import InstrumentPose, ScenarioConfig, ScenarioError, TargetConfig, parse_scenario
+from app.control.base import Decision, make_controller
+from app.control.config import ControllerConfig
+from app.errors import UserError
+from app.perception.features import Features
+from app.perception.pipeline import Perceiver
+from app.sim.robot import SimRobot
+from app.sim.scene import scene_of
+from app.sim.state import LightCommand, NeedleCommand, SimState, reset
+from app.sim.step import StepResult, clearance_mm, move_light
+
+OUTCOMES = ("landed", "failed", "stuck")
+DEFAULT_MAX_STEPS = 3000
+
+
+@dataclass(frozen=True)
+class StepRecord:
+    step_index: int
+    state: SimState  # after the motion
+    features: Features  # what the controller saw before the motion
+    decision: Decision
+    applied: NeedleCommand
+    contact: bool
+    clearance_mm: float  # needle surface to retina after the motion
+    clipped: str | None = None
+
+    def to_json(self) -> dict:
+        s = self.state
+        return {
+            "step": self.step_index,
+            "needle_pose": list(s.needle.as_tuple()),
+            "needle_tip_mm": [round(float(v), 5) for v in s.needle_tip_mm],
+            "light_pose": list(s.light.as_tuple()),
+            "features": self.features.to_json(),
+            "decision": self.decision.to_json(),
+            "applied": {"dr_mm": self.applied.dr_mm, "dh_deg": self.applied.dh_deg, "dv_deg": self.applied.dv_deg},
+            "contact": self.contact,
+            "clearance_mm": round(self.clearance_mm, 5),
+            "clipped": self.clipped,
+        }
+
+
+def _user_error(e: ValueError) -> UserError:
+    return UserError(str(e))
+
+
+class Session:
+    def __init__(
+        self,
+        scenario: ScenarioConfig,
+        controller: str = "paper",
+        perception: str = "oracle",
+        controller_config: ControllerConfig | None = None,
+        max_steps: int = DEFAULT_MAX_STEPS,
+        stop_on_light_correction: bool = True,
+    ) -> None:
+        if max_steps <= 0:
+            raise UserError(f"max_steps: {max_steps} must be positive")
+        self.controller_config = controller_config or ControllerConfig()
+        self.max_steps = max_steps
+        # Headless runs have no operator to move the light; the dashboard waits for one instead.
+        self.stop_on_light_correction = stop_on_light_correction
+        try:
+            self.controller = make_controller(controller, self.controller_config)
+            self.perceiver = Perceiver(perception)
+        except ValueError as e:
+            raise _user_error(e) from None
+        self.reset(scenario)
+
+    # -- lifecycle ----------------------------------------------------------------------------
+    def reset(self, scenario: ScenarioConfig | None = None) -> None:
+        if scenario is not None:
+            self.scenario = scenario
+        self.state: SimState = reset(self.scenario)
+        self.robot = SimRobot(self.state)
+        self.features: Features | None = None
+        self.history: list[StepRecord] = []
+        self.outcome: str | None = None
+        self.reason: str | None = None
+        self.min_clearance_mm = self._clearance()
+        self.controller.reset()
+        self.perceiver.reset()
+
+    @property
+    def done(self) -> bool:
+        return self.outcome is not None
+
+    def _clearance(self) -> float:
+        sc = self.state.scene
+        return clearance_mm(self.state.needle, sc.needle_rcm_mm, sc.needle_radius_mm, sc.eye_radius_mm)
+
+    def _finish(self, outcome: str, reason: str | None = None) -> None:
+        self.outcome, self.reason = outcome, reason
+
+    # -- one control step ---------------------------------------------------------------------
+    def step(self) -> StepRecord | None:
+        """perceive → decide → robot; once done it does nothing and returns the last record."""
+        if self.done:
+            return self.history[-1] if self.history else None
+        features = self.perceiver.perceive(self.state)
+        decision = self.controller.decide(features)
+        applied = self.robot.send_command(decision.command)
+        result = self.robot.last
+        self.state, self.features = result.state, features
+        clear = self._clearance()
+        self.min_clearance_mm = min(self.min_clearance_mm, clear)
+        rec = StepRecord(len(self.history), self.state, features, decision, applied, result.contact, clear,
+                         result.clipped)
+        self.history.append(rec)
+        if result.contact:
+            self._finish("failed", "retina contact")
+        elif decision.phase == "landed":
+            self._finish("landed")
+        elif decision.done:
+            self._finish("stuck" if decision.phase == "stuck" else "failed", decision.phase)
+        elif decision.phase == "light_correction_needed" and self.stop_on_light_correction:
+            self._finish("failed", "light_correction_needed")
+        elif len(self.history) >= self.max_steps:
+            self._finish("stuck", f"no landing in {self.max_steps} steps")
+        return rec
+
+    def run(self) -> str:
+        """Step until done; returns the outcome."""
+        while not self.done:
+            self.step()
+        return self.outcome  # type: ignore[return-value]
+
+    # -- operator actions ---------------------------------------------------------------------
+    def move_light(self, cmd: LightCommand) -> StepResult:
+        """The operator moves the light probe; a motion that would take its tip to or below the
+        target's depth is refused (the shadow principle needs the light above the target)."""
+        result = move_light(self.state, cmd)
+        if float(result.state.light_tip_mm[2]) <= float(self.state.target_mm[2]):
+            return StepResult(self.state, NeedleCommand(), False, "light must stay above the target")
+        self.state = result.state
+        self.robot.state = self.state
+        if self.reason == "light_correction_needed":  # the approach can resume
+            self.outcome = self.reason = None
+        return result
+
+    def set_target(self, target: TargetConfig) -> None:
+        """Move the target (validated against the anatomy with the current poses; nothing changes
+        on error, which raises :class:`ScenarioError`)."""
+        s = self.state
+        data = self.scenario.model_dump()
+        data["target"] = target.model_dump()
+        for name, pose in (("needle", s.needle), ("light", s.light)):
+            data[name]["pose"] = InstrumentPose(
+                r_mm=pose.r_mm, theta_h_deg=pose.theta_h_deg, theta_v_deg=pose.theta_v_deg).model_dump()
+        checked = parse_scenario(data)
+        new_cfg = self.scenario.model_copy(update={"target": checked.target})
+        self.scenario = new_cfg
+        self.state = replace(s, scene=scene_of(new_cfg), target_mm=np.asarray(target.position_mm, dtype=float),
+                             target_type=target.type, contact=False)
+        self.robot.state = self.state
+        self.outcome = self.reason = None
+        self.controller.reset()
+
+    def set_controller(self, name: str) -> None:
+        try:
+            self.controller = make_controller(name, self.controller_config)
+        except ValueError as e:
+            raise _user_error(e) from None
+        if self.reason in ("light_correction_needed", "stuck") or self.outcome == "stuck":
+            self.outcome = self.reason = None
+
+    def set_perception(self, name: str) -> None:
+        try:
+            self.perceiver = Perceiver(name)
+        except ValueError as e:
+            raise _user_error(e) from None
+
+
+__all__ = ["OUTCOMES", "ScenarioError", "Session", "StepRecord"]
