@@ -1,0 +1,140 @@
+"""The dashboard: one viser server showing one session to every browser, steered by one of them.
+
+Stepping and drawing are decoupled: the session loop steps at its own speed and marks the view
+dirty; a refresh thread redraws the latest state at most ``ui_fps`` times a second, so a slow
+renderer or browser never slows the robot down (or holds up STOP).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import viser
+
+from app.eval.session import StepRecord
+from app.ui.control_lock import ControlLock, Guard, notify
+from app.ui.controls import SessionControls
+from app.ui.episode_panel import EpisodePanel
+from app.ui.light_panel import LightPanel
+from app.ui.loop import SessionLoop
+from app.ui.microscope import MicroscopePanel, compose
+from app.ui.scene3d import Scene3D
+from app.ui.status import PlotsPanel, StatusPanel
+from app.ui.target_panel import TargetPanel
+
+# Viewer camera poses in mm: an oblique overview, and (almost) straight down like the microscope.
+OVERVIEW_CAMERA = ((0.0, -34.0, 24.0), (0.0, 0.0, -3.0))
+MICROSCOPE_CAMERA = ((0.0, -0.01, 48.0), (0.0, 0.0, -12.0))
+
+
+class Dashboard:
+    def __init__(self, server: viser.ViserServer, loop: SessionLoop, ui_fps: float = 12.0) -> None:
+        self.server, self.loop, self.ui_fps = server, loop, ui_fps
+        self.lock = ControlLock()
+        guard = Guard(self.lock)
+        gui = server.gui
+        gui.configure_theme(control_width="large", show_share_button=False, show_logo=False)
+        server.scene.set_up_direction("+z")
+        self.scene3d = Scene3D(server.scene)
+        self.controls = SessionControls(server, loop, guard)
+        self.status = StatusPanel(gui)
+        self.microscope = MicroscopePanel(gui, on_toggle=self.mark_dirty)
+        self.plots = PlotsPanel(gui)
+        self.light = LightPanel(server, loop, guard)
+        self.target = TargetPanel(server, loop, guard)
+        self.episode = EpisodePanel(server, loop, guard, self._show_replay, self._frame_of)
+        with gui.add_folder("View", expand_by_default=False):
+            gui.add_button("Microscope view (top)").on_click(lambda e: self._camera(e.client, MICROSCOPE_CAMERA))
+            gui.add_button("Overview").on_click(lambda e: self._camera(e.client, OVERVIEW_CAMERA))
+        self._replay_index: int | None = None
+        self._last_reset = 0
+        self._dirty = threading.Event()
+        self._closed = threading.Event()
+        self.published = 0  # how many times the view was redrawn (tests wait on it)
+        loop.subscribe(self._on_loop)
+        server.on_client_connect(self._connect)
+        server.on_client_disconnect(self._disconnect)
+        self.publish(new_episode=True)
+        self._thread = threading.Thread(target=self._refresh, name="eyels-ui", daemon=True)
+        self._thread.start()
+
+    # -- browsers ----------------------------------------------------------------------------
+    @staticmethod
+    def _camera(client, pose) -> None:
+        if client is not None:
+            client.camera.position, client.camera.look_at = pose
+
+    def _connect(self, client: viser.ClientHandle) -> None:
+        self._camera(client, OVERVIEW_CAMERA)
+        client.gui.add_markdown(f"You are client {client.client_id}.", order=-100)
+        if self.lock.holder is None:  # a lone surgeon should not have to ask for control
+            self.lock.take(client.client_id)
+            self.controls.show_holder()
+            notify(client, "Control", "You hold control.", color="green")
+
+    def _disconnect(self, client: viser.ClientHandle) -> None:
+        if self.lock.release(client.client_id):
+            self.controls.show_holder()
+
+    # -- drawing -----------------------------------------------------------------------------
+    def _on_loop(self, what: str) -> None:
+        if what == "reset":
+            self._last_reset += 1
+        self._dirty.set()
+
+    def mark_dirty(self) -> None:
+        self._dirty.set()
+
+    def _show_replay(self, record: StepRecord | None) -> None:
+        rec = self.episode.recorder.last
+        self._replay_index = None if record is None or rec is None else rec.records.index(record)
+        self._dirty.set()
+
+    def _frame_of(self, record: StepRecord):
+        return compose(record.state, record.features, self.microscope.toggles,
+                       self.loop.session.controller_config)
+
+    def _refresh(self) -> None:
+        shown_reset = self._last_reset
+        while not self._closed.is_set():
+            if not self._dirty.wait(0.5):
+                continue
+            self._dirty.clear()
+            t0 = time.perf_counter()
+            fresh = self._last_reset != shown_reset
+            shown_reset = self._last_reset
+            try:
+                self.publish(new_episode=fresh)
+            except Exception as e:  # keep the view alive; say what went wrong
+                print(f"eyels dashboard: redraw failed: {type(e).__name__}: {e}")
+            time.sleep(max(0.0, 1.0 / self.ui_fps - (time.perf_counter() - t0)))
+
+    def publish(self, new_episode: bool = False) -> None:
+        """Draw the latest state (or the replayed step) everywhere."""
+        s = self.loop.session
+        with self.loop.lock:
+            history = list(s.history)
+            state, features = s.state, s.features
+            running, stopped = self.loop.running, self.loop.stopped
+        rec = history[-1] if history else None
+        records, replaying = history, False
+        recording = self.episode.recorder.last
+        if self._replay_index is not None and recording is not None:
+            replaying = True
+            records = recording.records[: self._replay_index + 1]
+            rec = records[-1]
+            state, features = rec.state, rec.features
+        with self.server.atomic():
+            self.scene3d.show(state, new_episode=new_episode)
+            self.status.show(s, rec, len(records), running, stopped, replaying)
+            self.plots.show(s, records)
+        self.microscope.show(state, features, s.controller_config)
+        if not replaying:
+            self.light.sync()
+        self.published += 1
+
+    def close(self) -> None:
+        self._closed.set()
+        self.episode.player.stop()
+        self.loop.stop()

@@ -1,0 +1,58 @@
+"""The live microscope image with toggleable overlays of what perception and the controller see."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import viser
+
+from app.control.config import ControllerConfig
+from app.perception.features import Features
+from app.sim.render import render
+from app.sim.state import SimState
+from app.ui.overlays import OverlayToggles, draw_overlays
+
+DISPLAY_PX = 640  # sent to browsers as JPEG; full resolution stays for the video export
+OVERLAY_LABELS = {
+    "masks": "Segmentation masks",
+    "lines": "Needle / shadow lines",
+    "tips": "Tips and target marks",
+    "trocar": "Trocar estimate",
+    "light_target": "Light → target line",
+    "p_esp": "p_esp (expected shadow point)",
+    "sigma": "σ_app / σ_close circles",
+}
+
+
+def compose(state: SimState, features: Features | None, toggles: OverlayToggles,
+            controller: ControllerConfig) -> np.ndarray:
+    """The rendered microscope frame (H, W, 3) uint8 RGB with the chosen overlays."""
+    frame = render(state, state.config.fundus_path)
+    return draw_overlays(frame.image, features, toggles, frame.masks,
+                         controller.sigma_app_px, controller.sigma_close_px)
+
+
+class MicroscopePanel:
+    def __init__(self, gui: viser.GuiApi, on_toggle) -> None:
+        self.toggles = OverlayToggles()
+        with gui.add_folder("Microscope"):
+            blank = np.zeros((DISPLAY_PX, DISPLAY_PX, 3), np.uint8)
+            self.image = gui.add_image(blank, label="Microscope", format="jpeg", jpeg_quality=85)
+            with gui.add_folder("Overlays", expand_by_default=False):
+                self.boxes = {}
+                for name in OverlayToggles.names():
+                    box = gui.add_checkbox(OVERLAY_LABELS[name], initial_value=getattr(self.toggles, name))
+                    box.on_update(lambda _e, n=name: self._toggle(n, on_toggle))
+                    self.boxes[name] = box
+        self.last_full: np.ndarray | None = None
+
+    def _toggle(self, name: str, on_toggle) -> None:
+        setattr(self.toggles, name, bool(self.boxes[name].value))
+        on_toggle()
+
+    def show(self, state: SimState, features: Features | None, controller: ControllerConfig) -> None:
+        full = compose(state, features, self.toggles, controller)
+        self.last_full = full
+        h, w = full.shape[:2]
+        size = (DISPLAY_PX, max(1, round(DISPLAY_PX * h / w)))
+        self.image.image = cv2.resize(full, size, interpolation=cv2.INTER_AREA)

@@ -1,0 +1,159 @@
+"""The 3D view: the eye, both instruments on their trocars, the light cone, target, shadows, trail.
+
+World = eye frame in mm (``shared/DESIGN.md``): viser shows the same numbers, no rescaling.
+Static parts are sent once per scenario; moving parts are updated in place.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import viser
+
+from app.geometry.shadow import shaft_shadow_outline
+from app.sim.observe import needle_shadow_tip_mm, target_shadow_mm
+from app.sim.state import SimState
+
+TRAIL_MAX_POINTS = 2000  # enough for a whole approach; older points drop off
+CONE_SEGMENTS = 32
+Z_AXIS = np.array([0.0, 0.0, 1.0])
+
+COLORS = {
+    "globe": (235, 190, 170),
+    "limbus": (60, 60, 200),
+    "needle": (170, 170, 185),
+    "light": (240, 220, 120),
+    "cone": (255, 240, 150),
+    "target": (40, 200, 80),
+    "shadow": (30, 30, 30),
+    "trail": (230, 90, 40),
+    "trocar": (80, 80, 80),
+}
+
+
+def wxyz_z_to(axis: np.ndarray) -> np.ndarray:
+    """Quaternion (w, x, y, z) rotating +z onto the unit vector ``axis`` (3,)."""
+    a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    w = 1.0 + a[2]
+    if w < 1e-9:  # axis = −z: half turn about x
+        return np.array([0.0, 1.0, 0.0, 0.0])
+    q = np.array([w, -a[1], a[0], 0.0])
+    return q / np.linalg.norm(q)
+
+
+def circle_segments(radius_mm: float, z_mm: float, n: int = 96) -> np.ndarray:
+    """A horizontal circle as ``(n, 2, 3)`` line segments."""
+    t = np.linspace(0.0, 2 * np.pi, n + 1)
+    pts = np.stack([radius_mm * np.cos(t), radius_mm * np.sin(t), np.full_like(t, z_mm)], -1)
+    return polyline_segments(pts)
+
+
+def polyline_segments(points_mm: np.ndarray) -> np.ndarray:
+    """``(N, 3)`` points → ``(N-1, 2, 3)`` segments joining consecutive points."""
+    p = np.asarray(points_mm, dtype=float)
+    return np.stack([p[:-1], p[1:]], axis=1)
+
+
+def cone_mesh(half_angle_deg: float, length_mm: float, n: int = CONE_SEGMENTS) -> tuple[np.ndarray, np.ndarray]:
+    """An open cone with its apex at the origin opening along +z: (vertices (n+1, 3), faces (n, 3))."""
+    rim_r = length_mm * math.tan(math.radians(half_angle_deg))
+    t = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+    rim = np.stack([rim_r * np.cos(t), rim_r * np.sin(t), np.full_like(t, length_mm)], -1)
+    vertices = np.vstack([np.zeros((1, 3)), rim]).astype(np.float32)
+    i = np.arange(n)
+    faces = np.stack([np.zeros(n, dtype=np.int32), 1 + i, 1 + (i + 1) % n], -1).astype(np.int32)
+    return vertices, faces
+
+
+class Scene3D:
+    """Owns the scene nodes under ``/eye``; :meth:`show` puts a state on screen."""
+
+    def __init__(self, scene: viser.SceneApi) -> None:
+        self.scene = scene
+        self.trail_mm: list[np.ndarray] = []
+        self._config = None
+        self._nodes: dict[str, object] = {}
+        self._trail = None
+
+    # -- static parts -------------------------------------------------------------------------
+    def _build(self, state: SimState) -> None:
+        sc, cfg, s = state.scene, state.config, self.scene
+        R = sc.eye_radius_mm
+        s.add_icosphere("/eye/globe", radius=R, color=COLORS["globe"], subdivisions=4,
+                        opacity=0.18, side="double", cast_shadow=False, receive_shadow=False)
+        s.add_line_segments("/eye/limbus", circle_segments(sc.limbus_radius_mm, sc.limbus_z_mm),
+                            COLORS["limbus"], thickness=3.0, thickness_units="screen")
+        s.add_line_segments("/eye/equator", circle_segments(R, 0.0), (150, 150, 150),
+                            thickness=1.0, thickness_units="screen")
+        for name, p in (("needle", sc.needle_rcm_mm), ("light", sc.light_rcm_mm)):
+            s.add_icosphere(f"/eye/trocar_{name}", radius=0.45, color=COLORS["trocar"], position=p)
+        n = self._nodes
+        n["needle"] = s.add_cylinder("/eye/needle", radius=sc.needle_radius_mm, height=1.0,
+                                     color=COLORS["needle"])
+        n["light"] = s.add_cylinder("/eye/light", radius=sc.light_radius_mm, height=1.0,
+                                    color=COLORS["light"])
+        verts, faces = cone_mesh(cfg.light.cone_half_angle_deg, R)
+        n["cone"] = s.add_mesh_simple("/eye/light_cone", verts, faces, color=COLORS["cone"],
+                                      opacity=0.15, side="double", cast_shadow=False,
+                                      receive_shadow=False)
+        n["light_tip"] = s.add_icosphere("/eye/light_tip", radius=0.3, color=(255, 250, 200))
+        n["target"] = s.add_icosphere("/eye/target", radius=cfg.target.radius_mm, color=COLORS["target"])
+        n["target_shadow"] = s.add_icosphere("/eye/target_shadow", radius=0.2, color=COLORS["shadow"])
+        n["needle_shadow_tip"] = s.add_icosphere("/eye/needle_shadow_tip", radius=0.15,
+                                                 color=COLORS["shadow"])
+        self._config = cfg
+
+    # -- moving parts -------------------------------------------------------------------------
+    @staticmethod
+    def _place_shaft(handle, base_mm: np.ndarray, tip_mm: np.ndarray) -> None:
+        d = tip_mm - base_mm
+        length = float(np.linalg.norm(d))
+        handle.position = tuple((base_mm + tip_mm) / 2)
+        handle.wxyz = tuple(wxyz_z_to(d))
+        handle.scale = (1.0, 1.0, max(length, 1e-3))
+
+    def show(self, state: SimState, *, new_episode: bool = False) -> None:
+        """Draw ``state``; ``new_episode`` restarts the trail (and rebuilds for a new scenario)."""
+        if state.config is not self._config:
+            self._build(state)
+            new_episode = True
+        if new_episode:
+            self.trail_mm = []
+            if self._trail is not None:
+                self._trail.remove()
+                self._trail = None
+        sc, n = state.scene, self._nodes
+        tip, light = state.needle_tip_mm, state.light_tip_mm
+        self._place_shaft(n["needle"], sc.needle_rcm_mm, tip)
+        self._place_shaft(n["light"], sc.light_rcm_mm, light)
+        n["cone"].position = tuple(light)
+        n["cone"].wxyz = tuple(wxyz_z_to(state.light.axis()))
+        n["light_tip"].position = tuple(light)
+        n["target"].position = tuple(state.target_mm)
+        n["target"].radius = state.config.target.radius_mm
+        ts = target_shadow_mm(state)
+        n["target_shadow"].position = tuple(ts)
+        n["target_shadow"].visible = state.target_type == "floating"
+        n["needle_shadow_tip"].position = tuple(needle_shadow_tip_mm(state))
+        outline = shaft_shadow_outline(light, sc.needle_rcm_mm, tip, sc.needle_radius_mm, sc.eye_radius_mm)
+        centre = outline[:, 0]
+        centre = centre[np.all(np.isfinite(centre), axis=-1)]
+        if len(centre) >= 2:
+            self.scene.add_line_segments("/eye/needle_shadow", polyline_segments(centre),
+                                         COLORS["shadow"], thickness=4.0, thickness_units="screen")
+        if not self.trail_mm or np.linalg.norm(self.trail_mm[-1] - tip) > 1e-6:
+            self.trail_mm.append(tip.copy())
+            del self.trail_mm[:-TRAIL_MAX_POINTS]
+        if len(self.trail_mm) >= 2:
+            self._trail = self.scene.add_line_segments("/eye/trail", polyline_segments(np.array(self.trail_mm)),
+                                         COLORS["trail"], thickness=2.0, thickness_units="screen")
+
+    @property
+    def light_tip_position(self) -> np.ndarray:
+        """Where the light tip is drawn now (what a browser sees), ``(3,)`` mm."""
+        return np.asarray(self._nodes["light_tip"].position, dtype=float)
+
+    @property
+    def target_position(self) -> np.ndarray:
+        return np.asarray(self._nodes["target"].position, dtype=float)

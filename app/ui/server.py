@@ -1,0 +1,114 @@
+"""Starting the dashboard (``launch_app.py``, ``eyels serve``) or its headless twin.
+
+Both build the same :class:`Session` and :class:`SessionLoop`; headless simply steps the loop in
+this thread instead of serving it to browsers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import threading
+
+import viser
+
+from app.config import ScenarioConfig, load_scenario
+from app.control.base import CONTROLLERS
+from app.errors import USER_ERRORS, UserError
+from app.eval.session import Session
+from app.perception.pipeline import PERCEPTIONS
+from app.sim.sampling import sample_scenario
+from app.ui.dashboard import Dashboard
+from app.ui.loop import SessionLoop
+from app.ui.ports import exposure_warning, free_port
+
+DEFAULT_HOST, DEFAULT_PORT = "127.0.0.1", 8080
+
+
+def add_serve_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--host", default=DEFAULT_HOST, help=f"address to listen on (default {DEFAULT_HOST})")
+    p.add_argument("--port", type=int, default=DEFAULT_PORT,
+                   help=f"port (default {DEFAULT_PORT}; the next free one if taken; 0 = any)")
+    p.add_argument("--scenario", metavar="FILE", help="scenario JSON/YAML (default: the default scenario)")
+    p.add_argument("--seed", type=int, help="a scenario sampled from this seed instead of the default")
+    p.add_argument("--perception", default="oracle", help=f"one of: {', '.join(PERCEPTIONS)}")
+    p.add_argument("--controller", default="paper", help=f"one of: {', '.join(CONTROLLERS)}")
+    p.add_argument("--speed", type=float, default=60.0, help="autorun steps per second (default 60)")
+    p.add_argument("--headless", action="store_true", help="no browser: run the session loop here")
+    p.add_argument("--autorun", action="store_true", help="start the approach at once")
+
+
+def scenario_of(args: argparse.Namespace) -> ScenarioConfig:
+    if args.scenario and args.seed is not None:
+        raise UserError("--scenario and --seed: give one of them, not both")
+    if args.scenario:
+        return load_scenario(args.scenario)
+    if args.seed is not None:
+        return sample_scenario(args.seed)
+    return ScenarioConfig()
+
+
+def make_loop(args: argparse.Namespace, headless: bool) -> SessionLoop:
+    # With a surgeon watching, "move the light" is a pause for them, not the end of the episode.
+    session = Session(scenario_of(args), controller=args.controller, perception=args.perception,
+                      stop_on_light_correction=headless)
+    return SessionLoop(session, steps_per_s=args.speed)
+
+
+def run_headless(args: argparse.Namespace) -> int:
+    loop = make_loop(args, headless=True)
+    s = loop.session
+    print(f"scenario {s.scenario.name}: {s.state.target_type} target, controller {args.controller}, "
+          f"perception {args.perception}")
+    if not args.autorun:
+        print("headless without --autorun: nothing to do (add --autorun to run the approach)")
+        return 0
+    outcome = loop.run_until_done()
+    detail = f" ({s.reason})" if s.reason else ""
+    print(f"outcome: {outcome}{detail} after {len(s.history)} steps, "
+          f"min clearance {s.min_clearance_mm:.3f} mm")
+    return 0 if outcome == "landed" else 1
+
+
+def start_dashboard(args: argparse.Namespace) -> tuple[viser.ViserServer, Dashboard]:
+    """Validate everything, then bind and serve; returns at once (the server runs in threads)."""
+    loop = make_loop(args, headless=False)
+    warning = exposure_warning(args.host)
+    port = free_port(args.host, args.port)
+    if warning:
+        print(warning, file=sys.stderr)
+    server = viser.ViserServer(host=args.host, port=port, verbose=False)
+    bound = server.get_port()
+    if args.port != 0 and bound != args.port:
+        print(f"port {args.port} is in use; using {bound} instead")
+    dashboard = Dashboard(server, loop)
+    shown_host = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
+    print(f"EyeLS dashboard on http://{shown_host}:{bound}  (Ctrl-C to quit)", flush=True)
+    if args.autorun:
+        loop.run()
+    return server, dashboard
+
+
+def serve(args: argparse.Namespace) -> int:
+    if args.headless:
+        return run_headless(args)
+    server, dashboard = start_dashboard(args)
+    try:
+        threading.Event().wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        dashboard.close()
+        server.stop()
+    return 0
+
+
+def main(argv: list[str] | None = None, prog: str = "launch_app.py") -> int:
+    parser = argparse.ArgumentParser(prog=prog, description="EyeLS dashboard (viser).")
+    add_serve_args(parser)
+    args = parser.parse_args(argv)
+    try:
+        return serve(args)
+    except USER_ERRORS as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        return 2
