@@ -1,0 +1,35 @@
+"""``eyels dataset``: an Ultralytics segmentation dataset (needle, needle shadow) of randomised renders."""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from tqdm import tqdm
+
+from app.errors import UserError
+from app.sim.dataset import generate, photos_in, write_dataset
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    p = sub.add_parser("dataset", help="write a YOLO segmentation training set of rendered frames")
+    p.add_argument("--n", type=int, default=2000, help="number of images (default 2000)")
+    p.add_argument("--seed", type=int, default=0, help="dataset seed; per-image scenario seeds derive from it")
+    p.add_argument("--out", required=True, metavar="DIR", help="output directory")
+    p.add_argument("--fundus-dir", metavar="DIR", help="fundus photographs to mix with procedural fundi")
+    p.add_argument("--imgsz", type=int, metavar="PX", help="save images downscaled to this width (labels are normalised)")
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.n < 1:
+        raise UserError(f"--n: {args.n} (allowed: at least 1)")
+    if args.imgsz is not None and not 32 <= args.imgsz <= 4096:
+        raise UserError(f"--imgsz: {args.imgsz} (allowed: 32 to 4096)")
+    photos_in(args.fundus_dir)  # refuse a bad directory before starting
+    t0 = time.perf_counter()
+    samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir), total=args.n, unit="img")
+    counts = write_dataset(args.out, samples)
+    print(f"wrote {counts['train']} train + {counts['val']} val images to {args.out} "
+          f"in {time.perf_counter() - t0:.1f} s ({args.out}/data.yaml)")
+    return 0

@@ -1,0 +1,123 @@
+"""Export of an Ultralytics segmentation dataset rendered from the simulator.
+
+Layout (fixed; the perception engineer trains on it)::
+
+    DIR/images/{train,val}/NNNNNN.jpg   DIR/labels/{train,val}/NNNNNN.txt   DIR/data.yaml
+    DIR/manifest.jsonl   one line per image: file, split, scenario_seed, phase
+
+Labels: one line per connected component of a class mask, ``class x1 y1 x2 y2 ...`` normalised
+to [0, 1]; classes 0 = needle, 1 = needle_shadow.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+import yaml
+
+from app.config import LightConfig, ScenarioConfig
+from app.errors import UserError
+from app.sim.approach import sample_approach_state
+from app.sim.render import Randomization, Renderer
+from app.sim.sampling import sample_scenario
+from app.sim.state import reset
+
+DATASET_CLASSES = ("needle", "needle_shadow")  # class id = index; do not reorder
+VAL_FRACTION = 0.2
+MIN_AREA_PX = 12.0  # components smaller than this (at full resolution) are noise, not instances
+PHOTO_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+
+
+def scenario_seed(dataset_seed: int, index: int) -> int:
+    """The scenario seed of image ``index``: a 32-bit hash of (dataset seed, index)."""
+    return int(np.random.SeedSequence([dataset_seed, index]).generate_state(1, np.uint32)[0])
+
+
+def mask_polygons(mask: np.ndarray, min_area_px: float = MIN_AREA_PX) -> list[np.ndarray]:
+    """One outer polygon ``(n, 2)`` px per connected component of a bool mask."""
+    contours, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    polys = []
+    for c in contours:
+        if cv2.contourArea(c) < min_area_px:
+            continue
+        c = cv2.approxPolyDP(c, 0.7, True)
+        if len(c) >= 3:
+            polys.append(c[:, 0, :].astype(np.float64))
+    return polys
+
+
+def label_lines(masks: dict[str, np.ndarray]) -> list[str]:
+    lines = []
+    for cls, name in enumerate(DATASET_CLASSES):
+        h, w = masks[name].shape
+        for poly in mask_polygons(masks[name]):
+            norm = np.clip((poly + 0.5) / [w, h], 0.0, 1.0)
+            lines.append(f"{cls} " + " ".join(f"{v:.5f}" for v in norm.ravel()))
+    return lines
+
+
+@dataclass(frozen=True)
+class Sample:
+    index: int
+    seed: int
+    split: str
+    phase: str
+    image: np.ndarray
+    labels: list[str]
+
+
+def photos_in(fundus_dir: str | None) -> list[str]:
+    if fundus_dir is None:
+        return []
+    d = Path(fundus_dir)
+    if not d.is_dir():
+        raise UserError(f"--fundus-dir: {d} is not a directory")
+    photos = sorted(str(p) for p in d.iterdir() if p.suffix.lower() in PHOTO_SUFFIXES)
+    if not photos:
+        raise UserError(f"--fundus-dir: {d} holds no images (allowed: {', '.join(PHOTO_SUFFIXES)})")
+    return photos
+
+
+def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None) -> Iterator[Sample]:
+    """Rendered, randomised, labelled samples, deterministic in ``seed``."""
+    photos = photos_in(fundus_dir)
+    renderer = Renderer(randomization=Randomization())
+    for i in range(n):
+        s = scenario_seed(seed, i)
+        rng = np.random.default_rng([s, 1])
+        base = ScenarioConfig(light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
+        state, phase = sample_approach_state(reset(sample_scenario(s, base)), rng)
+        # Photos from --fundus-dir for half the images, procedural fundi for the rest.
+        photo = photos[int(rng.integers(len(photos)))] if photos and rng.random() < 0.5 else None
+        frame = renderer.render(state, rng, fundus_path=photo)
+        image = frame.image
+        if imgsz is not None and imgsz != image.shape[1]:
+            image = cv2.resize(image, (imgsz, imgsz * image.shape[0] // image.shape[1]), interpolation=cv2.INTER_AREA)
+        split = "val" if (s % 1000) < VAL_FRACTION * 1000 else "train"
+        yield Sample(i, s, split, phase, image, label_lines(frame.masks))
+
+
+def write_dataset(out_dir: str | Path, samples: Iterator[Sample]) -> dict[str, int]:
+    """Write images, labels, data.yaml and manifest.jsonl; returns image counts per split."""
+    out = Path(out_dir)
+    for sub in ("images/train", "images/val", "labels/train", "labels/val"):
+        (out / sub).mkdir(parents=True, exist_ok=True)
+    counts = {"train": 0, "val": 0}
+    with open(out / "manifest.jsonl", "w") as manifest:
+        for smp in samples:
+            name = f"{smp.index:06d}"
+            img_rel = f"images/{smp.split}/{name}.jpg"
+            cv2.imwrite(str(out / img_rel), cv2.cvtColor(smp.image, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_JPEG_QUALITY, 92])
+            (out / f"labels/{smp.split}/{name}.txt").write_text("".join(line + "\n" for line in smp.labels))
+            manifest.write(json.dumps({"file": img_rel, "split": smp.split, "scenario_seed": smp.seed,
+                                       "phase": smp.phase}) + "\n")
+            counts[smp.split] += 1
+    data = {"path": str(out.resolve()), "train": "images/train", "val": "images/val",
+            "names": dict(enumerate(DATASET_CLASSES))}
+    (out / "data.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
+    return counts

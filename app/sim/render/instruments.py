@@ -1,0 +1,127 @@
+"""Drawing the instruments and a floating target onto the image, shaded by the probe's light.
+
+A shaft is drawn as strips along its length and around its visible half (a cylinder seen from the
+camera), each strip a projected quad with Lambert + Blinn-Phong shading from the light tip.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from app.geometry.camera import Camera
+from app.sim.render.light import LightModel
+from app.sim.render.shapes import shaft_frame, view_dirs
+
+SHIFT = 4  # sub-pixel bits for cv2 polygon drawing
+SCALE = 1 << SHIFT
+N_SEGMENTS = 20
+N_STRIPS = 7
+STEEL_RGB = np.array([0.70, 0.71, 0.74])
+PROBE_RGB = np.array([0.55, 0.56, 0.60])
+
+
+@dataclass(frozen=True)
+class Material:
+    rgb: np.ndarray
+    gloss_exp: float = 40.0  # Blinn-Phong exponent
+    specular: float = 0.9
+    ambient: float = 0.30  # light bounced off the lit fundus
+
+
+def to_fixed(px: np.ndarray) -> np.ndarray:
+    return np.round(np.nan_to_num(px, nan=-1e4, posinf=1e4, neginf=-1e4) * SCALE).clip(-2**26, 2**26).astype(np.int32)
+
+
+def fill(img: np.ndarray, poly_px: np.ndarray, colour, convex: bool = True) -> None:
+    pts = to_fixed(poly_px)
+    if convex:
+        cv2.fillConvexPoly(img, pts, colour, cv2.LINE_8, SHIFT)
+    else:
+        cv2.fillPoly(img, [pts], colour, cv2.LINE_8, SHIFT)
+
+
+def draw_shaft(img: np.ndarray, camera: Camera, base_mm: np.ndarray, tip_mm: np.ndarray, radius_mm: float,
+               light: LightModel | None, material: Material, bevel: bool = False,
+               cap_px: np.ndarray | None = None) -> None:
+    """Shade a cylinder base → tip (and its end cap, px) into ``img`` (uint8 RGB); ``light=None``
+    means ambient light only."""
+    centre, side, front = shaft_frame(camera, base_mm, tip_mm, N_SEGMENTS + 1)
+    phi = np.linspace(-np.pi / 2, np.pi / 2, N_STRIPS + 1)
+    # Surface points (segments+1, strips+1, 3) and the normal at each strip's middle.
+    ring = np.sin(phi)[None, :, None] * side[:, None] + np.cos(phi)[None, :, None] * front[:, None]
+    surf_px = camera.project(centre[:, None] + radius_mm * ring)[0]
+    mid_phi = 0.5 * (phi[1:] + phi[:-1])
+    mid_c = 0.5 * (centre[1:] + centre[:-1])
+    n = (np.sin(mid_phi)[None, :, None] * side[:-1, None] + np.cos(mid_phi)[None, :, None] * front[:-1, None])
+    v = view_dirs(camera, mid_c)[:, None]
+    colour = material.ambient * (0.5 + 0.5 * np.cos(mid_phi))[None, :, None] * material.rgb
+    if light is not None:
+        E, to_light, _ = light.irradiance(mid_c)
+        l_dir = to_light[:, None]
+        diffuse = np.clip(np.sum(n * l_dir, -1), 0, None)
+        h = l_dir + v
+        h /= np.linalg.norm(h, axis=-1, keepdims=True)
+        spec = np.clip(np.sum(n * h, -1), 0, None) ** material.gloss_exp * material.specular
+        colour = colour + E[:, None, None] * (0.55 * diffuse[..., None] * material.rgb + spec[..., None])
+    rgb = np.broadcast_to(np.clip(colour * 255.0, 0, 255), (N_SEGMENTS, N_STRIPS, 3))
+    if cap_px is not None:
+        fill(img, cap_px, (0.8 * rgb[-1].mean(axis=0)).tolist())
+    for k in range(N_SEGMENTS):
+        for j in range(N_STRIPS):
+            quad = np.stack([surf_px[k, j], surf_px[k + 1, j], surf_px[k + 1, j + 1], surf_px[k, j + 1]])
+            fill(img, quad, rgb[k, j].tolist())
+    if bevel:
+        _draw_bevel(img, camera, base_mm, tip_mm, radius_mm, light)
+
+
+def _draw_bevel(img, camera, base_mm, tip_mm, radius_mm, light: LightModel | None) -> None:
+    """The oblique cut of the cannula: a bright rim around the dark lumen near the tip."""
+    axis = (tip_mm - base_mm) / np.linalg.norm(tip_mm - base_mm)
+    _, side, front = shaft_frame(camera, tip_mm - axis, tip_mm, 2)
+    length = 4.0 * radius_mm
+    a = np.linspace(0, 2 * np.pi, 20, endpoint=False)[:, None]
+    centre = tip_mm - 0.5 * length * axis + 0.3 * radius_mm * front[1]
+    E = float(light.irradiance(tip_mm[None])[0][0]) if light is not None else 0.0
+    for scale, level in ((1.0, 0.35 + 0.65 * min(E, 1.2)), (0.62, 0.04 + 0.05 * min(E, 1.0))):
+        pts = centre + scale * (0.5 * length * np.cos(a) * axis + 0.8 * radius_mm * np.sin(a) * side[1])
+        fill(img, camera.project(pts)[0], (np.array([0.85, 0.86, 0.9]) * 255 * level).tolist())
+
+
+def draw_glow(img: np.ndarray, centre_px: np.ndarray, radius_px: float, strength: float) -> None:
+    """Additive warm-white glare around the light tip (light scattered in the vitreous)."""
+    if not np.all(np.isfinite(centre_px)):
+        return
+    r = int(np.ceil(8 * radius_px))
+    x0, y0 = int(centre_px[0]) - r, int(centre_px[1]) - r
+    H, W = img.shape[:2]
+    xa, ya, xb, yb = max(x0, 0), max(y0, 0), min(x0 + 2 * r + 1, W), min(y0 + 2 * r + 1, H)
+    if xa >= xb or ya >= yb:
+        return
+    yy, xx = np.mgrid[ya:yb, xa:xb].astype(np.float32)
+    d2 = ((xx - centre_px[0]) ** 2 + (yy - centre_px[1]) ** 2) / radius_px**2
+    g = strength * (np.exp(-d2) + 0.25 * np.exp(-d2 / 6.0))
+    add = g[..., None] * np.array([255.0, 245.0, 225.0], np.float32)
+    img[ya:yb, xa:xb] = np.clip(img[ya:yb, xa:xb] + add, 0, 255).astype(np.uint8)
+
+
+def draw_sphere(img: np.ndarray, mask: np.ndarray, camera: Camera, centre_mm: np.ndarray, radius_mm: float,
+                light: LightModel, rgb: np.ndarray) -> None:
+    """Shade a floating sphere inside ``mask`` (its silhouette) with the light from the probe tip."""
+    ys, xs = np.nonzero(mask)
+    if len(xs) == 0:
+        return
+    c_px = camera.project(centre_mm)[0]
+    rad_px = max(float(np.max(np.hypot(xs - c_px[0], ys - c_px[1]))), 1.0)
+    dx, dy = (xs - c_px[0]) / rad_px, (ys - c_px[1]) / rad_px
+    nz = np.sqrt(np.clip(1 - dx * dx - dy * dy, 0, 1))
+    n = np.stack([dx, -dy, nz], -1)  # image right = +x, image down = −y, toward the camera = +z
+    E, to_light, _ = light.irradiance(centre_mm[None])
+    l_dir = to_light[0]
+    diffuse = np.clip(n @ l_dir, 0, None)
+    h = l_dir + np.array([0.0, 0.0, 1.0])
+    spec = np.clip(n @ (h / np.linalg.norm(h)), 0, None) ** 30
+    shade = 0.12 * (0.4 + 0.6 * nz)[:, None] * rgb + float(E[0]) * (0.75 * diffuse[:, None] * rgb + 0.5 * spec[:, None])
+    img[ys, xs] = np.clip(shade * 255, 0, 255).astype(np.uint8)
