@@ -1,0 +1,174 @@
+from dataclasses import replace
+
+import cv2
+import numpy as np
+import pytest
+
+from app.config import InstrumentPose, ScenarioConfig
+from app.errors import UserError
+from app.geometry.camera import visible_through_limbus
+from app.geometry.kinematics import pose_from_tip
+from app.sim import reset, sample_scenario
+from app.sim.approach import PHASES, sample_approach_state
+from app.sim.observe import lit, needle_shadow_tip_mm
+from app.sim.render import MASK_CLASSES, Randomization, Renderer, render
+from app.sim.state import Pose
+
+
+def near(mask: np.ndarray, px: np.ndarray, tol_px: int = 1) -> bool:
+    """The mask holds a pixel within ``tol_px`` of ``px`` (pixel quantisation of the rasteriser)."""
+    u, v = (int(round(c)) for c in px)
+    h, w = mask.shape
+    win = mask[max(v - tol_px, 0): min(v + tol_px + 1, h), max(u - tol_px, 0): min(u + tol_px + 1, w)]
+    return bool(win.any())
+
+
+def approach_states(n: int):
+    for seed in range(n):
+        state, _ = sample_approach_state(reset(sample_scenario(seed)), np.random.default_rng(seed),
+                                         PHASES[seed % len(PHASES)])
+        yield state
+
+
+@pytest.fixture(scope="module")
+def frames():
+    return [render(s) for s in approach_states(15)]
+
+
+def test_frame_has_every_mask_and_the_keypoints(frames):
+    f = frames[0]
+    assert f.image.shape == (1024, 1024, 3) and f.image.dtype == np.uint8
+    assert set(f.masks) == set(MASK_CLASSES)
+    assert all(m.shape == (1024, 1024) and m.dtype == bool for m in f.masks.values())
+    assert f.image[0, 0].sum() == 0 and f.image[1023, 1023].sum() == 0  # black outside the limbus
+
+
+def test_tips_lie_in_their_masks(frames):
+    shadows_seen = 0
+    for f in frames:
+        tip, shadow_tip = f.keypoints["needle_tip"], f.keypoints["needle_shadow_tip"]
+        if tip.visible:
+            assert near(f.masks["needle"], tip.px)
+        if shadow_tip.visible:
+            shadows_seen += 1
+            assert near(f.masks["needle_shadow"], shadow_tip.px)
+            assert not f.masks["needle"][int(shadow_tip.px[1]), int(shadow_tip.px[0])]
+    assert shadows_seen >= 3  # the check above really ran
+
+
+def test_hidden_shadow_tip_is_not_in_the_mask(frames):
+    """Where the shadow tip lies under the needle (overlap) the shadow mask leaves it out."""
+    for f in frames:
+        ns = f.keypoints["needle_shadow_tip"]
+        u, v = (int(round(c)) for c in ns.px)
+        if not ns.visible and 0 <= u < 1024 and 0 <= v < 1024 and f.masks["needle"][v, u]:
+            assert not f.masks["needle_shadow"][v, u]
+
+
+def test_needle_shadow_darkens_the_retina():
+    for state in approach_states(15):
+        f = render(state)
+        m = f.masks["needle_shadow"] & ~f.masks["target"]
+        if m.sum() < 200:
+            continue
+        away = replace(state, needle=Pose(1.0, state.needle.theta_h_deg, state.needle.theta_v_deg))
+        bare = render(away)
+        m &= ~bare.masks["needle"]
+        shadowed = f.image[m].astype(float).mean()
+        lit = bare.image[m].astype(float).mean()
+        assert shadowed < 0.6 * lit
+        return
+    pytest.fail("no state with a visible needle shadow")
+
+
+def test_retinal_target_shadow_overlaps_target():
+    seed = next(s for s in range(50) if sample_scenario(s).target.type == "retinal"
+                and reset(sample_scenario(s)).scene and render(reset(sample_scenario(s))).masks["target_shadow"].any())
+    f = render(reset(sample_scenario(seed)))
+    assert (f.masks["target"] & f.masks["target_shadow"]).sum() > 0.5 * f.masks["target_shadow"].sum()
+
+
+def test_floating_target_casts_a_separate_shadow():
+    seed = next(s for s in range(50) if sample_scenario(s).target.type == "floating")
+    f = render(reset(sample_scenario(seed)))
+    kp = f.keypoints["target_shadow"]
+    if kp.visible:
+        assert near(f.masks["target_shadow"], kp.px, 2)
+    assert near(f.masks["target"], f.keypoints["target"].px)
+
+
+def _unlit_shadow_state():
+    """A needle whose shadow falls in view but outside a narrow light cone aimed elsewhere."""
+    base = sample_scenario(7)
+    cfg = base.model_copy(update={"light": base.light.model_copy(update={"cone_half_angle_deg": 12.0})})
+    state, _ = sample_approach_state(reset(cfg), np.random.default_rng(1), "near_shadow")
+    sc = state.scene
+    for ax, ay in [(4, 4), (-4, 4), (4, -4), (-4, -4), (0, 5), (5, 0), (0, -5), (-5, 0)]:
+        aim = np.array([ax, ay, -10.5])
+        r, th, tv = pose_from_tip(sc.light_rcm_mm, aim)
+        dark = replace(state, light=Pose(7.0, float(np.degrees(th)), float(np.degrees(tv))))
+        tip = shadow_tip_mm = needle_shadow_tip_mm(dark)
+        seen = visible_through_limbus(sc.camera, tip, sc.limbus_z_mm, sc.limbus_radius_mm)
+        if seen and not lit(dark, shadow_tip_mm[None])[0]:
+            return dark
+    pytest.fail("no light pose leaves the needle shadow unlit")
+
+
+def test_needle_over_unlit_retina_casts_no_visible_shadow():
+    dark = _unlit_shadow_state()
+    f = render(dark)
+    assert not f.keypoints["needle_shadow_tip"].visible
+    assert not f.masks["needle_shadow"].any()
+    # And the image shows no darkening: same pixels as with the needle pulled back.
+    bare = render(replace(dark, needle=Pose(1.0, dark.needle.theta_h_deg, dark.needle.theta_v_deg)))
+    near_needle = cv2.dilate((f.masks["needle"] | bare.masks["needle"]).astype(np.uint8), np.ones((5, 5), np.uint8))
+    free = near_needle == 0  # the shaft's own edge pixels are the rasteriser's, not a shadow
+    diff = np.abs(f.image.astype(int) - bare.image.astype(int)).max(axis=2)
+    assert diff[free].max() <= 3
+
+
+def test_same_seed_same_pixels():
+    state = next(approach_states(1))
+    assert np.array_equal(Renderer().render(state).image, Renderer().render(state).image)
+    rnd = Renderer(randomization=Randomization())
+    a = rnd.render(state, np.random.default_rng(42))
+    b = Renderer(randomization=Randomization()).render(state, np.random.default_rng(42))
+    c = rnd.render(state, np.random.default_rng(43))
+    assert np.array_equal(a.image, b.image)
+    assert all(np.array_equal(a.masks[k], b.masks[k]) for k in MASK_CLASSES)
+    assert not np.array_equal(a.image, c.image)
+
+
+@pytest.mark.parametrize("size", [(300, 170), (64, 900)])
+def test_fundus_photo_of_any_size_loads(tmp_path, size):
+    w, h = size
+    photo = np.zeros((h, w, 3), np.uint8)
+    photo[:] = (40, 160, 30)  # BGR: a green "fundus", unlike the procedural orange
+    cv2.circle(photo, (w // 2, h // 2), min(w, h) // 4, (255, 255, 255), -1)
+    path = tmp_path / "fundus.png"
+    cv2.imwrite(str(path), photo)
+    state = reset(sample_scenario(0))
+    f = Renderer(fundus_path=str(path)).render(state)
+    lit = f.image[f.masks["target"] == 0].reshape(-1, 3)
+    bright = lit[lit.sum(axis=1) > 60]
+    assert bright[:, 1].mean() > bright[:, 0].mean()  # green dominates: the photo was used
+    cfg = ScenarioConfig.model_validate({**sample_scenario(0).model_dump(), "fundus_path": str(path)})
+    assert np.array_equal(Renderer().render(reset(cfg)).image, f.image)  # the scenario field is honoured
+
+
+def test_missing_or_unreadable_fundus_is_a_user_error(tmp_path):
+    with pytest.raises(UserError, match="fundus: .* does not exist"):
+        Renderer(fundus_path=str(tmp_path / "nope.png"))
+    bad = tmp_path / "bad.png"
+    bad.write_text("not an image")
+    with pytest.raises(UserError, match="fundus: .* not a readable image"):
+        Renderer(fundus_path=str(bad))
+
+
+def test_explicit_pose_renders_needle_where_projected():
+    cfg = sample_scenario(3)
+    cfg = cfg.model_copy(update={"needle": cfg.needle.model_copy(
+        update={"pose": InstrumentPose(r_mm=9.0, theta_h_deg=cfg.needle.pose.theta_h_deg,
+                                       theta_v_deg=cfg.needle.pose.theta_v_deg)})})
+    f = render(reset(cfg))
+    assert near(f.masks["needle"], f.keypoints["needle_tip"].px)
