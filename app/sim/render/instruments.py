@@ -7,6 +7,7 @@ camera), each strip a projected quad with Lambert + Blinn-Phong shading from the
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import cv2
 import numpy as np
@@ -48,7 +49,8 @@ def draw_shaft(img: np.ndarray, camera: Camera, base_mm: np.ndarray, tip_mm: np.
                cap_px: np.ndarray | None = None) -> None:
     """Shade a cylinder base → tip (and its end cap, px) into ``img`` (uint8 RGB); ``light=None``
     means ambient light only."""
-    centre, side, front = shaft_frame(camera, base_mm, tip_mm, N_SEGMENTS + 1)
+    n_seg = N_SEGMENTS if light is not None else 1  # unlit: shading does not change along the shaft
+    centre, side, front = shaft_frame(camera, base_mm, tip_mm, n_seg + 1)
     phi = np.linspace(-np.pi / 2, np.pi / 2, N_STRIPS + 1)
     # Surface points (segments+1, strips+1, 3) and the normal at each strip's middle.
     ring = np.sin(phi)[None, :, None] * side[:, None] + np.cos(phi)[None, :, None] * front[:, None]
@@ -66,13 +68,16 @@ def draw_shaft(img: np.ndarray, camera: Camera, base_mm: np.ndarray, tip_mm: np.
         h /= np.linalg.norm(h, axis=-1, keepdims=True)
         spec = np.clip(np.sum(n * h, -1), 0, None) ** material.gloss_exp * material.specular
         colour = colour + E[:, None, None] * (0.55 * diffuse[..., None] * material.rgb + spec[..., None])
-    rgb = np.broadcast_to(np.clip(colour * 255.0, 0, 255), (N_SEGMENTS, N_STRIPS, 3))
+    rgb = np.broadcast_to(np.clip(colour * 255.0, 0, 255), (n_seg, N_STRIPS, 3)).tolist()
     if cap_px is not None:
-        fill(img, cap_px, (0.8 * rgb[-1].mean(axis=0)).tolist())
-    for k in range(N_SEGMENTS):
+        fill(img, cap_px, (0.8 * np.mean(rgb[-1], axis=0)).tolist())
+    # All quads at once in fixed point: (segments, strips, 4 corners, 2).
+    fixed = to_fixed(surf_px)
+    quads = np.stack([fixed[:-1, :-1], fixed[1:, :-1], fixed[1:, 1:], fixed[:-1, 1:]], axis=2)
+    for k in range(n_seg):
+        row, colours = quads[k], rgb[k]
         for j in range(N_STRIPS):
-            quad = np.stack([surf_px[k, j], surf_px[k + 1, j], surf_px[k + 1, j + 1], surf_px[k, j + 1]])
-            fill(img, quad, rgb[k, j].tolist())
+            cv2.fillConvexPoly(img, row[j], colours[j], cv2.LINE_8, SHIFT)
     if bevel:
         _draw_bevel(img, camera, base_mm, tip_mm, radius_mm, light)
 
@@ -90,29 +95,37 @@ def _draw_bevel(img, camera, base_mm, tip_mm, radius_mm, light: LightModel | Non
         fill(img, camera.project(pts)[0], (np.array([0.85, 0.86, 0.9]) * 255 * level).tolist())
 
 
-def draw_glow(img: np.ndarray, centre_px: np.ndarray, radius_px: float, strength: float) -> None:
-    """Additive warm-white glare around the light tip (light scattered in the vitreous)."""
-    if not np.all(np.isfinite(centre_px)):
-        return
+@lru_cache(maxsize=8)
+def _glow_sprite(radius_px: float) -> np.ndarray:
+    """A warm-white glare ``(2r+1, 2r+1, 3)`` float32: a core and a wide halo."""
     r = int(np.ceil(8 * radius_px))
-    x0, y0 = int(centre_px[0]) - r, int(centre_px[1]) - r
+    yy, xx = np.mgrid[-r: r + 1, -r: r + 1].astype(np.float32)
+    d2 = (xx**2 + yy**2) / radius_px**2
+    g = np.exp(-d2) + 0.25 * np.exp(-d2 / 6.0)
+    return g[..., None] * np.array([255.0, 245.0, 225.0], np.float32)
+
+
+def draw_glow(img: np.ndarray, centre_px: np.ndarray, radius_px: float, strength: float, window: np.ndarray) -> None:
+    """Additive glare around the light tip (light scattered in the vitreous), inside the window."""
+    sprite = _glow_sprite(float(radius_px))
+    r = sprite.shape[0] // 2
+    cu, cv = int(round(centre_px[0])), int(round(centre_px[1]))
     H, W = img.shape[:2]
-    xa, ya, xb, yb = max(x0, 0), max(y0, 0), min(x0 + 2 * r + 1, W), min(y0 + 2 * r + 1, H)
+    xa, ya, xb, yb = max(cu - r, 0), max(cv - r, 0), min(cu + r + 1, W), min(cv + r + 1, H)
     if xa >= xb or ya >= yb:
         return
-    yy, xx = np.mgrid[ya:yb, xa:xb].astype(np.float32)
-    d2 = ((xx - centre_px[0]) ** 2 + (yy - centre_px[1]) ** 2) / radius_px**2
-    g = strength * (np.exp(-d2) + 0.25 * np.exp(-d2 / 6.0))
-    add = g[..., None] * np.array([255.0, 245.0, 225.0], np.float32)
-    img[ya:yb, xa:xb] = np.clip(img[ya:yb, xa:xb] + add, 0, 255).astype(np.uint8)
+    crop = sprite[ya - (cv - r): yb - (cv - r), xa - (cu - r): xb - (cu - r)]
+    add = (crop * strength * window[ya:yb, xa:xb, None]).astype(np.uint8)
+    img[ya:yb, xa:xb] = cv2.add(img[ya:yb, xa:xb], add)
 
 
-def draw_sphere(img: np.ndarray, mask: np.ndarray, camera: Camera, centre_mm: np.ndarray, radius_mm: float,
-                light: LightModel, rgb: np.ndarray) -> None:
-    """Shade a floating sphere inside ``mask`` (its silhouette) with the light from the probe tip."""
+def draw_sphere(img: np.ndarray, mask: np.ndarray, x0: int, y0: int, camera: Camera, centre_mm: np.ndarray,
+                radius_mm: float, light: LightModel, rgb: np.ndarray) -> None:
+    """Shade a floating sphere inside ``mask`` (its silhouette, a box at x0, y0) lit by the probe."""
     ys, xs = np.nonzero(mask)
     if len(xs) == 0:
         return
+    xs, ys = xs + x0, ys + y0
     c_px = camera.project(centre_mm)[0]
     rad_px = max(float(np.max(np.hypot(xs - c_px[0], ys - c_px[1]))), 1.0)
     dx, dy = (xs - c_px[0]) / rad_px, (ys - c_px[1]) / rad_px

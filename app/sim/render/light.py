@@ -35,18 +35,12 @@ class LightModel:
         return LightModel(np.asarray(tip_mm, float), np.asarray(axis, float), float(np.cos(cone_half_angle_rad)),
                           gain, hotspot, rim_width, exposure)
 
-    def cone_margin(self, points_mm: np.ndarray) -> np.ndarray:
-        """cos(angle off axis) − cos(half-angle): ≥ 0 inside the cone (as :func:`app.sim.observe.lit`)."""
-        d = points_mm - self.tip_mm.astype(points_mm.dtype)
-        n = np.sqrt(np.sum(d * d, axis=-1))
-        return (d @ self.axis.astype(points_mm.dtype)) / np.maximum(n, 1e-6) - self.cos_cone
-
     def irradiance(self, points_mm: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(E, to_light_unit, margin)``: irradiance on a surface facing the light, the unit
         direction toward the light and the cone margin, for points ``(..., 3)``."""
         dt = points_mm.dtype
         d = self.tip_mm.astype(dt) - points_mm
-        dist2 = np.maximum(np.sum(d * d, axis=-1), 1e-6)
+        dist2 = np.maximum((d * d) @ np.ones(3, dt), 1e-6)  # matmul: far faster than sum(axis=-1)
         dist = np.sqrt(dist2)
         to_light = d / dist[..., None]
         cos_off = -(to_light @ self.axis.astype(dt))

@@ -15,7 +15,7 @@ import numpy as np
 from app.geometry.camera import Camera
 from app.geometry.shadow import ray_sphere_far
 
-COARSE_FACTOR = 4  # lighting grid = image / 4 (256² for a 1024² frame)
+COARSE_FACTOR = 8  # lighting grid = image / 8 (128² for a 1024² frame); light is smooth
 
 
 @dataclass(frozen=True)
@@ -27,17 +27,17 @@ class View:
         retina_mm: ``(h, w, 3)`` float32 retina points hit by the coarse grid's rays.
         arc_mm: ``(H, W, 2)`` float32 retina position as arc length from the posterior pole.
         visible_arc_mm: largest arc radius seen through the window.
-        vignette: ``(h, w)`` float32 radial distance from the image centre / half-diagonal.
+        vignette_r2: ``(h, w)`` float32 squared distance from the image centre / half-diagonal.
     """
 
     window: np.ndarray
     retina_mm: np.ndarray
     arc_mm: np.ndarray
     visible_arc_mm: float
-    vignette_r: np.ndarray
+    vignette_r2: np.ndarray
 
 
-def _retina_hits(camera: Camera, uv_px: np.ndarray, radius_mm: float) -> tuple[np.ndarray, np.ndarray]:
+def _retina_hits(camera: Camera, uv_px: np.ndarray, radius_mm: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     origins, dirs = camera.pixel_to_ray(uv_px)
     t = ray_sphere_far(origins, dirs, radius_mm)
     return origins + t[..., None] * dirs, origins, dirs
@@ -78,11 +78,11 @@ def build_view(camera: Camera, radius_mm: float, limbus_z_mm: float, limbus_radi
     coarse = _grid(W, H, COARSE_FACTOR)
     coarse_hits = np.nan_to_num(_retina_hits(camera, coarse, radius_mm)[0]).astype(np.float32)
     r = np.hypot(coarse[..., 0] - W / 2, coarse[..., 1] - H / 2) / (0.5 * np.hypot(W, H))
-    return View(window, coarse_hits, arc, visible, r.astype(np.float32))
+    return View(window, coarse_hits, arc, visible, (r**2).astype(np.float32))
 
 
 def map_texture(view: View, texture: np.ndarray) -> np.ndarray:
-    """Fundus albedo ``(H, W, 3)`` float32: the texture centred on the pole, its shorter side
+    """Fundus albedo ``(H, W, 3)`` uint8: the texture centred on the pole, its shorter side
     spanning the visible retina, black outside the window."""
     th, tw = texture.shape[:2]
     px_per_mm = min(th, tw) / (2.0 * view.visible_arc_mm)
@@ -90,4 +90,4 @@ def map_texture(view: View, texture: np.ndarray) -> np.ndarray:
     map_y = (th / 2 - view.arc_mm[..., 1] * px_per_mm - 0.5).astype(np.float32)
     albedo = cv2.remap(texture, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REFLECT)
     albedo[~view.window] = 0.0
-    return albedo
+    return np.clip(albedo * 255.0 + 0.5, 0, 255).astype(np.uint8)
