@@ -17,7 +17,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--model", default="yolov8n-seg.yaml", help=f"architecture yaml ({', '.join(MODEL_YAMLS)})")
     p.add_argument("--init", type=Path, help="start from these weights instead of random (fine-tuning)")
     p.add_argument("--hours", type=float, help="wall-time budget in hours (training stops on time)")
-    p.add_argument("--batch", type=int, default=16, help="batch size (default 16)")
+    p.add_argument("--batch", type=int, default=8, help="batch size (default 8)")
     p.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
     p.add_argument("--name", default="train", help="run name under runs/seg/ (default train)")
     return p

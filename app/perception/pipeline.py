@@ -13,23 +13,37 @@ from app.perception.oracle import oracle_features
 from app.perception.trocar import TrocarEstimator
 from app.sim.state import SimState
 
-PERCEPTIONS = ("oracle",)
+PERCEPTIONS = ("oracle", "classical", "yolo")
 
 
 class Perceiver:
-    """Turns simulator states (through images, for image-based kinds) into :class:`Features`."""
+    """Turns simulator states (through images, for image-based kinds) into :class:`Features`.
 
-    def __init__(self, kind: str = "oracle") -> None:
+    ``classical`` and ``yolo`` render every frame and segment it (:mod:`app.perception.image_pipeline`);
+    ``weights`` picks the YOLO model (default: the shipped one; without any, classical is used).
+    """
+
+    def __init__(self, kind: str = "oracle", weights: str | None = None) -> None:
         if kind not in PERCEPTIONS:
             raise ValueError(f"perception: unknown kind {kind!r} (allowed: {', '.join(PERCEPTIONS)})")
         self.kind = kind
         self.trocar = TrocarEstimator()
+        self.image = None
+        if kind != "oracle":
+            from app.perception.image_pipeline import ImagePerception
+
+            self.image = ImagePerception(kind, weights)
 
     def reset(self) -> None:
         self.trocar.reset()
+        if self.image is not None:
+            self.image.reset()
 
     def perceive(self, state: SimState) -> Features:
-        features = oracle_features(state)
+        if self.image is None:
+            features = oracle_features(state)
+        else:
+            features = self.image.perceive(state, self.trocar.estimate_px)
         if features.needle_line is not None:
             self.trocar.add(features.needle_line)
         return replace(features, needle_trocar_px=self.trocar.estimate_px)

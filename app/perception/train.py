@@ -47,7 +47,7 @@ def _device() -> str:
 
 
 def train_seg(data: Path, out: Path, epochs: int, imgsz: int, *, model: str = "yolov8n-seg.yaml",
-              init: Path | None = None, hours: float | None = None, batch: int = 16,
+              init: Path | None = None, hours: float | None = None, batch: int = 8,
               threads: int = 2, name: str = "train", workers: int = 1) -> TrainResult:
     """Train and copy the best weights to ``out``; returns where everything went."""
     if epochs < 1:
@@ -69,7 +69,9 @@ def train_seg(data: Path, out: Path, epochs: int, imgsz: int, *, model: str = "y
     yolo.train(data=str(data_yaml), epochs=epochs, imgsz=imgsz, batch=batch, device=_device(),
                amp=False, workers=workers, project=str(RUNS_DIR), name=name, exist_ok=True,
                plots=False, cache="ram", flipud=0.5, patience=1000, seed=0, deterministic=False,
-               verbose=True, **extra)
+               # Few epochs fit on a CPU: short warm-up, mosaic off for the last 2, and validation
+               # only at the end (`eyels seg-eval` is the real held-out measure).
+               warmup_epochs=1, close_mosaic=2, val=False, verbose=True, **extra)
     wall_s = time.perf_counter() - t0
     run_dir = Path(yolo.trainer.save_dir)
     best = run_dir / "weights" / "best.pt"

@@ -1,0 +1,86 @@
+"""A segmentation (+ the operator-marked static points) → one frame's :class:`Features`.
+
+The target, its shadow and the light tip are static points an operator marks in the image (as in
+the paper), so they come from the frame's key points; the needle and its shadow come only from
+the masks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from app.perception.features import Features, Line2D
+from app.perception.mask_features import MaskFeature, ShapeLimits, feature_from_mask
+from app.perception.segmentation import Segmentation
+from app.sim.observe import KeyPoint
+
+
+@dataclass(frozen=True)
+class ExtractConfig:
+    min_confidence: float = 0.3  # detections below this are treated as not seen
+    needle_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=2.0, min_length_px=25.0)
+    shadow_limits: ShapeLimits = ShapeLimits(min_area_px=100.0, min_elongation=1.5, min_length_px=20.0)
+    shadow_tip_window_px: float = 120.0  # about the 1.5 mm behind the tip the oracle's line uses
+    needle_tip_window_px: float = 200.0
+    occlusion_probe_px: float = 6.0  # how far past the shadow tip to look for the needle covering it
+
+
+def shadow_tip_covered(needle_mask: np.ndarray, shadow: MaskFeature, probe_px: float) -> bool:
+    """Whether the shadow runs on under the needle: the needle lies just past the shadow's tip."""
+    h, w = needle_mask.shape
+    for step in (probe_px * 0.5, probe_px):
+        u, v = np.round(shadow.tip_px + step * shadow.line.direction).astype(int)
+        if 0 <= u < w and 0 <= v < h and needle_mask[v, u]:
+            return True
+    return False
+
+
+def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
+                              cfg: ExtractConfig = ExtractConfig()) -> tuple[MaskFeature | None, MaskFeature | None]:
+    """The needle and shadow features of a segmentation (None where absent or implausible)."""
+    needle = None
+    if seg.confidence.get("needle", 0.0) >= cfg.min_confidence:
+        needle = feature_from_mask(seg.masks["needle"], trocar_px, cfg.needle_limits,
+                                   seg.confidence["needle"], cfg.needle_tip_window_px)
+    shadow = None
+    if seg.confidence.get("needle_shadow", 0.0) >= cfg.min_confidence:
+        hint = needle.back_px if needle is not None else trocar_px
+        shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
+                                   seg.confidence["needle_shadow"], cfg.shadow_tip_window_px)
+        if shadow is not None and shadow_tip_covered(seg.masks["needle"], shadow, cfg.occlusion_probe_px):
+            shadow = None
+    return needle, shadow
+
+
+def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
+                               trocar_px: np.ndarray | None = None,
+                               cfg: ExtractConfig = ExtractConfig()) -> Features:
+    needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg)
+    ts = kps["target_shadow"]
+    return Features(
+        target_px=kps["target"].px,
+        light_tip_px=kps["light_tip"].px,
+        target_shadow_px=ts.px if ts.visible else None,
+        needle_tip_px=None if needle is None else needle.tip_px,
+        needle_line=None if needle is None else needle.line,
+        needle_shadow_tip_px=None if shadow is None else shadow.tip_px,
+        needle_shadow_line=None if shadow is None else shadow.line,
+        target_type=target_type,
+        confidence={"needle": 0.0 if needle is None else needle.confidence,
+                    "needle_shadow": 0.0 if shadow is None else shadow.confidence},
+    )
+
+
+def line_angle_deg(a: Line2D, b: Line2D) -> float:
+    """Unsigned angle between two directed lines, degrees in [0, 180]."""
+    c = float(np.clip(a.direction @ b.direction, -1.0, 1.0))
+    return float(np.degrees(np.arccos(c)))
+
+
+def dilate(mask: np.ndarray, px: int) -> np.ndarray:
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * px + 1, 2 * px + 1))
+    return cv2.dilate(mask.astype(np.uint8), k).astype(bool)

@@ -1,0 +1,63 @@
+"""How well masks → features recover the ground truth: tip errors (px) and line angles (deg)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from app.perception.extract import extract_needle_and_shadow, line_angle_deg
+from app.perception.heldout import HeldOut
+from app.perception.oracle import oracle_features
+from app.perception.segmentation import Segmenter
+
+
+@dataclass
+class StreamStats:
+    """Errors of one feature stream (needle or shadow) over frames."""
+
+    tip_err_px: list[float] = field(default_factory=list)
+    angle_err_deg: list[float] = field(default_factory=list)
+    truth_visible: int = 0
+    found_when_visible: int = 0
+    found_when_hidden: int = 0
+    frames: int = 0
+
+    def summary(self) -> dict[str, float]:
+        tips, angs = np.asarray(self.tip_err_px), np.asarray(self.angle_err_deg)
+
+        def q(a: np.ndarray, p: float) -> float:
+            return float(np.percentile(a, p)) if a.size else float("nan")
+
+        hidden = self.frames - self.truth_visible
+        return {"n": float(tips.size), "tip_median_px": q(tips, 50), "tip_p95_px": q(tips, 95),
+                "angle_median_deg": q(angs, 50), "angle_p95_deg": q(angs, 95),
+                "recall": self.found_when_visible / max(self.truth_visible, 1),
+                "false_rate": self.found_when_hidden / max(hidden, 1)}
+
+
+def evaluate_features(samples: Iterable[HeldOut], segmenter: Segmenter) -> dict[str, StreamStats]:
+    """Per stream, the errors of features from ``segmenter``'s masks against the oracle features."""
+    stats = {"needle": StreamStats(), "needle_shadow": StreamStats()}
+    for smp in samples:
+        seg = segmenter.segment(smp.frame.image, smp.frame.masks)
+        needle, shadow = extract_needle_and_shadow(seg, None)
+        truth = oracle_features(smp.state)
+        for name, got, tip_t, line_t in (
+            ("needle", needle, truth.needle_tip_px, truth.needle_line),
+            ("needle_shadow", shadow, truth.needle_shadow_tip_px, truth.needle_shadow_line),
+        ):
+            st = stats[name]
+            st.frames += 1
+            if tip_t is None:
+                st.found_when_hidden += got is not None
+                continue
+            st.truth_visible += 1
+            if got is None:
+                continue
+            st.found_when_visible += 1
+            st.tip_err_px.append(float(np.linalg.norm(got.tip_px - tip_t)))
+            if line_t is not None:
+                st.angle_err_deg.append(line_angle_deg(got.line, line_t))
+    return stats

@@ -1,0 +1,65 @@
+"""Held-out renders for evaluation, drawn the way ``eyels dataset`` draws training images, with
+scenario seeds that never occur in a training manifest."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from app.config import LightConfig, ScenarioConfig
+from app.errors import UserError
+from app.sim.approach import sample_approach_state
+from app.sim.dataset import scenario_seed
+from app.sim.render import MicroscopeFrame, Randomization, Renderer
+from app.sim.sampling import sample_scenario
+from app.sim.state import SimState, reset
+
+
+@dataclass(frozen=True)
+class HeldOut:
+    seed: int
+    phase: str
+    state: SimState
+    frame: MicroscopeFrame
+
+
+def manifest_seeds(paths: list[Path]) -> set[int]:
+    """Scenario seeds used by the given datasets (their ``manifest.jsonl``)."""
+    seeds: set[int] = set()
+    for p in paths:
+        m = Path(p) / "manifest.jsonl"
+        if m.is_file():
+            seeds.update(int(json.loads(line)["scenario_seed"]) for line in m.read_text().splitlines() if line)
+    return seeds
+
+
+def default_training_sets() -> list[Path]:
+    root = Path(__file__).resolve().parents[2] / "datasets"
+    return sorted(p for p in root.glob("*") if (p / "manifest.jsonl").is_file()) if root.is_dir() else []
+
+
+def heldout_frames(n: int, seed: int, fundus_path: str | None = None,
+                   exclude_seeds: set[int] | None = None, randomize: bool = True) -> Iterator[HeldOut]:
+    """``n`` randomised renders at full resolution, skipping any scenario seed in ``exclude_seeds``."""
+    if n < 1:
+        raise UserError(f"--n: {n} (allowed: at least 1)")
+    if fundus_path is not None and not Path(fundus_path).is_file():
+        raise UserError(f"--fundus: {fundus_path} is not a file (give a PNG/JPEG fundus photograph)")
+    exclude = exclude_seeds or set()
+    renderer = Renderer(randomization=Randomization() if randomize else None)
+    made, i = 0, 0
+    while made < n:
+        s = scenario_seed(seed, i)
+        i += 1
+        if s in exclude:
+            continue
+        rng = np.random.default_rng([s, 1])
+        base = ScenarioConfig(light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
+        state, phase = sample_approach_state(reset(sample_scenario(s, base)), rng)
+        frame = renderer.render(state, rng, fundus_path=fundus_path)
+        made += 1
+        yield HeldOut(s, phase, state, frame)

@@ -1,0 +1,87 @@
+"""Image-based perception of one frame: render → segment → masks to features → smoothing.
+
+Used by :class:`app.perception.pipeline.Perceiver` for the ``classical`` and ``yolo`` kinds. The
+static points (target, its shadow, the light tip) are what an operator marks in the image, so
+they come from the frame's key points; needle and shadow only from the segmentation.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from app.perception.extract import ExtractConfig, features_from_segmentation
+from app.perception.features import Features, Line2D
+from app.perception.segmentation import Segmenter, make_segmenter
+from app.perception.smoothing import DirectionSmoother, PointSmoother
+from app.sim.render import MicroscopeFrame, Renderer
+from app.sim.state import SimState
+
+
+@lru_cache(maxsize=4)
+def cached_segmenter(kind: str, weights: str | None) -> Segmenter:
+    """Loading YOLO weights takes a while; every episode of a benchmark shares one model."""
+    return make_segmenter(kind, weights)
+
+
+@lru_cache(maxsize=2)
+def _renderer() -> Renderer:
+    return Renderer()
+
+
+class _Track:
+    """Smoothing of one stream (needle or shadow): its tip and its line direction."""
+
+    def __init__(self) -> None:
+        self.tip, self.direction = PointSmoother(), DirectionSmoother()
+
+    def reset(self) -> None:
+        self.tip.reset()
+        self.direction.reset()
+
+    def update(self, tip_px: np.ndarray | None, line: Line2D | None) -> tuple[np.ndarray | None, Line2D | None]:
+        tip = self.tip.update(tip_px)
+        d = self.direction.update(None if line is None else line.direction)
+        if tip is None or d is None:
+            return None, None
+        return tip, Line2D(tip, d)
+
+
+class ImagePerception:
+    """Per-frame image perception with smoothing across frames; ``timings_ms`` of the last frame."""
+
+    def __init__(self, kind: str, weights: str | Path | None = None, smooth: bool = True,
+                 cfg: ExtractConfig | None = None) -> None:
+        self.segmenter = cached_segmenter(kind, None if weights is None else str(weights))
+        self.kind = self.segmenter.name  # "classical" when yolo fell back for lack of weights
+        self.smooth = smooth
+        self.cfg = cfg or ExtractConfig()
+        self.needle, self.shadow = _Track(), _Track()
+        self.timings_ms: dict[str, float] = {}
+        self.last_frame: MicroscopeFrame | None = None
+
+    def reset(self) -> None:
+        self.needle.reset()
+        self.shadow.reset()
+
+    def perceive(self, state: SimState, trocar_px: np.ndarray | None = None) -> Features:
+        t0 = time.perf_counter()
+        frame = _renderer().render(state)
+        t1 = time.perf_counter()
+        seg = self.segmenter.segment(frame.image, frame.masks)
+        t2 = time.perf_counter()
+        f = features_from_segmentation(seg, frame.keypoints, state.target_type, trocar_px, self.cfg)
+        if self.smooth:
+            n_tip, n_line = self.needle.update(f.needle_tip_px, f.needle_line)
+            s_tip, s_line = self.shadow.update(f.needle_shadow_tip_px, f.needle_shadow_line)
+            f = replace(f, needle_tip_px=n_tip, needle_line=n_line,
+                        needle_shadow_tip_px=s_tip, needle_shadow_line=s_line)
+        t3 = time.perf_counter()
+        self.last_frame = frame
+        self.timings_ms = {"render": (t1 - t0) * 1e3, "segment": (t2 - t1) * 1e3, "features": (t3 - t2) * 1e3,
+                           "perceive": (t3 - t1) * 1e3}
+        return f

@@ -1,0 +1,141 @@
+"""Masks → a line and a tip, the paper's way, with a confidence and a plausibility check.
+
+The line is ``cv2.fitLine`` through the contour of the largest blob (the centre line of a bar,
+by symmetry); the tip is where that line leaves the blob's box on the far side from the trocar —
+the box aligned with the line, i.e. the farthest contour point projected on the line.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from app.perception.features import Line2D
+
+
+@dataclass(frozen=True)
+class ShapeLimits:
+    """What a needle (or its shadow) may look like; blobs outside these are rejected."""
+
+    min_area_px: float = 60.0
+    min_elongation: float = 2.5  # length / width of the blob
+    min_length_px: float = 12.0
+
+
+@dataclass(frozen=True)
+class MaskFeature:
+    """One instrument (or shadow) found in a mask."""
+
+    tip_px: np.ndarray  # (2,) u, v
+    line: Line2D  # through the tip, directed back end → tip
+    back_px: np.ndarray  # (2,) the other end of the blob on the centre line
+    length_px: float
+    width_px: float
+    confidence: float
+
+
+def largest_blob(mask: np.ndarray) -> np.ndarray | None:
+    """The contour (N, 2) of the largest 8-connected blob of a boolean mask, or None."""
+    m = np.ascontiguousarray(mask, dtype=np.uint8)
+    contours, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    if not contours:
+        return None
+    c = max(contours, key=cv2.contourArea)
+    return c.reshape(-1, 2).astype(np.float64)
+
+
+def _fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    vx, vy, x0, y0 = cv2.fitLine(points.astype(np.float32), cv2.DIST_L2, 0, 0.01, 0.01).ravel()
+    return np.array([x0, y0], dtype=float), np.array([vx, vy], dtype=float)
+
+
+def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray,
+             window_px: float, bin_px: float = 4.0) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """Refit the centre line through the mid-points between the two edges, near the tip.
+
+    Returns the new tip (the blob's end on that line), direction and the half-width just behind
+    the end cap; None if too few cross-sections.
+    """
+    normal = np.array([-direction[1], direction[0]])
+    rel = contour - tip
+    s, p = rel @ direction, rel @ normal
+    sel = (s >= -window_px) & (s <= 0.0)
+    s, p = s[sel], p[sel]
+    if s.size < 10:
+        return None
+    bins = np.floor(s / bin_px).astype(int)
+    order = np.argsort(bins)
+    bins, s, p = bins[order], s[order], p[order]
+    edges = np.flatnonzero(np.diff(bins)) + 1
+    s_mid, p_mid, half = [], [], []
+    for bs, bp in zip(np.split(s, edges), np.split(p, edges), strict=True):
+        span = float(bp.max() - bp.min())
+        if bp.size >= 2 and span > 1.0:
+            s_mid.append(float(bs.mean()))
+            p_mid.append(0.5 * float(bp.max() + bp.min()))
+            half.append(0.5 * span)
+    if len(s_mid) < 4:
+        return None
+    s_arr, p_arr, half_arr = np.asarray(s_mid), np.asarray(p_mid), np.asarray(half)
+    # The cap rounds the last stretch; keep the sections whose width is near the shaft's.
+    full = half_arr >= 0.8 * np.median(half_arr)
+    if full.sum() >= 4:
+        s_arr, p_arr = s_arr[full], p_arr[full]
+    slope, icpt = np.polyfit(s_arr, p_arr, 1)
+    new_dir = direction + slope * normal
+    new_dir /= np.linalg.norm(new_dir)
+    origin = tip + icpt * normal
+    # The tip: the farthest contour point along the refitted line (the end of the blob's box).
+    t_end = float(((contour - origin) @ new_dir).max())
+    behind = half_arr[(np.asarray(s_mid) < -2 * np.median(half_arr))]
+    half_width = float(np.median(behind)) if behind.size else float(np.median(half_arr))
+    return origin + t_end * new_dir, new_dir, half_width
+
+
+def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
+                      limits: ShapeLimits = ShapeLimits(), mask_confidence: float = 1.0,
+                      tip_window_px: float | None = None, end_offset: float = 0.0) -> MaskFeature | None:
+    """The line and tip of the largest blob, or None if there is none or it is implausible.
+
+    The line is refitted through the blob's mid-points over ``tip_window_px`` behind the tip (a
+    shadow on the curved retina is a curved wedge; the stretch next to the tip says where it goes
+    next). ``end_offset`` (in half-widths) moves the tip back from the blob's end to the axis end:
+    a shaft's silhouette ends in a cap that reaches past the end of its axis.
+
+    ``back_hint_px`` is a point on the trocar side (the trocar estimate, or the needle's back end
+    for its shadow, whose shaft shadow also runs toward the trocar). Without it the end farther
+    from the image centre is taken as the back: the needle enters the view at the limbus rim.
+    """
+    contour = largest_blob(mask)
+    if contour is None or len(contour) < 5:
+        return None
+    area = float(cv2.contourArea(contour.astype(np.float32)))
+    if area < limits.min_area_px:
+        return None
+    c, d = _fit(contour)
+    t = (contour - c) @ d
+    t_min, t_max = float(t.min()), float(t.max())
+    length = t_max - t_min
+    width = area / max(length, 1e-9)
+    if length < limits.min_length_px or length / max(width, 1e-9) < limits.min_elongation:
+        return None
+    end_a, end_b = c + t_min * d, c + t_max * d
+    if back_hint_px is None:
+        centre = np.array(mask.shape[::-1], dtype=float) / 2.0
+        back_is_a = np.linalg.norm(end_a - centre) >= np.linalg.norm(end_b - centre)
+    else:
+        h = np.asarray(back_hint_px, dtype=float)
+        back_is_a = np.linalg.norm(end_a - h) <= np.linalg.norm(end_b - h)
+    back, tip = (end_a, end_b) if back_is_a else (end_b, end_a)
+    direction = (tip - back) / max(length, 1e-9)
+    window = length if tip_window_px is None else min(tip_window_px, length)
+    refined = _midline(contour, tip, direction, window)
+    if refined is not None:
+        tip, direction, half_width = refined
+        tip = tip - end_offset * half_width * direction
+        width = 2.0 * half_width
+    # Confidence: the segmenter's, lowered for stubby blobs (a bar is much longer than wide).
+    shape = float(np.clip((length / max(area / max(length, 1e-9), 1e-9) - limits.min_elongation) / 4.0, 0.0, 1.0))
+    return MaskFeature(tip, Line2D(tip, direction), back, length, width, mask_confidence * (0.5 + 0.5 * shape))

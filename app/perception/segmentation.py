@@ -1,0 +1,74 @@
+"""One interface for the three segmenters: ``segment(image) -> Segmentation``.
+
+``yolo`` (the trained model), ``classical`` (OpenCV thresholds, no weights) and ``oracle`` (the
+renderer's ground-truth masks, which it needs passed as ``truth``). :func:`make_segmenter` picks
+one; asked for ``yolo`` without weights it falls back to ``classical`` with a warning.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from app.errors import UserError
+
+SEG_CLASSES = ("needle", "needle_shadow")
+SEGMENTERS = ("yolo", "classical", "oracle")
+DEFAULT_WEIGHTS = Path(__file__).resolve().parents[2] / "models" / "eyels-seg-n.pt"
+
+
+@dataclass(frozen=True)
+class Segmentation:
+    """Per class of :data:`SEG_CLASSES`: a (H, W) bool mask (all False = not found) and a confidence."""
+
+    masks: dict[str, np.ndarray]
+    confidence: dict[str, float]
+
+    @staticmethod
+    def empty(shape_hw: tuple[int, int]) -> Segmentation:
+        return Segmentation({c: np.zeros(shape_hw, bool) for c in SEG_CLASSES}, {c: 0.0 for c in SEG_CLASSES})
+
+
+class Segmenter(Protocol):
+    name: str
+
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
+        """``image``: (H, W, 3) uint8 RGB. ``truth``: ground-truth masks (read by the oracle only)."""
+        ...
+
+
+class OracleSegmenter:
+    """The renderer's own masks: an upper bound for the mask → feature step."""
+
+    name = "oracle"
+
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
+        if truth is None:
+            raise ValueError("the oracle segmenter needs the frame's ground-truth masks")
+        masks = {c: np.asarray(truth[c], bool) for c in SEG_CLASSES}
+        return Segmentation(masks, {c: 1.0 if masks[c].any() else 0.0 for c in SEG_CLASSES})
+
+
+def make_segmenter(kind: str, weights: str | Path | None = None) -> Segmenter:
+    """The segmenter of ``kind``; for ``yolo``, ``weights`` defaults to the shipped model."""
+    if kind not in SEGMENTERS:
+        raise UserError(f"segmenter: unknown kind {kind!r} (allowed: {', '.join(SEGMENTERS)})")
+    if kind == "oracle":
+        return OracleSegmenter()
+    if kind == "yolo":
+        path = Path(weights) if weights is not None else DEFAULT_WEIGHTS
+        if path.is_file():
+            from app.perception.yolo_seg import YoloSegmenter
+
+            return YoloSegmenter(path)
+        if weights is not None:
+            raise UserError(f"--weights: no weights file {path}")
+        warnings.warn(f"no YOLO weights at {path}; falling back to the classical segmenter", stacklevel=2)
+    from app.perception.classical import ClassicalSegmenter
+
+    return ClassicalSegmenter()

@@ -1,0 +1,57 @@
+"""The YOLO segmenter: trained weights → needle and shadow masks at the image's full resolution."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from app.perception.segmentation import SEG_CLASSES, Segmentation
+from app.perception.yolo_env import set_cpu_threads, ultralytics
+
+MIN_CONF = 0.25
+
+
+def _device() -> str:
+    import torch
+
+    return "0" if torch.cuda.is_available() else "cpu"
+
+
+class YoloSegmenter:
+    name = "yolo"
+
+    def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
+                 threads: int = 2) -> None:
+        ul = ultralytics()
+        set_cpu_threads(threads)
+        self.weights = Path(weights)
+        self.model = ul.YOLO(str(self.weights), task="segment")
+        train_args = getattr(self.model, "ckpt", {}).get("train_args", {}) if self.model.ckpt else {}
+        self.imgsz = int(imgsz or train_args.get("imgsz", 320))
+        self.conf = conf
+        self.device = _device()
+        names = self.model.names
+        self._class_of = {int(i): str(n) for i, n in names.items()}
+        missing = [c for c in SEG_CLASSES if c not in self._class_of.values()]
+        if missing:
+            raise ValueError(f"weights {weights} lack classes {missing} (have {sorted(self._class_of.values())})")
+
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
+        h, w = image.shape[:2]
+        bgr = np.ascontiguousarray(image[..., ::-1])  # ultralytics reads numpy images as BGR
+        r = self.model.predict(bgr, imgsz=self.imgsz, conf=self.conf, retina_masks=True, verbose=False,
+                               device=self.device)[0]
+        out = Segmentation.empty((h, w))
+        if r.masks is None or r.boxes is None or len(r.boxes) == 0:
+            return out
+        masks = r.masks.data.cpu().numpy() > 0.5
+        cls = r.boxes.cls.cpu().numpy().astype(int)
+        conf = r.boxes.conf.cpu().numpy()
+        for i in np.argsort(-conf):  # union of the instances of a class; confidence of the best
+            name = self._class_of.get(int(cls[i]))
+            if name in out.masks and masks[i].shape == (h, w):
+                out.masks[name] |= masks[i]
+                out.confidence[name] = max(out.confidence[name], float(conf[i]))
+        return out
