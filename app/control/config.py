@@ -23,15 +23,16 @@ class ControllerConfig(BaseModel):
     step_h_deg: float = Field(0.2, gt=0, le=10, description="Δ_H: horizontal rotation step.")
     step_r_mm: float = Field(0.167, gt=0, le=2, description="Δ_R: axial insertion step.")
     # eyels+ only ------------------------------------------------------------------------------
-    sigma_app_fine_px: float = Field(4.0, gt=0, le=500, description="eyels+: final overlap threshold.")
-    standoff_px: float = Field(
-        6.0, gt=0, le=200, description="eyels+: tip–shadow gap kept above a retinal target."
+    sigma_app_fine_px: float = Field(1.5, gt=0, le=500, description="eyels+: final overlap threshold.")
+    standoff_mm: float = Field(
+        0.15, ge=0, le=3, description="eyels+: needle-surface clearance kept above a retinal target."
     )
-    min_step_fraction: float = Field(
-        0.02, gt=0, le=1, description="eyels+: smallest proportional step, as a fraction of Δ."
+    needle_radius_mm: float = Field(0.32, gt=0, le=1, description="eyels+: the instrument's radius.")
+    image_px_per_mm: float = Field(
+        53.5, gt=0, le=10000, description="eyels+: calibrated image scale near the fundus."
     )
-    stuck_steps: int = Field(60, gt=0, le=100000, description="eyels+: steps without progress = stuck.")
-    max_escapes: int = Field(4, gt=0, le=1000, description="eyels+: escapes tried before giving up.")
+    stuck_steps: int = Field(150, gt=0, le=100000, description="eyels+: steps without progress = stuck.")
+    max_escapes: int = Field(3, ge=0, le=1000, description="eyels+: escapes tried before giving up.")
     collinear_sin: float = Field(
         0.05, gt=0, lt=1, description="Below this sine, light→target and shadow lines are too collinear."
     )

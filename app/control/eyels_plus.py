@@ -1,9 +1,202 @@
-"""eyels+: the paper's principle with proportional steps, coarse-to-fine overlap and stuck handling."""
+"""eyels+: the paper's principle with better engineering.
+
+- Combined moves: ΔH, ΔV and ΔR in one step (the paper moves one joint at a time).
+- Steps proportional to the error, never larger than the paper's Δ_H, Δ_V, Δ_R; the gains come
+  from what the last steps did to the image (secant estimates), so no 3D truth is needed.
+- Coarse-to-fine overlap: σ_app while far, σ_app_fine for the hand-off.
+- A stand-off above retinal targets from image cues only: an insertion of ΔR mm moves the tip by
+  s·cos θv px (s the calibrated image scale) and changes the tip–shadow gap by k·sin θv px, which
+  gives k (gap px per mm of height) and so the tip height h = gap / k. The trajectory is aimed at
+  the point ``needle_radius + standoff`` above the target instead of at the target itself.
+- Limit cycles halve the steps; no progress for ``stuck_steps`` → back off and retry, then give up.
+"""
 
 from __future__ import annotations
 
-from app.control.paper import PaperController
+import math
+from dataclasses import replace
+
+from app.control.base import STOP, Decision
+from app.control.config import ControllerConfig
+from app.control.measure import Measures, measure
+from app.control.paper import PaperController, shadow_hidden_by_needle
+from app.perception.features import Features
+from app.sim.state import NeedleCommand
+
+ESCAPE_RETRACT_STEPS = 6
+DEFAULT_TIP_PX_PER_MM = 30.0  # before the first insertion shows it
+DEFAULT_DIFF_PX_PER_DEG = 8.0  # change of d_lp_esp − d_lp_ts per degree up, before measured
+SAFETY_MARGIN_MM = 0.04
+LAND_CLEARANCE_MM = (0.07, 0.06)  # estimated clearance accepted at hand-off: [min, standoff + this]
+
+
+def _clip(x: float, bound: float) -> float:
+    return max(-bound, min(bound, x))
 
 
 class EyeLSPlusController(PaperController):
     name = "eyels+"
+
+    def __init__(self, config: ControllerConfig | None = None) -> None:
+        super().__init__(config)
+
+    def reset(self) -> None:
+        super().reset()
+        self._prev: tuple[Measures, NeedleCommand] | None = None
+        self.tip_px_per_mm = DEFAULT_TIP_PX_PER_MM
+        self.gap_px_per_mm_ins: float | None = None  # Δgap per mm of insertion (k·sin θv)
+        self.diff_px_per_deg = DEFAULT_DIFF_PX_PER_DEG
+        self._best = math.inf
+        self._since_best = 0
+        self.escapes = 0
+        self._escaping = 0
+
+    # -- what the last step did to the image ----------------------------------------------------
+    def _learn(self, m: Measures) -> None:
+        if self._prev is None:
+            return
+        pm, cmd = self._prev
+        c = self.config
+        pure_r = abs(cmd.dr_mm) > 0.2 * c.step_r_mm and abs(cmd.dv_deg) < 0.05 * c.step_v_deg \
+            and abs(cmd.dh_deg) < 0.5 * c.step_h_deg
+        if pure_r:
+            moved = abs(pm.ahead_px - m.ahead_px) / abs(cmd.dr_mm)
+            if moved > 1.0:
+                self.tip_px_per_mm = 0.5 * self.tip_px_per_mm + 0.5 * moved
+            if pm.d_n_ns_px is not None and m.d_n_ns_px is not None and m.d_n_ns_px > 0:
+                q = (pm.d_n_ns_px - m.d_n_ns_px) / cmd.dr_mm
+                if q > 0.5:
+                    self.gap_px_per_mm_ins = q if self.gap_px_per_mm_ins is None \
+                        else 0.5 * self.gap_px_per_mm_ins + 0.5 * q
+        if abs(cmd.dv_deg) > 0.2 * c.step_v_deg and pm.d_lp_esp_px is not None and m.d_lp_esp_px is not None:
+            j = (m.d_lp_esp_px - pm.d_lp_esp_px) / cmd.dv_deg
+            if 0.5 < j < 500:
+                self.diff_px_per_deg = 0.5 * self.diff_px_per_deg + 0.5 * j
+
+    def gap_px_per_mm_height(self) -> float | None:
+        """k: tip–shadow gap per mm of tip height, once insertions have shown it."""
+        q = self.gap_px_per_mm_ins
+        if q is None:
+            return None
+        cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
+        return q / math.sqrt(1.0 - cos_v * cos_v)
+
+    def height_mm(self, m: Measures) -> float | None:
+        k = self.gap_px_per_mm_height()
+        return None if k is None or m.d_n_ns_px is None else m.d_n_ns_px / k
+
+    # -- the decision ---------------------------------------------------------------------------
+    def decide(self, f: Features) -> Decision:
+        if not f.needle_visible:
+            return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
+        m = self.inferred_overlap(f, measure(f))
+        self._learn(m)
+        self._track_cycle(f)
+        d = self._escape_or_rules(f, m)
+        if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != "stuck":
+            d = replace(d, command=d.command.scaled(self.step_scale))
+        k = self.gap_px_per_mm_height()
+        extra = {"step_scale": self.step_scale, "tip_px_per_mm": self.tip_px_per_mm}
+        if k is not None:
+            extra["gap_px_per_mm"] = k
+            h = self.height_mm(m)
+            if h is not None:
+                extra["tip_height_mm"] = h
+        d = replace(d, numbers={**d.numbers, **extra})
+        self._prev = (m, d.command)
+        return d
+
+    def _escape_or_rules(self, f: Features, m: Measures) -> Decision:
+        c = self.config
+        progress = m.d_n_t_px + (abs(m.d_lp_esp_px - m.d_lp_ts_px) if m.d_lp_esp_px is not None else 0.0)
+        if progress < self._best - 0.5:
+            self._best, self._since_best = progress, 0
+        else:
+            self._since_best += 1
+        if self._escaping:
+            self._escaping -= 1
+            return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg), m.numbers(),
+                            "No progress: backing off to retry the approach.")
+        if self._since_best > c.stuck_steps:
+            if self.escapes >= c.max_escapes:
+                return Decision("stuck", None, STOP, m.numbers(),
+                                "No progress after several retries: stopping for the surgeon.", done=True)
+            self.escapes += 1
+            self._escaping = ESCAPE_RETRACT_STEPS
+            self._best, self._since_best = math.inf, 0
+            self.step_scale = 1.0
+            return self._escape_or_rules(f, m)
+        return self.plus_rules(f, m)
+
+    def plus_rules(self, f: Features, m: Measures) -> Decision:
+        c = self.config
+        retinal = f.target_type == "retinal"
+        dh = _clip(m.angle_deg, c.step_h_deg) if m.trocar_based else 0.0
+        if not m.trocar_based:
+            self._probe_sign = self._probe_sign or (1.0 if m.angle_deg >= 0 else -1.0)
+            dh = self._probe_sign * c.step_h_deg
+        to_close = (m.ahead_px - 0.7 * c.sigma_close_px) / self.tip_px_per_mm
+        if not m.trocar_based:
+            return Decision("horizontal_alignment", None,
+                            NeedleCommand(_clip(max(to_close, 0.0), c.step_r_mm), dh, 0.0), m.numbers(),
+                            "No trocar estimate yet: turning a little to locate it while approaching.")
+        if f.target_shadow_px is None:
+            return self.light_correction(m, "The target's shadow is not lit: move the light over the target.")
+        h = self.height_mm(m)
+        floor_mm = c.needle_radius_mm + SAFETY_MARGIN_MM
+        if m.d_n_ns_px is not None:
+            unsafe = (h is not None and h < floor_mm) or (h is None and m.d_n_ns_px <= c.sigma_app_px)
+            landing = self.plus_landing(f, m, h)
+            if landing is not None:
+                return landing
+            if unsafe:
+                return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg),
+                                m.numbers(), "Tip is too close to the retina: retracting and rotating up.")
+        if m.d_n_ns_px is None:
+            if m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(f, m, c.collinear_sin):
+                return self.light_correction(
+                    m, "The needle shadow hides under the needle: move the light to separate them.")
+            return Decision("shadow_enabling", "a",
+                            NeedleCommand(_clip(to_close, c.step_r_mm), dh, -c.step_v_deg), m.numbers(),
+                            "No needle shadow yet: rotating down while keeping the tip near the target.")
+        if m.d_lp_esp_px is None or (m.esp_sin is not None and m.esp_sin < c.collinear_sin):
+            return self.light_correction(
+                m, "Light, needle and its shadow are almost in line: move the light to separate them.")
+        k = self.gap_px_per_mm_height()
+        if retinal:  # aim the trajectory at the stand-off point above the target, not at the retina
+            offset = k * (c.needle_radius_mm + c.standoff_mm) if k is not None else 2.0 * c.sigma_app_px
+        else:
+            offset = 0.0
+        diff = m.d_lp_esp_px - m.d_lp_ts_px - offset
+        dv = _clip(-diff / self.diff_px_per_deg, c.step_v_deg)
+        aligned = abs(diff) <= c.sigma_app_px
+        ahead_mm = m.ahead_px / self.tip_px_per_mm
+        if aligned:
+            dr = _clip(ahead_mm, c.step_r_mm)
+        elif m.d_n_t_px > c.sigma_close_px:
+            dr = _clip(to_close, c.step_r_mm)
+        else:
+            dr = 0.0
+        situation = "d" if aligned else ("c" if diff > 0 else "b")
+        phase = "insertion" if aligned else "shadow_alignment"
+        why = {"d": "Shadow trajectory on the target shadow: inserting, correcting as it goes.",
+               "c": "Trajectory passes above the target: rotating down (proportional step).",
+               "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
+        return Decision(phase, situation, NeedleCommand(dr, dh, dv), {**m.numbers(), "v_error_px": diff}, why)
+
+    def plus_landing(self, f: Features, m: Measures, h: float | None) -> Decision | None:
+        c = self.config
+        if m.d_n_t_px > c.sigma_app_fine_px:
+            return None
+        retinal = f.target_type == "retinal"
+        if retinal:
+            if h is None or not LAND_CLEARANCE_MM[0] <= h - c.needle_radius_mm <= c.standoff_mm + LAND_CLEARANCE_MM[1]:
+                return None
+        elif m.d_ns_ts_px is None or m.d_ns_ts_px > c.sigma_app_fine_px:
+            return None
+        return Decision(
+            "landed", "f" if retinal else "e", STOP, m.numbers(),
+            "Tip on the target" + (f", {h - c.needle_radius_mm:.2f} mm clear of the retina" if retinal
+                                   else " and its shadow on the target's shadow") + ": handing off to iOCT.",
+            done=True,
+        )

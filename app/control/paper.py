@@ -20,6 +20,8 @@ from app.control.measure import Measures, measure
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
+MIN_STEP_SCALE = 1 / 16
+
 
 def _sign(x: float) -> float:
     return 1.0 if x >= 0 else -1.0
@@ -48,6 +50,22 @@ class PaperController:
         # seen. A shadow that vanishes right beside the tip has slid under the needle, i.e. tip
         # and shadow meet: the safety rule must still fire (see :meth:`inferred_overlap`).
         self._last_d_n_ns_px: float | None = None
+        self._probe_sign = 0.0  # direction of the pre-trocar turns, kept so the lines spread
+        # The paper tuned its motion steps in the cases that got stuck; here that is automatic:
+        # a frame seen before means a limit cycle, and every step is halved (down to 1/16).
+        self.step_scale = 1.0
+        self._visited: set[tuple[float, ...]] = set()
+
+    def _track_cycle(self, f: Features) -> None:
+        # Only frames with the shadow count: without it the tip's depth is invisible, and a tip
+        # that descends while its image stands still is progress, not a cycle.
+        if f.needle_shadow_tip_px is None:
+            return
+        key = tuple(round(float(v), 2) for v in (*f.needle_tip_px, *f.needle_shadow_tip_px))
+        if key in self._visited:
+            self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
+            self._visited.clear()
+        self._visited.add(key)
 
     def inferred_overlap(self, f: Features, m: Measures) -> Measures:
         """Measures with ``d_n_ns_px = 0`` when the shadow just disappeared under the needle tip."""
@@ -94,7 +112,11 @@ class PaperController:
                 return None
             why = f"Target is {m.line_offset_px:+.1f} px off the needle line: rotating horizontally."
         err = m.angle_deg if m.d_n_t_px > c.sigma_close_px or not m.trocar_based else m.line_offset_px
-        return Decision("horizontal_alignment", None, NeedleCommand(0.0, _sign(err) * c.step_h_deg, 0.0),
+        sign = _sign(err)
+        if not m.trocar_based:  # keep turning one way until two needle lines locate the trocar
+            self._probe_sign = self._probe_sign or sign
+            sign = self._probe_sign
+        return Decision("horizontal_alignment", None, NeedleCommand(0.0, sign * c.step_h_deg, 0.0),
                         m.numbers(), why)
 
     def shadow_enabling(self, f: Features, m: Measures) -> Decision:
@@ -138,9 +160,17 @@ class PaperController:
         return math.hypot(*(n - c)) < math.hypot(*(t - c))
 
     def decide(self, f: Features) -> Decision:
-        c = self.config
         if not f.needle_visible:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
+        self._track_cycle(f)
+        d = self.rules(f)
+        if self.step_scale != 1.0 and not d.command.is_zero():
+            d = replace(d, command=d.command.scaled(self.step_scale),
+                        numbers={**d.numbers, "step_scale": self.step_scale})
+        return d
+
+    def rules(self, f: Features) -> Decision:
+        c = self.config
         m = self.inferred_overlap(f, measure(f))
         for rule in (lambda: self.landing(f, m, c.sigma_app_px), lambda: self.safety(m, c.sigma_app_px),
                      lambda: self.horizontal(m)):

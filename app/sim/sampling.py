@@ -10,10 +10,11 @@ import math
 
 import numpy as np
 
-from app.config import InstrumentPose, ScenarioConfig, TargetConfig
+from app.config import InstrumentPose, LightConfig, ScenarioConfig, TargetConfig
 from app.geometry.camera import visible_through_limbus
 from app.geometry.eye import retina_point_below
 from app.geometry.kinematics import pose_from_tip
+from app.geometry.shadow import cast_shadow
 
 # The paper's Table "Information of Target Types in Simulation": share, per-axis mean, variance (mm).
 PAPER_TARGET_STATS: dict[str, dict[str, object]] = {
@@ -61,11 +62,69 @@ def _pose_towards(rcm_mm: np.ndarray, aim_mm: np.ndarray, r_mm: float) -> Instru
     return InstrumentPose(r_mm=r_mm, theta_h_deg=math.degrees(float(th)), theta_v_deg=math.degrees(float(tv)))
 
 
+LIGHT_CANDIDATES = 256
+LIGHT_CLOCK_HOURS = (9.5, 12.0)  # the light trocar's placement range, "about 10 o'clock"
+LIGHT_ABOVE_TARGET_MM = 3.0
+LIGHT_CONE_MARGIN_DEG = 7.0
+# The surgeon places the light so that the shadow forms beside the needle: the shadow of the tip is
+# cast away from the light, and it slides under the needle shaft (or along the needle line, where
+# p_esp is ill-conditioned) when that direction is near the needle's own. Across the needle is best.
+BEST_SHADOW_ANGLE_DEG = 130.0
+LIGHT_TAN_INCIDENCE = (0.15, 0.45)
+
+
 def sample_light_pose(rng: np.random.Generator, base: ScenarioConfig) -> InstrumentPose:
     """The light aimed near the posterior pole from its trocar, its tip well above the targets."""
     rcm = base.light.trocar.position_mm(base.eye)
     aim = np.array([*rng.uniform(-1.5, 1.5, 2), -base.eye.radius_mm])
     return _pose_towards(rcm, aim, float(rng.uniform(7.0, 9.0)))
+
+
+def sample_light(rng: np.random.Generator, base: ScenarioConfig, target_mm: np.ndarray) -> LightConfig:
+    """A light trocar and pose that light the target and its shadow and shape the needle's shadow.
+
+    Candidates (trocar clock hour, aim point on the fundus, insertion) are drawn together; among
+    those with the tip above the target and target and shadow well inside the cone, the one whose
+    shadow direction crosses the needle's approach closest to :data:`BEST_SHADOW_ANGLE_DEG` wins.
+    """
+    eye, n = base.eye, LIGHT_CANDIDATES
+    R = eye.radius_mm
+    hours = rng.uniform(*LIGHT_CLOCK_HOURS, n)
+    aims = np.column_stack([rng.uniform(-5.0, 5.0, (n, 2)), np.full(n, -R)])
+    r_mm = rng.uniform(5.0, 10.0, n)
+    polar = np.arcsin(eye.limbus_radius_mm / R) + base.light.trocar.behind_limbus_mm / R
+    az = np.deg2rad(90.0 - 30.0 * hours)
+    rcm = R * np.column_stack([np.sin(polar) * np.cos(az), np.sin(polar) * np.sin(az), np.full(n, np.cos(polar))])
+    axis = (aims - rcm) / np.linalg.norm(aims - rcm, axis=1, keepdims=True)
+    tip = rcm + r_mm[:, None] * axis
+    t = np.asarray(target_mm, dtype=float)
+    shadow = cast_shadow(tip, np.broadcast_to(t, tip.shape), R)
+    cos_min = math.cos(math.radians(base.light.cone_half_angle_deg - LIGHT_CONE_MARGIN_DEG))
+
+    def cos_to(p: np.ndarray) -> np.ndarray:
+        d = p - tip
+        return np.sum(d * axis, axis=1) / np.linalg.norm(d, axis=1)
+
+    ok = (tip[:, 2] > t[2] + LIGHT_ABOVE_TARGET_MM) & (cos_to(t) >= cos_min) & (cos_to(shadow) >= cos_min)
+    ok &= np.linalg.norm(tip, axis=1) < R - 1.0
+    ok &= visible_through_limbus(base.camera.build(), tip, eye.limbus_z_mm, eye.limbus_radius_mm)
+    if not ok.any():
+        raise RuntimeError("could not place the light for this target")
+    # A steep light keeps the tip–shadow gap (px per mm of height) small enough that the tip's
+    # shadow still shows it clear of the retina, and large enough to see the height at all.
+    d = t - tip
+    tan_incidence = np.hypot(d[:, 0], d[:, 1]) / (tip[:, 2] - t[2])
+    shaped = ok & (tan_incidence >= LIGHT_TAN_INCIDENCE[0]) & (tan_incidence <= LIGHT_TAN_INCIDENCE[1])
+    ok = shaped if shaped.any() else ok
+    off = (t - tip)[:, :2]
+    back = (base.needle.trocar.position_mm(eye) - t)[:2]
+    cos_a = off @ back / (np.linalg.norm(off, axis=1) * np.linalg.norm(back) + 1e-12)
+    score = np.abs(np.degrees(np.arccos(np.clip(cos_a, -1, 1))) - BEST_SHADOW_ANGLE_DEG)
+    i = int(np.argmin(np.where(ok, score, np.inf)))
+    _, th, tv = pose_from_tip(rcm[i], tip[i])
+    pose = InstrumentPose(r_mm=float(r_mm[i]), theta_h_deg=math.degrees(float(th)), theta_v_deg=math.degrees(float(tv)))
+    trocar = base.light.trocar.model_copy(update={"clock_hour": float(hours[i])})
+    return base.light.model_copy(update={"trocar": trocar, "pose": pose})
 
 
 def sample_needle_pose(rng: np.random.Generator, base: ScenarioConfig) -> InstrumentPose:
@@ -93,7 +152,7 @@ def sample_scenario(seed: int, base: ScenarioConfig | None = None) -> ScenarioCo
     base = base or ScenarioConfig()
     rng = np.random.default_rng(seed)
     target = sample_target(rng, base)
-    light = base.light.model_copy(update={"pose": sample_light_pose(rng, base)})
+    light = sample_light(rng, base, np.asarray(target.position_mm))
     needle = base.needle.model_copy(update={"pose": sample_needle_pose(rng, base)})
     return ScenarioConfig.model_validate(
         {**base.model_dump(), "name": f"seed-{seed}", "target": target.model_dump(),

@@ -8,7 +8,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.config import InstrumentPose, ScenarioConfig
-from app.geometry.kinematics import axis_from_angles
 from app.sim.scene import Scene, scene_of
 
 
@@ -47,7 +46,15 @@ class Pose:
         return Pose(self.r_mm + cmd.dr_mm, self.theta_h_deg + cmd.dh_deg, self.theta_v_deg + cmd.dv_deg)
 
     def axis(self) -> np.ndarray:
-        return axis_from_angles(math.radians(self.theta_h_deg), math.radians(self.theta_v_deg))
+        """Unit insertion axis ``(3,)``; scalar maths and cached, as every step asks for it often."""
+        cached = self.__dict__.get("_axis")
+        if cached is None:
+            th, tv = math.radians(self.theta_h_deg), math.radians(self.theta_v_deg)
+            cv = math.cos(tv)
+            cached = np.array([cv * math.cos(th), cv * math.sin(th), math.sin(tv)])
+            cached.flags.writeable = False
+            object.__setattr__(self, "_axis", cached)
+        return cached
 
     def tip_mm(self, rcm_mm: np.ndarray) -> np.ndarray:
         return rcm_mm + self.r_mm * self.axis()
