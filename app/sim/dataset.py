@@ -20,7 +20,7 @@ import cv2
 import numpy as np
 import yaml
 
-from app.config import LightConfig, ScenarioConfig
+from app.config import CameraConfig, LightConfig, ScenarioConfig
 from app.errors import UserError
 from app.sim.approach import sample_approach_state
 from app.sim.render import Randomization, Renderer
@@ -83,23 +83,31 @@ def photos_in(fundus_dir: str | None) -> list[str]:
     return photos
 
 
+def scaled_camera(camera: CameraConfig, width_px: int | None) -> CameraConfig:
+    """The same view at another resolution: rendering small beats rendering big and downscaling."""
+    if width_px is None or width_px == camera.width_px:
+        return camera
+    k = width_px / camera.width_px
+    return camera.model_copy(update={"width_px": width_px, "height_px": round(camera.height_px * k),
+                                     "focal_px": camera.focal_px * k, "ortho_px_per_mm": camera.ortho_px_per_mm * k})
+
+
 def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None) -> Iterator[Sample]:
-    """Rendered, randomised, labelled samples, deterministic in ``seed``."""
+    """Rendered, randomised, labelled samples, deterministic in ``seed``; ``imgsz`` renders
+    ``imgsz``-wide frames of the same view (labels are normalised, so they do not change)."""
     photos = photos_in(fundus_dir)
     renderer = Renderer(randomization=Randomization())
+    camera = scaled_camera(CameraConfig(), imgsz)
     for i in range(n):
         s = scenario_seed(seed, i)
         rng = np.random.default_rng([s, 1])
-        base = ScenarioConfig(light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
+        base = ScenarioConfig(camera=camera, light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
         state, phase = sample_approach_state(reset(sample_scenario(s, base)), rng)
         # Photos from --fundus-dir for half the images, procedural fundi for the rest.
         photo = photos[int(rng.integers(len(photos)))] if photos and rng.random() < 0.5 else None
         frame = renderer.render(state, rng, fundus_path=photo)
-        image = frame.image
-        if imgsz is not None and imgsz != image.shape[1]:
-            image = cv2.resize(image, (imgsz, imgsz * image.shape[0] // image.shape[1]), interpolation=cv2.INTER_AREA)
         split = "val" if (s % 1000) < VAL_FRACTION * 1000 else "train"
-        yield Sample(i, s, split, phase, image, label_lines(frame.masks))
+        yield Sample(i, s, split, phase, frame.image, label_lines(frame.masks))
 
 
 def write_dataset(out_dir: str | Path, samples: Iterator[Sample]) -> dict[str, int]:

@@ -7,6 +7,8 @@ Light is 8-bit fixed point: 128 = an irradiance of 1.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import cv2
 import numpy as np
 
@@ -28,6 +30,7 @@ MASK_CLASSES = ("needle", "needle_shadow", "light_probe", "target", "target_shad
 TARGET_RGB = np.array([0.96, 0.90, 0.66])
 MARK_RGB = np.array([0.92, 0.95, 0.80])
 LIGHT_ONE = 128.0
+FIBRE_RGB = (255.0, 250.0, 232.0)  # the glowing end of the light fibre
 
 
 def raster(polys: list[np.ndarray], box: Box, convex: bool = False, dtype=np.uint8) -> np.ndarray:
@@ -78,7 +81,8 @@ class FrameJob:
             ins.fill(sil, cap - [box.x0, box.y0], 1)
             layers.append(Layer(name, sil, box, shaft_depth(cam, base, tip),
                                 lambda img, b=base, t=tip, rr=r, li=light, m=mat, bv=bevel, c=cap:
-                                ins.draw_shaft(img, cam, b, t, rr, li, m, bv, c)))
+                                ins.draw_shaft(img, cam, b, t, rr, li, m, bv, c,
+                                               None if li is not None else FIBRE_RGB)))
         if st.target_type == "floating":
             radius = st.config.target.radius_mm
             outline = sphere_outline(cam, st.target_mm, radius)
@@ -175,12 +179,26 @@ class FrameJob:
         img[b.slices] = np.where(win, np.clip(out, 0, 255), 0).astype(np.uint8)
 
     def camera_effects(self, img: np.ndarray) -> np.ndarray:
+        """Defocus (a box blur of the same σ) and sensor noise (a crop of a cached noise field)."""
         app = self.app
-        if app.blur_sigma_px > 0.05:
-            img = cv2.GaussianBlur(img, (0, 0), app.blur_sigma_px)
+        if app.blur_sigma_px > 0.3:
+            k = 2 * int(round(app.blur_sigma_px * np.sqrt(12.0) / 2)) + 1  # box of width w has σ = w/√12
+            img = cv2.blur(img, (k, k))
         if app.noise_sigma > 0.05:
-            cv2.setRNGSeed(app.noise_seed)
-            noise = np.empty(img.shape, np.int16)
-            cv2.randn(noise, 0, app.noise_sigma)
-            img = cv2.add(img, noise, dtype=cv2.CV_8U)
+            field = noise_field(self.H, self.W)
+            dy, dx = divmod(app.noise_seed % (NOISE_MARGIN_PX**2), NOISE_MARGIN_PX)
+            crop = field[dy: dy + self.H, dx: dx + self.W]
+            img = cv2.addWeighted(img, 1.0, crop, app.noise_sigma / NOISE_FIELD_SIGMA, 0.0, dtype=cv2.CV_8U)
         return img
+
+
+NOISE_MARGIN_PX = 64
+NOISE_FIELD_SIGMA = 32.0
+
+
+@lru_cache(maxsize=2)
+def noise_field(height_px: int, width_px: int) -> np.ndarray:
+    """Gaussian noise (σ = 32 levels, int16), drawn once; frames use shifted crops of it."""
+    rng = np.random.default_rng(20240613)
+    shape = (height_px + NOISE_MARGIN_PX, width_px + NOISE_MARGIN_PX, 3)
+    return np.clip(rng.normal(0.0, NOISE_FIELD_SIGMA, shape), -32000, 32000).astype(np.int16)

@@ -85,7 +85,8 @@ def procedural_fundus(seed: int = 0, size_px: int = 1024, extent_mm: float = 22.
     coords = (np.arange(size_px, dtype=np.float32) + 0.5) / px_per_mm - extent_mm / 2
     x_mm, y_mm = np.meshgrid(coords, -coords)  # texture rows grow toward −y like the image
 
-    choroid = 1.0 + 0.08 * _noise(rng, size_px, 9) + 0.05 * _noise(rng, size_px, 40)
+    choroid = (1.0 + 0.05 * _noise(rng, size_px, 7) + 0.035 * _noise(rng, size_px, 36)
+               + 0.025 * _noise(rng, size_px, 160))
     tint = rng.normal(0.0, 0.03, 3).astype(np.float32)
     img = (BACKGROUND_RGB + tint)[None, None, :] * choroid[..., None]
     r_fovea2 = (x_mm - fovea_mm[0]) ** 2 + (y_mm - fovea_mm[1]) ** 2
@@ -93,8 +94,8 @@ def procedural_fundus(seed: int = 0, size_px: int = 1024, extent_mm: float = 22.
     img *= macula[..., None] * np.array([1.0, 0.92, 0.95], np.float32)
 
     vessels: list[tuple[np.ndarray, float]] = []
-    for k, (base_deg, width_mm) in enumerate([(62, 0.15), (-62, 0.15), (150, 0.10), (-150, 0.10),
-                                               (45, 0.12), (-45, 0.12), (170, 0.08), (-170, 0.08)]):
+    for k, (base_deg, width_mm) in enumerate([(62, 0.19), (-62, 0.19), (150, 0.12), (-150, 0.12),
+                                               (45, 0.15), (-45, 0.15), (170, 0.10), (-170, 0.10)]):
         angle = math.radians(base_deg if side > 0 else 180 - base_deg) + rng.normal(0, 0.1)
         _grow_vessel(rng, disc_mm, angle, width_mm, rng.uniform(9.0, 13.0), fovea_mm, vessels)
         if k == 3:
@@ -106,7 +107,7 @@ def procedural_fundus(seed: int = 0, size_px: int = 1024, extent_mm: float = 22.
                             (extent_mm / 2 - pts_mm[:, 1]) * px_per_mm], -1)
             thick = max(1, round(width_mm * px_per_mm))
             cv2.polylines(mask, [np.round(pix * 16).astype(np.int32)], False, 255, thick, cv2.LINE_AA, 4)
-        m = cv2.GaussianBlur(mask, (0, 0), 0.8).astype(np.float32)[..., None] / 255.0
+        m = cv2.GaussianBlur(mask, (0, 0), 1.2).astype(np.float32)[..., None] / 255.0
         img = img * (1 - 0.85 * m) + mask_colour * 0.85 * m
 
     r_disc = np.sqrt((x_mm - disc_mm[0]) ** 2 + (y_mm - disc_mm[1]) ** 2)

@@ -36,6 +36,11 @@ def to_fixed(px: np.ndarray) -> np.ndarray:
     return np.round(np.nan_to_num(px, nan=-1e4, posinf=1e4, neginf=-1e4) * SCALE).clip(-2**26, 2**26).astype(np.int32)
 
 
+def tone_map(rgb: np.ndarray) -> np.ndarray:
+    """Linear radiance → 8-bit with a soft shoulder: bright metal near the light saturates gently."""
+    return 255.0 * (1.0 - np.exp(-1.5 * np.clip(rgb, 0.0, None)))
+
+
 def fill(img: np.ndarray, poly_px: np.ndarray, colour, convex: bool = True) -> None:
     pts = to_fixed(poly_px)
     if convex:
@@ -46,7 +51,7 @@ def fill(img: np.ndarray, poly_px: np.ndarray, colour, convex: bool = True) -> N
 
 def draw_shaft(img: np.ndarray, camera: Camera, base_mm: np.ndarray, tip_mm: np.ndarray, radius_mm: float,
                light: LightModel | None, material: Material, bevel: bool = False,
-               cap_px: np.ndarray | None = None) -> None:
+               cap_px: np.ndarray | None = None, cap_rgb: tuple[float, float, float] | None = None) -> None:
     """Shade a cylinder base → tip (and its end cap, px) into ``img`` (uint8 RGB); ``light=None``
     means ambient light only."""
     n_seg = N_SEGMENTS if light is not None else 1  # unlit: shading does not change along the shaft
@@ -68,9 +73,9 @@ def draw_shaft(img: np.ndarray, camera: Camera, base_mm: np.ndarray, tip_mm: np.
         h /= np.linalg.norm(h, axis=-1, keepdims=True)
         spec = np.clip(np.sum(n * h, -1), 0, None) ** material.gloss_exp * material.specular
         colour = colour + E[:, None, None] * (0.55 * diffuse[..., None] * material.rgb + spec[..., None])
-    rgb = np.broadcast_to(np.clip(colour * 255.0, 0, 255), (n_seg, N_STRIPS, 3)).tolist()
+    rgb = np.broadcast_to(tone_map(colour), (n_seg, N_STRIPS, 3)).tolist()
     if cap_px is not None:
-        fill(img, cap_px, (0.8 * np.mean(rgb[-1], axis=0)).tolist())
+        fill(img, cap_px, cap_rgb if cap_rgb is not None else (0.8 * np.mean(rgb[-1], axis=0)).tolist())
     # All quads at once in fixed point: (segments, strips, 4 corners, 2).
     fixed = to_fixed(surf_px)
     quads = np.stack([fixed[:-1, :-1], fixed[1:, :-1], fixed[1:, 1:], fixed[:-1, 1:]], axis=2)
@@ -137,4 +142,4 @@ def draw_sphere(img: np.ndarray, mask: np.ndarray, x0: int, y0: int, camera: Cam
     h = l_dir + np.array([0.0, 0.0, 1.0])
     spec = np.clip(n @ (h / np.linalg.norm(h)), 0, None) ** 30
     shade = 0.12 * (0.4 + 0.6 * nz)[:, None] * rgb + float(E[0]) * (0.75 * diffuse[:, None] * rgb + 0.5 * spec[:, None])
-    img[ys, xs] = np.clip(shade * 255, 0, 255).astype(np.uint8)
+    img[ys, xs] = tone_map(shade).astype(np.uint8)

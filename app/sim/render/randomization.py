@@ -37,8 +37,8 @@ class Appearance:
     noise_sigma: float = 0.0
     vignetting: float = 0.25
     colour_gain: tuple[float, float, float] = (1.0, 1.0, 1.0)
-    shadow_softness_px: float = 2.0
-    shadow_depth: float = 0.88
+    shadow_softness_px: float = 2.5
+    shadow_depth: float = 0.8
     gloss_exp: float = 40.0
     specular: float = 0.9
     noise_seed: int = 0
