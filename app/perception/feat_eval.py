@@ -37,18 +37,28 @@ class StreamStats:
                 "false_rate": self.found_when_hidden / max(hidden, 1)}
 
 
-def evaluate_features(samples: Iterable[HeldOut], segmenter: Segmenter) -> dict[str, StreamStats]:
-    """Per stream, the errors of features from ``segmenter``'s masks against the oracle features."""
-    stats = {"needle": StreamStats(), "needle_shadow": StreamStats()}
-    for smp in samples:
-        seg = segmenter.segment(smp.frame.image, smp.frame.masks)
+class FeatureEvaluator:
+    """Accumulates, frame by frame, the errors of ``segmenter``'s features against the oracle's."""
+
+    def __init__(self, segmenter: Segmenter) -> None:
+        self.segmenter = segmenter
+        self.stats = {"needle": StreamStats(), "needle_shadow": StreamStats()}
+        self.mask_iou: dict[str, list[float]] = {"needle": [], "needle_shadow": []}
+
+    def add(self, smp: HeldOut) -> None:
+        seg = self.segmenter.segment(smp.frame.image, smp.frame.masks)
+        for name, ious in self.mask_iou.items():
+            truth_mask = smp.frame.masks[name]
+            if truth_mask.any():
+                union = np.count_nonzero(truth_mask | seg.masks[name])
+                ious.append(np.count_nonzero(truth_mask & seg.masks[name]) / union)
         needle, shadow = extract_needle_and_shadow(seg, None)
         truth = oracle_features(smp.state)
         for name, got, tip_t, line_t in (
             ("needle", needle, truth.needle_tip_px, truth.needle_line),
             ("needle_shadow", shadow, truth.needle_shadow_tip_px, truth.needle_shadow_line),
         ):
-            st = stats[name]
+            st = self.stats[name]
             st.frames += 1
             if tip_t is None:
                 st.found_when_hidden += got is not None
@@ -60,4 +70,22 @@ def evaluate_features(samples: Iterable[HeldOut], segmenter: Segmenter) -> dict[
             st.tip_err_px.append(float(np.linalg.norm(got.tip_px - tip_t)))
             if line_t is not None:
                 st.angle_err_deg.append(line_angle_deg(got.line, line_t))
-    return stats
+
+    def report(self) -> str:
+        rows = [f"{'stream':<14} {'n':>4} {'tip med':>8} {'tip p95':>8} {'ang med':>8} {'ang p95':>8} "
+                f"{'recall':>7} {'false':>6} {'mask IoU':>8}"]
+        for name, st in self.stats.items():
+            s = st.summary()
+            iou = float(np.median(self.mask_iou[name])) if self.mask_iou[name] else float("nan")
+            rows.append(f"{name:<14} {int(s['n']):>4} {s['tip_median_px']:8.2f} {s['tip_p95_px']:8.2f} "
+                        f"{s['angle_median_deg']:8.2f} {s['angle_p95_deg']:8.2f} {s['recall']:7.3f} "
+                        f"{s['false_rate']:6.3f} {iou:8.3f}")
+        return "\n".join(rows) + "\n(tip errors px at full resolution, angles deg; recall: found when the " \
+            "truth is visible; false: found when it is not; mask IoU median over frames with the class)"
+
+
+def evaluate_features(samples: Iterable[HeldOut], segmenter: Segmenter) -> FeatureEvaluator:
+    ev = FeatureEvaluator(segmenter)
+    for smp in samples:
+        ev.add(smp)
+    return ev

@@ -1,0 +1,46 @@
+"""``eyels feat-eval``: masks → features against ground truth on fresh held-out renders."""
+
+from __future__ import annotations
+
+import argparse
+import time
+import warnings
+
+from app.perception.feat_eval import FeatureEvaluator
+from app.perception.heldout import default_training_sets, heldout_frames, manifest_seeds
+from app.perception.segmentation import SEGMENTERS, make_segmenter
+
+
+def add_heldout_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--n", type=int, default=300, help="held-out images to render (default 300)")
+    p.add_argument("--seed", type=int, default=9001, help="held-out set seed (default 9001)")
+    p.add_argument("--fundus", metavar="PATH", help="fundus photograph for every held-out image")
+    p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-n.pt)")
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    p = sub.add_parser("feat-eval", help="tip and line errors of masks → features on held-out renders")
+    add_heldout_args(p)
+    p.add_argument("--segmenter", default="classical", choices=SEGMENTERS, help="segmenter (default classical)")
+    return p
+
+
+def heldout_from_args(args: argparse.Namespace):
+    """Held-out frames whose scenario seeds never occur in any dataset under datasets/."""
+    exclude = manifest_seeds(default_training_sets())
+    return heldout_frames(args.n, args.seed, args.fundus, exclude)
+
+
+def run(args: argparse.Namespace) -> int:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the yolo → classical fallback is reported below instead
+        seg = make_segmenter(args.segmenter, args.weights)
+    frames = heldout_from_args(args)
+    t0 = time.perf_counter()
+    ev = FeatureEvaluator(seg)
+    for smp in frames:
+        ev.add(smp)
+    print(f"feat-eval: segmenter {seg.name}, {args.n} held-out renders (seed {args.seed}"
+          f"{', fundus ' + args.fundus if args.fundus else ''}) in {time.perf_counter() - t0:.0f} s")
+    print(ev.report())
+    return 0
