@@ -140,6 +140,10 @@ class EyeLSPlusController(PaperController):
             return Decision("horizontal_alignment", None,
                             NeedleCommand(_clip(max(to_close, 0.0), c.step_r_mm), dh, 0.0), m.numbers(),
                             "No trocar estimate yet: turning a little to locate it while approaching.")
+        if abs(m.angle_deg) > c.sigma_align_ang_deg:  # shadow cues assume the needle heads at the target
+            return Decision("horizontal_alignment", None,
+                            NeedleCommand(_clip(max(to_close, 0.0), c.step_r_mm), dh, 0.0), m.numbers(),
+                            f"Needle heads {m.angle_deg:+.1f}° off the target: rotating while approaching.")
         if f.target_shadow_px is None:
             return self.light_correction(m, "The target's shadow is not lit: move the light over the target.")
         h = self.height_mm(m)

@@ -147,11 +147,12 @@ def sample_needle_pose(rng: np.random.Generator, base: ScenarioConfig) -> Instru
     return _draw_until(rng, draw, accept, "needle pose")
 
 
-def sample_scenario(seed: int, base: ScenarioConfig | None = None) -> ScenarioConfig:
-    """A random scenario: target (paper's distribution), light pose, initial needle pose."""
+def sample_scenario(seed: int, base: ScenarioConfig | None = None, target: TargetConfig | None = None) -> ScenarioConfig:
+    """A random scenario: target (paper's distribution, unless given), light pose, initial needle pose."""
     base = base or ScenarioConfig()
     rng = np.random.default_rng(seed)
-    target = sample_target(rng, base)
+    sampled = sample_target(rng, base)
+    target = target or sampled
     light = sample_light(rng, base, np.asarray(target.position_mm))
     needle = base.needle.model_copy(update={"pose": sample_needle_pose(rng, base)})
     return ScenarioConfig.model_validate(

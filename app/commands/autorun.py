@@ -1,0 +1,75 @@
+"""``eyels autorun``: one headless episode, phase by phase, with an optional JSONL trace."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from app.commands.common import add_scenario_args
+from app.config import load_scenario
+from app.control.base import CONTROLLERS
+from app.errors import UserError
+from app.eval.episode import parse_target, reach_problem, scenario_for
+from app.eval.session import Session
+from app.perception.pipeline import PERCEPTIONS
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    p = sub.add_parser("autorun", help="run one episode headless and print each phase change")
+    add_scenario_args(p)
+    p.add_argument("--target", metavar="X,Y,Z", help="target position in mm (replaces the sampled one)")
+    p.add_argument("--type", choices=("floating", "retinal"), default="floating",
+                   help="target type for --target (retinal: z snaps onto the retina below x, y)")
+    p.add_argument("--controller", default="paper", help=f"one of {', '.join(CONTROLLERS)} (default paper)")
+    p.add_argument("--perception", default="oracle", help=f"one of {', '.join(PERCEPTIONS)} (default oracle)")
+    p.add_argument("--trace", metavar="FILE", help="write every step (state, features, decision) as JSONL")
+    p.add_argument("--max-steps", type=int, default=3000, help="steps before the episode counts as stuck")
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.controller not in CONTROLLERS:
+        raise UserError(f"--controller: unknown {args.controller!r} (allowed: {', '.join(CONTROLLERS)})")
+    if args.perception not in PERCEPTIONS:
+        raise UserError(f"--perception: unknown {args.perception!r} (allowed: {', '.join(PERCEPTIONS)})")
+    if args.max_steps <= 0:
+        raise UserError(f"--max-steps: {args.max_steps} must be positive")
+    if args.scenario:
+        cfg = load_scenario(args.scenario)
+        if args.target:
+            target = parse_target(args.target, args.type, cfg.eye.radius_mm)
+            cfg = scenario_for(args.seed, target, cfg)
+    else:
+        target = parse_target(args.target, args.type) if args.target else None
+        cfg = scenario_for(args.seed, target)
+    why = reach_problem(cfg)
+    if why:
+        raise UserError(why)
+    trace = None
+    if args.trace:
+        try:
+            trace = open(args.trace, "w")  # noqa: SIM115 (kept open for the whole episode)
+        except OSError as e:
+            raise UserError(f"--trace: cannot write {args.trace} ({e.strerror})") from None
+    s = Session(cfg, args.controller, args.perception, max_steps=args.max_steps)
+    t = cfg.target
+    print(f"scenario {cfg.name}: {t.type} target at ({', '.join(f'{v:.3f}' for v in t.position_mm)}) mm, "
+          f"controller {args.controller}, perception {args.perception}")
+    phase = None
+    try:
+        while not s.done:
+            rec = s.step()
+            if trace is not None:
+                trace.write(json.dumps(rec.to_json()) + "\n")
+            d = rec.decision
+            if d.phase != phase:
+                phase = d.phase
+                print(f"step {rec.step_index:5d}  {phase:<24} {d.situation or '':<7} {d.explanation}")
+    finally:
+        if trace is not None:
+            trace.close()
+    tip, tgt = s.state.needle_tip_mm, s.state.target_mm
+    print(f"outcome {s.outcome}{f' ({s.reason})' if s.reason else ''} after {len(s.history)} steps: "
+          f"depth error {tip[2] - tgt[2]:+.3f} mm, xy error {((tip[:2] - tgt[:2]) ** 2).sum() ** 0.5:.3f} mm, "
+          f"min clearance {s.min_clearance_mm:.3f} mm")
+    return 0 if s.outcome == "landed" else 1

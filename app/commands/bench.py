@@ -1,0 +1,82 @@
+"""``eyels bench``: the paper's simulation study for one or more controllers, with report and figures."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+from pathlib import Path
+
+from app.errors import UserError
+from app.eval.bench import run_bench, write_episodes
+from app.eval.episode import run_episode
+from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
+from app.eval.report import report_markdown, summarize, target_statistics
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    p = sub.add_parser("bench", help="run the paper's simulation benchmark and write a report")
+    p.add_argument("--n", type=int, default=1926, help="episodes per controller (default 1926, as the paper)")
+    p.add_argument("--seed", type=int, default=0, help="bench seed; episode seeds derive from it")
+    p.add_argument("--controller", default="paper,eyels+", help="comma-separated controllers (default both)")
+    p.add_argument("--perception", default="oracle", help="perception kind (default oracle)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    p.add_argument("--max-steps", type=int, default=3000, help="steps before an episode counts as stuck")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p
+
+
+def _load() -> str:
+    return "/".join(f"{v:.2f}" for v in os.getloadavg())
+
+
+def _z_traces(records: list[dict], controllers: list[str], perception: str, max_steps: int) -> dict:
+    first = [r for r in records if r["controller"] == controllers[0] and r["outcome"] == "landed"]
+    traces: dict[str, dict] = {c: {} for c in controllers}
+    for kind in ("floating", "retinal"):
+        pick = next((r for r in first if r["target_type"] == kind), None)
+        if pick is None:
+            continue
+        for c in controllers:
+            res = run_episode(pick["seed"], c, perception, max_steps=max_steps, keep_z=True)
+            traces[c][kind] = {"z": res.z_trace, "target_z": pick["target_mm"][2], "seed": pick["seed"]}
+    return traces
+
+
+def run(args: argparse.Namespace) -> int:
+    controllers = [c.strip() for c in args.controller.split(",") if c.strip()]
+    if not controllers:
+        raise UserError("--controller: give at least one controller")
+    if args.max_steps <= 0:
+        raise UserError(f"--max-steps: {args.max_steps} must be positive")
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise UserError(f"--out: cannot create {out} ({e.strerror})") from None
+    load_start = _load()
+    records, wall = run_bench(args.n, args.seed, controllers, args.perception, args.workers, args.max_steps,
+                              progress=not args.no_progress)
+    load_end = _load()
+    write_episodes(records, out / "episodes.jsonl")
+    summaries = {c: summarize([r for r in records if r["controller"] == c], wall[c]) for c in controllers}
+    targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
+    meta = {"n": args.n, "seed": args.seed, "perception": args.perception, "workers": args.workers,
+            "max_steps": args.max_steps, "load_start": load_start, "load_end": load_end}
+    (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},
+                                                 indent=2) + "\n")
+    (out / "report.md").write_text(report_markdown(summaries, targets, meta))
+    depth_error_figure(records, out / "depth_error.png")
+    xy_error_figure(records, out / "xy_error.png")
+    z_trajectory_figure(_z_traces(records, controllers, args.perception, args.max_steps), out / "z_trajectory.png")
+    for c, s in summaries.items():
+        o, pt = s["outcomes"], s["per_type"]
+        print(f"{c:>7}: landed {o['landed']}/{s['n']}, failed {o['failed']}, stuck {o['stuck']}, "
+              f"contacts {s['contacts']}, median steps {s['steps']['median']:.0f}, "
+              f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', float('nan')):.4f} mm, "
+              f"retinal clearance {pt['retinal']['final_clearance_mm'].get('min', float('nan')):.3f}–"
+              f"{pt['retinal']['final_clearance_mm'].get('max', float('nan')):.3f} mm, "
+              f"xy p95 {s['xy_error_mm'].get('p95_abs', float('nan')):.3f} mm, wall {s['wall_s']:.1f} s")
+    print(f"load average {load_start} (start) → {load_end} (end); report: {out / 'report.md'}")
+    return 0

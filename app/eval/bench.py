@@ -1,0 +1,85 @@
+"""The batch benchmark: the paper's simulation study, repeated for one or more controllers.
+
+Episode seeds are derived from the bench seed (recorded per episode), so every controller runs
+the very same scenarios; episodes are spread over worker processes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from app.control.base import CONTROLLERS
+from app.errors import UserError
+from app.eval.episode import run_episode
+from app.perception.pipeline import PERCEPTIONS
+
+
+def episode_seeds(bench_seed: int, n: int) -> list[int]:
+    """Per-episode scenario seeds, a pure function of the bench seed."""
+    return [int(s) for s in np.random.default_rng(bench_seed).integers(0, 2**31 - 1, n)]
+
+
+def _job(args: tuple[int, int, str, str, int]) -> tuple[int, dict]:
+    index, seed, controller, perception, max_steps = args
+    return index, run_episode(seed, controller, perception, max_steps=max_steps).record
+
+
+def check_args(n: int, controllers: list[str], perception: str, workers: int) -> None:
+    if n <= 0:
+        raise UserError(f"--n: {n} must be a positive number of episodes")
+    for c in controllers:
+        if c not in CONTROLLERS:
+            raise UserError(f"--controller: unknown {c!r} (allowed: {', '.join(CONTROLLERS)})")
+    if perception not in PERCEPTIONS:
+        raise UserError(f"--perception: unknown {perception!r} (allowed: {', '.join(PERCEPTIONS)})")
+    if workers <= 0:
+        raise UserError(f"--workers: {workers} must be at least 1")
+
+
+def run_bench(
+    n: int,
+    bench_seed: int,
+    controllers: list[str],
+    perception: str = "oracle",
+    workers: int = 2,
+    max_steps: int = 3000,
+    progress: bool = True,
+) -> tuple[list[dict], dict[str, float]]:
+    """All episodes (controller-major, seed order) and the wall time per controller in seconds."""
+    check_args(n, controllers, perception, workers)
+    seeds = episode_seeds(bench_seed, n)
+    records: list[dict] = []
+    wall: dict[str, float] = {}
+    ctx = get_context("fork") if hasattr(os, "fork") else get_context()
+    for controller in controllers:
+        jobs = [(i, s, controller, perception, max_steps) for i, s in enumerate(seeds)]
+        out: list[dict | None] = [None] * n
+        t0 = time.perf_counter()
+        bar = tqdm(total=n, desc=f"bench {controller}", unit="ep", disable=not progress)
+        if workers == 1:
+            for job in jobs:
+                i, rec = _job(job)
+                out[i] = rec
+                bar.update()
+        else:
+            with ctx.Pool(workers) as pool:
+                for i, rec in pool.imap_unordered(_job, jobs, chunksize=8):
+                    out[i] = rec
+                    bar.update()
+        bar.close()
+        wall[controller] = time.perf_counter() - t0
+        records.extend(r for r in out if r is not None)
+    return records, wall
+
+
+def write_episodes(records: list[dict], path: Path) -> None:
+    with path.open("w") as fh:
+        for r in records:
+            fh.write(json.dumps(r) + "\n")
