@@ -23,6 +23,12 @@ def near(mask: np.ndarray, px: np.ndarray, tol_px: int = 1) -> bool:
     return bool(win.any())
 
 
+def near_or_behind(f, name: str, px: np.ndarray) -> bool:
+    """In the mask, or hidden behind the light probe or a floating target in front of it (the key
+    points do not model those occlusions; the masks do)."""
+    return near(f.masks[name], px) or near(f.masks["light_probe"], px) or near(f.masks["target"], px)
+
+
 def approach_states(n: int):
     for seed in range(n):
         state, _ = sample_approach_state(reset(sample_scenario(seed)), np.random.default_rng(seed),
@@ -48,10 +54,10 @@ def test_tips_lie_in_their_masks(frames):
     for f in frames:
         tip, shadow_tip = f.keypoints["needle_tip"], f.keypoints["needle_shadow_tip"]
         if tip.visible:
-            assert near(f.masks["needle"], tip.px)
+            assert near_or_behind(f, "needle", tip.px)
         if shadow_tip.visible:
             shadows_seen += 1
-            assert near(f.masks["needle_shadow"], shadow_tip.px)
+            assert near_or_behind(f, "needle_shadow", shadow_tip.px)
             assert not f.masks["needle"][int(shadow_tip.px[1]), int(shadow_tip.px[0])]
     assert shadows_seen >= 3  # the check above really ran
 
@@ -172,3 +178,25 @@ def test_explicit_pose_renders_needle_where_projected():
                                        theta_v_deg=cfg.needle.pose.theta_v_deg)})})
     f = render(reset(cfg))
     assert near(f.masks["needle"], f.keypoints["needle_tip"].px)
+
+
+def test_many_random_scenes_render_and_agree_with_keypoints():
+    """Robustness sweep at low resolution: every phase, random light poses, instruments out of view."""
+    from app.config import CameraConfig
+    from app.sim.dataset import scaled_camera
+
+    base = ScenarioConfig(camera=scaled_camera(CameraConfig(), 256))
+    renderer = Renderer(randomization=Randomization())
+    rng = np.random.default_rng(0)
+    seen = 0
+    for seed in range(120):
+        state, _ = sample_approach_state(reset(sample_scenario(seed, base)), rng)
+        f = renderer.render(state, rng)
+        kps = f.keypoints
+        assert f.image.shape == (256, 256, 3)
+        if kps["needle_tip"].visible:
+            assert near_or_behind(f, "needle", kps["needle_tip"].px)
+        if kps["needle_shadow_tip"].visible:
+            seen += 1
+            assert near_or_behind(f, "needle_shadow", kps["needle_shadow_tip"].px)
+    assert seen >= 10

@@ -31,11 +31,15 @@ TARGET_RGB = np.array([0.96, 0.90, 0.66])
 MARK_RGB = np.array([0.92, 0.95, 0.80])
 LIGHT_ONE = 128.0
 FIBRE_RGB = (255.0, 250.0, 232.0)  # the glowing end of the light fibre
+GLARE_RADIUS_PX = 18.0  # at 1024 px width
+SMOOTH_KERNEL = np.ones((3, 3), np.uint8)
 
 
 def raster(polys: list[np.ndarray], box: Box, convex: bool = False, dtype=np.uint8) -> np.ndarray:
     """Polygons (px) filled with 1 into a buffer covering ``box``."""
     buf = np.zeros((box.height, box.width), dtype)
+    if box.empty:
+        return buf
     for p in polys:
         ins.fill(buf, p - [box.x0, box.y0], 1, convex=convex)
     return buf
@@ -113,17 +117,20 @@ class FrameJob:
         img = cv2.multiply(self.albedo, light, scale=1.0 / LIGHT_ONE)
         if mark is not None:
             self._draw_mark(img, light, mark)
-        tip_px = cam.project(st.light_tip_mm)[0]
-        if np.all(np.isfinite(tip_px)):
-            u, v = int(np.clip(tip_px[0], 0, self.W - 1)), int(np.clip(tip_px[1], 0, self.H - 1))
-            if window[v, u]:
-                ins.draw_glow(img, tip_px, 14.0, 0.55 * app.light_gain, window)
-        layers = far_to_near(self.layers())
+        layers = far_to_near([la for la in self.layers() if not la.bbox.empty])  # out of the image: skip
         for layer in layers:
             layer.draw(img)
             b = layer.bbox
             roi = img[b.slices]
+            # Soften the strips' seams and the silhouette's staircase edge (optics are not that sharp).
+            rim = cv2.dilate(layer.silhouette, SMOOTH_KERNEL) > 0
+            np.copyto(roi, cv2.blur(roi, (3, 3)), where=rim[..., None])
             roi[~window[b.slices]] = 0
+        tip_px = cam.project(st.light_tip_mm)[0]
+        if np.all(np.isfinite(tip_px)):
+            u, v = int(np.clip(tip_px[0], 0, self.W - 1)), int(np.clip(tip_px[1], 0, self.H - 1))
+            if window[v, u]:  # glare of the fibre tip, over whatever lies around it
+                ins.draw_glow(img, tip_px, GLARE_RADIUS_PX * self.W / 1024, 0.45 * app.light_gain, window)
 
         masks = {name: np.zeros((self.H, self.W), bool) for name in MASK_CLASSES}
         nearer = np.zeros((self.H, self.W), np.uint8)

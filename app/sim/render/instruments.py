@@ -74,8 +74,8 @@ def draw_shaft(img: np.ndarray, camera: Camera, base_mm: np.ndarray, tip_mm: np.
         spec = np.clip(np.sum(n * h, -1), 0, None) ** material.gloss_exp * material.specular
         colour = colour + E[:, None, None] * (0.55 * diffuse[..., None] * material.rgb + spec[..., None])
     rgb = np.broadcast_to(tone_map(colour), (n_seg, N_STRIPS, 3)).tolist()
-    if cap_px is not None:
-        fill(img, cap_px, cap_rgb if cap_rgb is not None else (0.8 * np.mean(rgb[-1], axis=0)).tolist())
+    if cap_px is not None and cap_rgb is None:  # a metal end shows where the shaft does not cover it
+        fill(img, cap_px, (0.8 * np.mean(rgb[-1], axis=0)).tolist())
     # All quads at once in fixed point: (segments, strips, 4 corners, 2).
     fixed = to_fixed(surf_px)
     quads = np.stack([fixed[:-1, :-1], fixed[1:, :-1], fixed[1:, 1:], fixed[:-1, 1:]], axis=2)
@@ -83,6 +83,8 @@ def draw_shaft(img: np.ndarray, camera: Camera, base_mm: np.ndarray, tip_mm: np.
         row, colours = quads[k], rgb[k]
         for j in range(N_STRIPS):
             cv2.fillConvexPoly(img, row[j], colours[j], cv2.LINE_8, SHIFT)
+    if cap_px is not None and cap_rgb is not None:  # a glowing end (the light fibre) shows whole
+        fill(img, cap_px, cap_rgb)
     if bevel:
         _draw_bevel(img, camera, base_mm, tip_mm, radius_mm, light)
 
@@ -106,7 +108,7 @@ def _glow_sprite(radius_px: float) -> np.ndarray:
     r = int(np.ceil(8 * radius_px))
     yy, xx = np.mgrid[-r: r + 1, -r: r + 1].astype(np.float32)
     d2 = (xx**2 + yy**2) / radius_px**2
-    g = np.exp(-d2) + 0.25 * np.exp(-d2 / 6.0)
+    g = np.exp(-d2) + 0.4 * np.exp(-d2 / 8.0)
     return g[..., None] * np.array([255.0, 245.0, 225.0], np.float32)
 
 
