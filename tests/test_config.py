@@ -1,6 +1,7 @@
 import json
 
 import pytest
+from pydantic import ValidationError
 
 from app.cli import main
 from app.config import ScenarioConfig, ScenarioError, dump_scenario, load_scenario, parse_scenario
@@ -25,7 +26,7 @@ def test_round_trip(tmp_path, suffix):
 
 def test_frozen_and_unknown_fields():
     c = ScenarioConfig()
-    with pytest.raises(Exception):
+    with pytest.raises(ValidationError):
         c.eye = None  # type: ignore[misc]
     with pytest.raises(ScenarioError, match="colour"):
         parse_scenario({"eye": {"colour": "blue"}})

@@ -66,9 +66,9 @@ def move_instrument(
             lo, hi = (mid, hi) if gap(mid) > 0.0 else (lo, mid)
         target = Pose(*(a + lo * (b - a) for a, b in zip(pose.as_tuple(), target.as_tuple(), strict=True)))
         touched, reason = True, "retina contact"
-    elif gap(1.0) <= 0.0:  # already touching: only motions that do not go deeper are allowed
-        if gap(1.0) < gap(0.0):
-            target, touched, reason = pose, True, "retina contact"
+    elif gap(1.0) <= 0.0 and gap(1.0) < gap(0.0):
+        # Already touching: only motions that do not go deeper are allowed.
+        target, touched, reason = pose, True, "retina contact"
     if reason is None:
         return wanted, cmd, False, None
     applied = NeedleCommand(
