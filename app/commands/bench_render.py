@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import time
 
 import cv2
@@ -29,12 +30,15 @@ def run(args: argparse.Namespace) -> int:
     states = [sample_approach_state(reset(sample_scenario(args.seed + i)), rng)[0] for i in range(min(args.n, 20))]
     renderer = Renderer()
     renderer.render(states[0])  # warm the per-camera cache: the benchmark times steady-state frames
-    times_ms = []
+    wall_ms, cpu_ms = [], []
     for i in range(args.n):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         renderer.render(states[i % len(states)])
-        times_ms.append(1000 * (time.perf_counter() - t0))
+        wall_ms.append(1000 * (time.perf_counter() - t0))
+        cpu_ms.append(1000 * (time.process_time() - c0))
     h, w = states[0].scene.camera.height_px, states[0].scene.camera.width_px
-    print(f"render {w}x{h}, {args.n} frames, 1 thread: median {np.median(times_ms):.1f} ms, "
-          f"p95 {np.percentile(times_ms, 95):.1f} ms")
+    # Wall time suffers when other processes share the core; process CPU time (all threads) is what one frame costs.
+    print(f"render {w}x{h}, {args.n} frames, 1 thread: median {np.median(wall_ms):.1f} ms, "
+          f"p95 {np.percentile(wall_ms, 95):.1f} ms wall; median {np.median(cpu_ms):.1f} ms, "
+          f"p95 {np.percentile(cpu_ms, 95):.1f} ms CPU (load average {os.getloadavg()[0]:.1f})")
     return 0

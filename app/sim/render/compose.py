@@ -123,9 +123,8 @@ class FrameJob:
             b = layer.bbox
             roi = img[b.slices]
             # Soften the strips' seams and the silhouette's staircase edge (optics are not that sharp).
-            rim = cv2.dilate(layer.silhouette, SMOOTH_KERNEL) > 0
-            np.copyto(roi, cv2.blur(roi, (3, 3)), where=rim[..., None])
-            roi[~window[b.slices]] = 0
+            cv2.copyTo(cv2.blur(roi, (3, 3)), cv2.dilate(layer.silhouette, SMOOTH_KERNEL), roi)
+            cv2.bitwise_and(roi, self.view.window_rgb[b.slices], dst=roi)  # black beyond the limbus
         tip_px = cam.project(st.light_tip_mm)[0]
         if np.all(np.isfinite(tip_px)):
             u, v = int(np.clip(tip_px[0], 0, self.W - 1)), int(np.clip(tip_px[1], 0, self.H - 1))
@@ -165,7 +164,9 @@ class FrameJob:
             return
         cast = raster(polys, b) * np.uint8(round(255 * self.app.shadow_depth))
         cast[margin[b.slices] < 0.0] = 0  # no direct light there, nothing to block
-        soft = cv2.GaussianBlur(cast, (0, 0), sigma)
+        # Two box blurs ≈ a Gaussian of σ (w = √(6σ² + 1)), at a cost independent of σ.
+        w = 2 * int(round(np.sqrt(6 * sigma**2 + 1) / 2)) + 1
+        soft = cv2.blur(cv2.blur(cast, (w, w)), (w, w))
         keep = cv2.cvtColor(255 - soft, cv2.COLOR_GRAY2RGB)
         roi = light[b.slices]
         roi[:] = cv2.multiply(roi, keep, scale=1.0 / 255.0)

@@ -35,6 +35,7 @@ class View:
     arc_mm: np.ndarray
     visible_arc_mm: float
     vignette_r2: np.ndarray
+    window_rgb: np.ndarray  # (H, W, 3) uint8, 255 inside the window: a mask for cv2 bit operations
 
 
 def _retina_hits(camera: Camera, uv_px: np.ndarray, radius_mm: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -78,7 +79,8 @@ def build_view(camera: Camera, radius_mm: float, limbus_z_mm: float, limbus_radi
     coarse = _grid(W, H, COARSE_FACTOR)
     coarse_hits = np.nan_to_num(_retina_hits(camera, coarse, radius_mm)[0]).astype(np.float32)
     r = np.hypot(coarse[..., 0] - W / 2, coarse[..., 1] - H / 2) / (0.5 * np.hypot(W, H))
-    return View(window, coarse_hits, arc, visible, (r**2).astype(np.float32))
+    window_rgb = np.repeat((window * np.uint8(255))[..., None], 3, axis=2)
+    return View(window, coarse_hits, arc, visible, (r**2).astype(np.float32), window_rgb)
 
 
 def map_texture(view: View, texture: np.ndarray) -> np.ndarray:
