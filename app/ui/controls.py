@@ -20,12 +20,7 @@ class SessionControls:
         self.stop = gui.add_button("STOP", color="red", icon=viser.Icon.HAND_STOP,
                                    hint="Halt all motion now (anyone may press it)")
         self.stop.on_click(guard(lambda e: self._stop(e), anyone=True))
-        with gui.add_folder("Control"):
-            self.holder = gui.add_markdown("Control: nobody")
-            self.take = gui.add_button("Take control", icon=viser.Icon.STEERING_WHEEL)
-            self.take.on_click(guard(self._take, anyone=True))
-            self.release = gui.add_button("Release control")
-            self.release.on_click(guard(self._release, anyone=True))
+        self.holder = gui.add_markdown("Control: nobody")
         with gui.add_folder("Approach"):
             self.step = gui.add_button("Step", icon=viser.Icon.PLAYER_TRACK_NEXT)
             self.step.on_click(guard(lambda e: loop.step_once()))
@@ -35,13 +30,21 @@ class SessionControls:
             self.pause.on_click(guard(lambda e: loop.pause()))
             self.reset = gui.add_button("Reset", icon=viser.Icon.REFRESH)
             self.reset.on_click(guard(lambda e: loop.reset()))
-            self.speed = gui.add_slider("Speed (steps/s)", min=1, max=MAX_SPEED_STEPS_PER_S / 2, step=1,
+            self.speed = gui.add_slider("Speed (steps per s)", min=1, max=MAX_SPEED_STEPS_PER_S / 2, step=1,
                                         initial_value=loop.steps_per_s)
             self.speed.on_update(guard(self._speed, revert=self._show_speed))
             self.perception = gui.add_dropdown("Perception", PERCEPTIONS, initial_value=s.perceiver.kind)
             self.perception.on_update(guard(self._perception, revert=self.show_kinds))
             self.controller = gui.add_dropdown("Controller", CONTROLLERS, initial_value=s.controller.name)
             self.controller.on_update(guard(self._controller, revert=self.show_kinds))
+
+    def add_lock_folder(self, gui: viser.GuiApi) -> None:
+        """Take / release control (a separate folder, lower down the panel)."""
+        with gui.add_folder("Control"):
+            self.take = gui.add_button("Take control", icon=viser.Icon.STEERING_WHEEL)
+            self.take.on_click(self.guard(self._take, anyone=True))
+            self.release = gui.add_button("Release control")
+            self.release.on_click(self.guard(self._release, anyone=True))
 
     # -- handlers ----------------------------------------------------------------------------
     def _stop(self, event) -> None:

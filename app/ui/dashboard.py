@@ -24,7 +24,7 @@ from app.ui.status import PlotsPanel, StatusPanel
 from app.ui.target_panel import TargetPanel
 
 # Viewer camera poses in mm: an oblique overview, and (almost) straight down like the microscope.
-OVERVIEW_CAMERA = ((0.0, -34.0, 24.0), (0.0, 0.0, -3.0))
+OVERVIEW_CAMERA = ((0.0, -27.0, 19.0), (0.0, 0.0, -4.0))
 MICROSCOPE_CAMERA = ((0.0, -0.01, 48.0), (0.0, 0.0, -12.0))
 
 
@@ -36,13 +36,17 @@ class Dashboard:
         gui = server.gui
         gui.configure_theme(control_width="large", show_share_button=False, show_logo=False)
         server.scene.set_up_direction("+z")
+        # No HDRI and no shadow maps: both cost a software-rendered (GPU-less) browser seconds.
+        server.scene.configure_environment_map(hdri=None)
+        server.scene.configure_default_lights(cast_shadow=False)
         self.scene3d = Scene3D(server.scene)
         self.controls = SessionControls(server, loop, guard)
-        self.status = StatusPanel(gui)
         self.microscope = MicroscopePanel(gui, on_toggle=self.mark_dirty)
+        self.status = StatusPanel(gui)
         self.plots = PlotsPanel(gui)
         self.light = LightPanel(server, loop, guard)
         self.target = TargetPanel(server, loop, guard)
+        self.controls.add_lock_folder(gui)
         self.episode = EpisodePanel(server, loop, guard, self._show_replay, self._frame_of)
         with gui.add_folder("View", expand_by_default=False):
             gui.add_button("Microscope view (top)").on_click(lambda e: self._camera(e.client, MICROSCOPE_CAMERA))

@@ -11,13 +11,16 @@ import math
 import numpy as np
 import viser
 
-from app.geometry.shadow import shaft_shadow_outline
-from app.sim.observe import needle_shadow_tip_mm, target_shadow_mm
+from app.geometry.shadow import ray_sphere_far, shaft_shadow_outline
+from app.sim.observe import lit, needle_shadow_tip_mm, target_shadow_mm
 from app.sim.state import SimState
 
 TRAIL_MAX_POINTS = 2000  # enough for a whole approach; older points drop off
 CONE_SEGMENTS = 32
 Z_AXIS = np.array([0.0, 0.0, 1.0])
+# Shadow maps cost a software-rendered browser seconds per frame; the shadows that matter here are
+# the computed ones drawn on the retina.
+NO_SHADOW = {"cast_shadow": False, "receive_shadow": False}
 
 COLORS = {
     "globe": (235, 190, 170),
@@ -75,33 +78,32 @@ class Scene3D:
         self._config = None
         self._nodes: dict[str, object] = {}
         self._trail = None
+        self._shadow = None
 
     # -- static parts -------------------------------------------------------------------------
     def _build(self, state: SimState) -> None:
         sc, cfg, s = state.scene, state.config, self.scene
         R = sc.eye_radius_mm
         s.add_icosphere("/eye/globe", radius=R, color=COLORS["globe"], subdivisions=4,
-                        opacity=0.18, side="double", cast_shadow=False, receive_shadow=False)
+                        opacity=0.18, side="double", **NO_SHADOW)
         s.add_line_segments("/eye/limbus", circle_segments(sc.limbus_radius_mm, sc.limbus_z_mm),
                             COLORS["limbus"], thickness=3.0, thickness_units="screen")
         s.add_line_segments("/eye/equator", circle_segments(R, 0.0), (150, 150, 150),
                             thickness=1.0, thickness_units="screen")
         for name, p in (("needle", sc.needle_rcm_mm), ("light", sc.light_rcm_mm)):
-            s.add_icosphere(f"/eye/trocar_{name}", radius=0.45, color=COLORS["trocar"], position=p)
+            s.add_icosphere(f"/eye/trocar_{name}", radius=0.45, color=COLORS["trocar"], position=p, **NO_SHADOW)
         n = self._nodes
         n["needle"] = s.add_cylinder("/eye/needle", radius=sc.needle_radius_mm, height=1.0,
-                                     color=COLORS["needle"])
+                                     color=COLORS["needle"], **NO_SHADOW)
         n["light"] = s.add_cylinder("/eye/light", radius=sc.light_radius_mm, height=1.0,
-                                    color=COLORS["light"])
-        verts, faces = cone_mesh(cfg.light.cone_half_angle_deg, R)
-        n["cone"] = s.add_mesh_simple("/eye/light_cone", verts, faces, color=COLORS["cone"],
-                                      opacity=0.15, side="double", cast_shadow=False,
-                                      receive_shadow=False)
-        n["light_tip"] = s.add_icosphere("/eye/light_tip", radius=0.3, color=(255, 250, 200))
-        n["target"] = s.add_icosphere("/eye/target", radius=cfg.target.radius_mm, color=COLORS["target"])
-        n["target_shadow"] = s.add_icosphere("/eye/target_shadow", radius=0.2, color=COLORS["shadow"])
+                                    color=COLORS["light"], **NO_SHADOW)
+        self._cone_pose = None
+        n["light_tip"] = s.add_icosphere("/eye/light_tip", radius=0.3, color=(255, 250, 200), **NO_SHADOW)
+        n["target"] = s.add_icosphere("/eye/target", radius=max(cfg.target.radius_mm, 0.3),
+                                      color=COLORS["target"], **NO_SHADOW)
+        n["target_shadow"] = s.add_icosphere("/eye/target_shadow", radius=0.2, color=COLORS["shadow"], **NO_SHADOW)
         n["needle_shadow_tip"] = s.add_icosphere("/eye/needle_shadow_tip", radius=0.15,
-                                                 color=COLORS["shadow"])
+                                                 color=COLORS["shadow"], **NO_SHADOW)
         self._config = cfg
 
     # -- moving parts -------------------------------------------------------------------------
@@ -127,21 +129,31 @@ class Scene3D:
         tip, light = state.needle_tip_mm, state.light_tip_mm
         self._place_shaft(n["needle"], sc.needle_rcm_mm, tip)
         self._place_shaft(n["light"], sc.light_rcm_mm, light)
-        n["cone"].position = tuple(light)
-        n["cone"].wxyz = tuple(wxyz_z_to(state.light.axis()))
+        if state.light != self._cone_pose:  # the cone reaches as far as the retina along the axis
+            self._cone_pose = state.light
+            reach = float(ray_sphere_far(light, state.light.axis(), sc.eye_radius_mm))
+            verts, faces = cone_mesh(state.config.light.cone_half_angle_deg, max(reach, 0.5))
+            n["cone"] = self.scene.add_mesh_simple(
+                "/eye/light_cone", verts, faces, color=COLORS["cone"], opacity=0.25, side="double",
+                position=tuple(light), wxyz=tuple(wxyz_z_to(state.light.axis())), **NO_SHADOW)
         n["light_tip"].position = tuple(light)
         n["target"].position = tuple(state.target_mm)
-        n["target"].radius = state.config.target.radius_mm
+        n["target"].radius = max(state.config.target.radius_mm, 0.3)  # visible at overview zoom
         ts = target_shadow_mm(state)
         n["target_shadow"].position = tuple(ts)
         n["target_shadow"].visible = state.target_type == "floating"
         n["needle_shadow_tip"].position = tuple(needle_shadow_tip_mm(state))
         outline = shaft_shadow_outline(light, sc.needle_rcm_mm, tip, sc.needle_radius_mm, sc.eye_radius_mm)
         centre = outline[:, 0]
+        # Only where a shadow can be: on the lit retina below the limbus (not on the sclera above).
         centre = centre[np.all(np.isfinite(centre), axis=-1)]
+        centre = centre[(centre[:, 2] < sc.limbus_z_mm) & lit(state, centre)]
         if len(centre) >= 2:
-            self.scene.add_line_segments("/eye/needle_shadow", polyline_segments(centre),
-                                         COLORS["shadow"], thickness=4.0, thickness_units="screen")
+            self._shadow = self.scene.add_line_segments(
+                "/eye/needle_shadow", polyline_segments(centre), COLORS["shadow"], thickness=4.0,
+                thickness_units="screen")
+        elif self._shadow is not None:
+            self._shadow.visible = False
         if not self.trail_mm or np.linalg.norm(self.trail_mm[-1] - tip) > 1e-6:
             self.trail_mm.append(tip.copy())
             del self.trail_mm[:-TRAIL_MAX_POINTS]
