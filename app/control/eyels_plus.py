@@ -26,7 +26,9 @@ from app.sim.state import NeedleCommand
 ESCAPE_RETRACT_STEPS = 6
 DEFAULT_TIP_PX_PER_MM = 30.0  # before the first insertion shows it
 DEFAULT_DIFF_PX_PER_DEG = 8.0  # change of d_lp_esp − d_lp_ts per degree up, before measured
-SAFETY_MARGIN_MM = 0.04
+SAFETY_MARGIN_MM = 0.05
+RECOVER_AFTER_FRAMES = 40  # new frames without a repeat before a halved step doubles again
+ENABLING_APPROACH = 0.3  # shadow enabling keeps the tip this many σ_close short of the target
 LAND_CLEARANCE_MM = (0.07, 0.06)  # estimated clearance accepted at hand-off: [min, standoff + this]
 
 
@@ -44,7 +46,9 @@ class EyeLSPlusController(PaperController):
         super().reset()
         self._prev: tuple[Measures, NeedleCommand] | None = None
         self.tip_px_per_mm = DEFAULT_TIP_PX_PER_MM
+        self._tip_measured = False
         self.gap_px_per_mm_ins: float | None = None  # Δgap per mm of insertion (k·sin θv)
+        self._q_gap_px = math.inf  # the tip–shadow gap when that was last measured
         self.diff_px_per_deg = DEFAULT_DIFF_PX_PER_DEG
         self._best = math.inf
         self._since_best = 0
@@ -57,17 +61,19 @@ class EyeLSPlusController(PaperController):
             return
         pm, cmd = self._prev
         c = self.config
-        pure_r = abs(cmd.dr_mm) > 0.2 * c.step_r_mm and abs(cmd.dv_deg) < 0.05 * c.step_v_deg \
-            and abs(cmd.dh_deg) < 0.5 * c.step_h_deg
+        # A horizontal turn keeps the tip's height, so only ΔV must be (nearly) absent.
+        pure_r = abs(cmd.dr_mm) > 0.2 * c.step_r_mm and abs(cmd.dv_deg) < 0.1 * c.step_v_deg
         if pure_r:
             moved = abs(pm.ahead_px - m.ahead_px) / abs(cmd.dr_mm)
-            if moved > 1.0:
-                self.tip_px_per_mm = 0.5 * self.tip_px_per_mm + 0.5 * moved
+            if moved > 1.0:  # the first measurement replaces the default guess
+                self.tip_px_per_mm = moved if not self._tip_measured else 0.5 * self.tip_px_per_mm + 0.5 * moved
+                self._tip_measured = True
             if pm.d_n_ns_px is not None and m.d_n_ns_px is not None and m.d_n_ns_px > 0:
                 q = (pm.d_n_ns_px - m.d_n_ns_px) / cmd.dr_mm
-                if q > 0.5:
+                if q > 0.5:  # the latest counts most: the gap is only linear in height near the retina
                     self.gap_px_per_mm_ins = q if self.gap_px_per_mm_ins is None \
-                        else 0.5 * self.gap_px_per_mm_ins + 0.5 * q
+                        else 0.3 * self.gap_px_per_mm_ins + 0.7 * q
+                    self._q_gap_px = m.d_n_ns_px
         if abs(cmd.dv_deg) > 0.2 * c.step_v_deg and pm.d_lp_esp_px is not None and m.d_lp_esp_px is not None:
             j = (m.d_lp_esp_px - pm.d_lp_esp_px) / cmd.dv_deg
             if 0.5 < j < 500:
@@ -92,6 +98,9 @@ class EyeLSPlusController(PaperController):
         m = self.inferred_overlap(f, measure(f))
         self._learn(m)
         self._track_cycle(f)
+        if self.step_scale < 1.0 and len(self._visited) > RECOVER_AFTER_FRAMES:  # the cycle is over
+            self.step_scale = min(1.0, 2 * self.step_scale)
+            self._visited.clear()
         d = self._escape_or_rules(f, m)
         if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != "stuck":
             d = replace(d, command=d.command.scaled(self.step_scale))
@@ -137,13 +146,25 @@ class EyeLSPlusController(PaperController):
             dh = self._probe_sign * c.step_h_deg
         to_close = (m.ahead_px - 0.7 * c.sigma_close_px) / self.tip_px_per_mm
         if not m.trocar_based:
-            return Decision("horizontal_alignment", None,
-                            NeedleCommand(_clip(max(to_close, 0.0), c.step_r_mm), dh, 0.0), m.numbers(),
+            near = abs(m.angle_deg) <= 3 * c.sigma_align_ang_deg  # no blind insertion far off heading
+            dr = _clip(max(to_close, 0.0), c.step_r_mm) if near else 0.0
+            # Shadow enabling alongside, once the tip is over the target's lit neighbourhood.
+            blind_ok = near and m.d_n_ns_px is None and m.d_n_t_px <= 1.5 * c.sigma_close_px
+            dv = -c.step_v_deg if blind_ok and f.target_shadow_px is not None else 0.0
+            return Decision("horizontal_alignment", None, NeedleCommand(dr, dh, dv), m.numbers(),
                             "No trocar estimate yet: turning a little to locate it while approaching.")
-        if abs(m.angle_deg) > c.sigma_align_ang_deg:  # shadow cues assume the needle heads at the target
-            return Decision("horizontal_alignment", None,
-                            NeedleCommand(_clip(max(to_close, 0.0), c.step_r_mm), dh, 0.0), m.numbers(),
-                            f"Needle heads {m.angle_deg:+.1f}° off the target: rotating while approaching.")
+        heading_ok = abs(m.angle_deg) <= c.sigma_align_ang_deg
+        near = abs(m.angle_deg) <= 3 * c.sigma_align_ang_deg  # close enough for the shadow cues
+        if not near and m.d_n_ns_px is None:
+            # Far off heading and no shadow yet: shadow enabling runs alongside the turn, with the
+            # insertion only holding the tip's distance from the trocar in the image (its depth
+            # drops by rotation, while it stays where it is seen).
+            c_px, n_px = f.needle_trocar_px, f.needle_tip_px
+            radial_px = math.hypot(*(f.target_px - c_px)) - math.hypot(*(n_px - c_px)) - 0.7 * c.sigma_close_px
+            dr = _clip(radial_px / self.tip_px_per_mm, c.step_r_mm)
+            dv = -c.step_v_deg if f.target_shadow_px is not None else 0.0
+            return Decision("horizontal_alignment", None, NeedleCommand(dr, dh, dv), m.numbers(),
+                            f"Needle heads {m.angle_deg:+.1f}° off the target: rotating horizontally.")
         if f.target_shadow_px is None:
             return self.light_correction(m, "The target's shadow is not lit: move the light over the target.")
         h = self.height_mm(m)
@@ -160,8 +181,14 @@ class EyeLSPlusController(PaperController):
             if m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(f, m, c.collinear_sin):
                 return self.light_correction(
                     m, "The needle shadow hides under the needle: move the light to separate them.")
+            # Insertion descends far faster than rotation: bring the tip closer before the shadow.
+            to_near = (m.ahead_px - ENABLING_APPROACH * c.sigma_close_px) / self.tip_px_per_mm
+            if m.d_n_t_px > 1.5 * c.sigma_close_px:  # not over the target's lit area yet: no blind descent
+                return Decision("horizontal_alignment", None,
+                                NeedleCommand(_clip(to_near, c.step_r_mm), dh, 0.0), m.numbers(),
+                                "Approaching the target before bringing the shadow out.")
             return Decision("shadow_enabling", "a",
-                            NeedleCommand(_clip(to_close, c.step_r_mm), dh, -c.step_v_deg), m.numbers(),
+                            NeedleCommand(_clip(to_near, c.step_r_mm), dh, -c.step_v_deg), m.numbers(),
                             "No needle shadow yet: rotating down while keeping the tip near the target.")
         if m.d_lp_esp_px is None or (m.esp_sin is not None and m.esp_sin < c.collinear_sin):
             return self.light_correction(
@@ -181,11 +208,22 @@ class EyeLSPlusController(PaperController):
             dr = _clip(to_close, c.step_r_mm)
         else:
             dr = 0.0
+        if h is not None and dr > 0:  # never let one insertion take the tip below the stand-off band
+            cos_v = min(self.tip_px_per_mm / c.image_px_per_mm, 0.98)
+            drop_ok = h - (c.needle_radius_mm + 0.5 * c.standoff_mm)
+            dr = min(dr, max(drop_ok, 0.0) / math.sqrt(1.0 - cos_v * cos_v))
         situation = "d" if aligned else ("c" if diff > 0 else "b")
         phase = "insertion" if aligned else "shadow_alignment"
+        if not heading_ok:  # still turning: no insertion past σ_close yet, none at all far off
+            dr = min(dr, max(_clip(to_close, c.step_r_mm), 0.0)) if near else 0.0
         why = {"d": "Shadow trajectory on the target shadow: inserting, correcting as it goes.",
                "c": "Trajectory passes above the target: rotating down (proportional step).",
                "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
+        stale = k is None or self._q_gap_px > 2.0 * m.d_n_ns_px + 10.0
+        if retinal and stale and aligned and abs(dr) < 0.3 * c.step_r_mm:
+            # The stand-off needs k, which only a pure insertion shows: probe by backing off a little.
+            dr, dh, dv = -0.5 * c.step_r_mm, 0.0, 0.0
+            why = "Measuring how the tip–shadow gap follows an insertion (backing off a little)."
         return Decision(phase, situation, NeedleCommand(dr, dh, dv), {**m.numbers(), "v_error_px": diff}, why)
 
     def plus_landing(self, f: Features, m: Measures, h: float | None) -> Decision | None:
