@@ -20,7 +20,7 @@ from app.perception.pipeline import PERCEPTIONS
 from app.sim.sampling import sample_scenario
 from app.ui.dashboard import Dashboard
 from app.ui.loop import SessionLoop
-from app.ui.ports import exposure_warning, free_port
+from app.ui.ports import check_port, exposure_warning, free_port
 
 DEFAULT_HOST, DEFAULT_PORT = "127.0.0.1", 8080
 
@@ -90,6 +90,7 @@ def start_dashboard(args: argparse.Namespace) -> tuple[viser.ViserServer, Dashbo
 
 
 def serve(args: argparse.Namespace) -> int:
+    check_port(args.port)  # a bad flag is refused in every mode
     if args.headless:
         return run_headless(args)
     server, dashboard = start_dashboard(args)

@@ -24,6 +24,7 @@ DISTANCES = (  # decision number → plot label
     ("d_lp_ts_px", "d(lp→ts) px"),
     ("d_n_ns_px", "needle–shadow gap px"),
 )
+STEP_AXIS = {"x": uplot.Scale(time=False)}  # steps, not UNIX timestamps (uPlot's default)
 PLOT_COLORS = ("#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4")
 
 
@@ -83,12 +84,12 @@ class PlotsPanel:
                 (empty, empty, empty),
                 (uplot.Series(label="step"), _series("tip z mm", PLOT_COLORS[0]),
                  _series("target z mm", PLOT_COLORS[1])),
-                title="Tip depth vs target depth", aspect=1.6)
+                title="Tip depth vs target depth", aspect=1.6, scales=STEP_AXIS)
             self.dist = gui.add_uplot(
                 (empty, *(np.full(1, np.nan) for _ in DISTANCES)),
                 (uplot.Series(label="step"),
                  *(_series(lbl, c) for (_, lbl), c in zip(DISTANCES, PLOT_COLORS, strict=True))),
-                title="Distances (px)", aspect=1.6)
+                title="Distances (px)", aspect=1.6, scales=STEP_AXIS)
 
     def show(self, session: Session, records: list[StepRecord]) -> None:
         """Plot ``records`` (the live history, or a replay up to the step shown)."""

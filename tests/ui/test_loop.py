@@ -1,0 +1,81 @@
+import time
+
+import pytest
+
+from app.config import ScenarioConfig
+from app.errors import UserError
+from app.eval.session import Session
+from app.sim.state import LightCommand
+from app.ui.loop import SessionLoop
+from app.ui.targets import lifted_target, retina_point_of
+
+
+def make_loop(speed: float = 200.0) -> SessionLoop:
+    return SessionLoop(Session(ScenarioConfig(), stop_on_light_correction=False), steps_per_s=speed)
+
+
+def test_step_once_steps_and_tells_listeners():
+    loop = make_loop()
+    heard = []
+    loop.subscribe(heard.append)
+    loop.step_once()
+    loop.step_once()
+    assert len(loop.session.history) == 2 and heard == ["step", "step"]
+
+
+def test_stop_halts_autorun_at_once():
+    loop = make_loop(speed=100.0)
+    assert loop.run()
+    deadline = time.monotonic() + 5
+    while len(loop.session.history) < 5 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    loop.stop()
+    n = len(loop.session.history)
+    assert not loop.running and loop.stopped
+    time.sleep(0.2)  # 20 steps' worth at this speed
+    assert len(loop.session.history) == n
+    loop.join(1.0)
+
+
+def test_step_is_refused_while_autorun_is_on():
+    loop = make_loop(speed=5.0)
+    loop.run()
+    try:
+        with pytest.raises(UserError, match="pause"):
+            loop.step_once()
+    finally:
+        loop.stop()
+
+
+def test_speed_outside_the_range_is_refused():
+    loop = make_loop()
+    with pytest.raises(UserError, match="steps_per_s"):
+        loop.steps_per_s = 0.0
+    assert loop.steps_per_s == 200.0
+
+
+def test_the_light_never_goes_below_the_target():
+    loop = make_loop()
+    loop.set_target(lifted_target(retina_point_of(loop.session.state), 6.0, 12.0, 0.25))
+    before = loop.session.state
+    assert before.light_tip_mm[2] > before.target_mm[2]
+    result = loop.move_light(LightCommand(dr_mm=8.0))  # deeper along its axis, past the target's depth
+    assert result.clipped == "light must stay above the target"
+    assert loop.session.state.light == before.light
+    ok = loop.move_light(LightCommand(dr_mm=1.0))  # a small move that stays above is applied
+    assert ok.clipped is None and loop.session.state.light.r_mm == before.light.r_mm + 1.0
+
+
+def test_run_until_done_lands_the_default_scenario():
+    loop = make_loop()
+    assert loop.run_until_done() == "landed"
+    assert not loop.run()  # nothing left to run
+
+
+def test_reset_starts_a_fresh_episode():
+    loop = make_loop()
+    loop.step_once()
+    heard = []
+    loop.subscribe(heard.append)
+    loop.reset()
+    assert loop.session.history == [] and "reset" in heard
