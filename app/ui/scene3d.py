@@ -38,10 +38,10 @@ COLORS = {
 def wxyz_z_to(axis: np.ndarray) -> np.ndarray:
     """Quaternion (w, x, y, z) rotating +z onto the unit vector ``axis`` (3,)."""
     a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    w = 1.0 + a[2]
-    if w < 1e-9:  # axis = −z: half turn about x
-        return np.array([0.0, 1.0, 0.0, 0.0])
-    q = np.array([w, -a[1], a[0], 0.0])
+    if a[2] >= 0:  # the shortest arc from +z
+        q = np.array([1.0 + a[2], -a[1], a[0], 0.0])
+    else:  # the shortest arc from −z after a half turn about x (well conditioned near −z)
+        q = np.array([-a[1], 1.0 - a[2], 0.0, a[0]])
     return q / np.linalg.norm(q)
 
 
@@ -58,12 +58,22 @@ def polyline_segments(points_mm: np.ndarray) -> np.ndarray:
     return np.stack([p[:-1], p[1:]], axis=1)
 
 
-def cone_mesh(half_angle_deg: float, length_mm: float, n: int = CONE_SEGMENTS) -> tuple[np.ndarray, np.ndarray]:
-    """An open cone with its apex at the origin opening along +z: (vertices (n+1, 3), faces (n, 3))."""
-    rim_r = length_mm * math.tan(math.radians(half_angle_deg))
-    t = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
-    rim = np.stack([rim_r * np.cos(t), rim_r * np.sin(t), np.full_like(t, length_mm)], -1)
-    vertices = np.vstack([np.zeros((1, 3)), rim]).astype(np.float32)
+def cone_mesh(apex_mm: np.ndarray, axis: np.ndarray, half_angle_deg: float, eye_radius_mm: float,
+              n: int = CONE_SEGMENTS) -> tuple[np.ndarray, np.ndarray]:
+    """The illumination cone in world mm, each rim ray cut where it meets the retina.
+
+    Returns (vertices (n+1, 3), faces (n, 3)); vertex 0 is the apex (the light tip).
+    """
+    a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    u = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(a, u)
+    half = math.radians(half_angle_deg)
+    t = np.linspace(0.0, 2 * np.pi, n, endpoint=False)[:, None]
+    dirs = math.cos(half) * a + math.sin(half) * (np.cos(t) * u + np.sin(t) * v)
+    reach = ray_sphere_far(np.broadcast_to(apex_mm, dirs.shape), dirs, eye_radius_mm)
+    rim = apex_mm + np.nan_to_num(reach, nan=0.0)[:, None] * dirs
+    vertices = np.vstack([apex_mm[None], rim]).astype(np.float32)
     i = np.arange(n)
     faces = np.stack([np.zeros(n, dtype=np.int32), 1 + i, 1 + (i + 1) % n], -1).astype(np.int32)
     return vertices, faces
@@ -131,18 +141,21 @@ class Scene3D:
         self._place_shaft(n["light"], sc.light_rcm_mm, light)
         if state.light != self._cone_pose:  # the cone reaches as far as the retina along the axis
             self._cone_pose = state.light
-            reach = float(ray_sphere_far(light, state.light.axis(), sc.eye_radius_mm))
-            verts, faces = cone_mesh(state.config.light.cone_half_angle_deg, max(reach, 0.5))
+            verts, faces = cone_mesh(light, state.light.axis(), state.config.light.cone_half_angle_deg,
+                                     sc.eye_radius_mm)
             n["cone"] = self.scene.add_mesh_simple(
                 "/eye/light_cone", verts, faces, color=COLORS["cone"], opacity=0.25, side="double",
-                position=tuple(light), wxyz=tuple(wxyz_z_to(state.light.axis())), **NO_SHADOW)
+                **NO_SHADOW)
         n["light_tip"].position = tuple(light)
         n["target"].position = tuple(state.target_mm)
         n["target"].radius = max(state.config.target.radius_mm, 0.3)  # visible at overview zoom
         ts = target_shadow_mm(state)
         n["target_shadow"].position = tuple(ts)
         n["target_shadow"].visible = state.target_type == "floating"
-        n["needle_shadow_tip"].position = tuple(needle_shadow_tip_mm(state))
+        ns = needle_shadow_tip_mm(state)
+        n["needle_shadow_tip"].position = tuple(ns)
+        n["needle_shadow_tip"].visible = bool(np.all(np.isfinite(ns)) and lit(state, ns)
+                                              and ns[2] < sc.limbus_z_mm)
         outline = shaft_shadow_outline(light, sc.needle_rcm_mm, tip, sc.needle_radius_mm, sc.eye_radius_mm)
         centre = outline[:, 0]
         # Only where a shadow can be: on the lit retina below the limbus (not on the sclera above).

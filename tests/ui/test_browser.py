@@ -66,6 +66,9 @@ def test_run_lands_the_needle_on_the_default_scenario(page, dashboard):
     page.get_by_text("LANDED").first.wait_for(timeout=90_000)
     assert dashboard.loop.session.outcome == "landed"
     assert steps_shown(page) == len(dashboard.loop.session.history) > 0
+    # For the screenshot: the microscope image and the status under it.
+    page.get_by_text("Microscope", exact=True).first.evaluate("e => e.scrollIntoView({block: 'start'})")
+    page.wait_for_timeout(500)
 
 
 def test_click_on_the_retina_places_a_target(page, dashboard):
@@ -125,3 +128,27 @@ def test_a_watcher_sees_but_cannot_steer_and_can_stop(browser, page, dashboard):
         watcher.get_by_text("Status: STOPPED").wait_for(timeout=30_000)
     finally:
         watcher.close()
+
+
+def test_record_replay_and_export_a_video(page, dashboard, tmp_path):
+    dashboard.episode.out_dir = tmp_path
+    page.get_by_text("Episode", exact=True).click()  # open the folder
+    page.get_by_text("Record", exact=True).click()
+    wait_for(lambda: dashboard.episode.recorder.recording, what="recording to start")
+    for n in (1, 2, 3):
+        page.get_by_role("button", name="Step").click()
+        wait_for(lambda n=n: steps_shown(page) == n, what=f"Steps: {n}")
+    page.get_by_role("button", name="Export microscope video").click()
+    page.get_by_text(re.compile(r"^Video: .*\(3 frames\)$")).wait_for(timeout=60_000)
+    videos = list((tmp_path / "videos").iterdir())
+    cap = cv2.VideoCapture(str(videos[0]))
+    frames = 0
+    while cap.read()[0]:
+        frames += 1
+    assert len(videos) == 1 and frames == 3
+    set_number(page, "Speed (steps per s)", 1)
+    page.get_by_role("button", name="Replay last recording").click()
+    page.get_by_text("Status: REPLAY").wait_for()
+    page.get_by_role("button", name="Stop replay").click()
+    page.get_by_text("Status: paused").wait_for()
+    assert len(dashboard.loop.session.history) == 3  # replay never moved the live session
