@@ -25,7 +25,7 @@ class ControllerConfig(BaseModel):
     # eyels+ only ------------------------------------------------------------------------------
     sigma_app_fine_px: float = Field(1.5, gt=0, le=500, description="eyels+: final overlap threshold.")
     standoff_mm: float = Field(
-        0.15, ge=0, le=3, description="eyels+: needle-surface clearance kept above a retinal target."
+        0.14, ge=0, le=3, description="eyels+: needle-surface clearance kept above a retinal target."
     )
     needle_radius_mm: float = Field(0.32, gt=0, le=1, description="eyels+: the instrument's radius.")
     image_px_per_mm: float = Field(

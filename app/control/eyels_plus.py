@@ -20,6 +20,7 @@ from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
 from app.control.paper import PaperController, shadow_hidden_by_needle
+from app.control.rls import RLS2
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -27,9 +28,10 @@ ESCAPE_RETRACT_STEPS = 6
 DEFAULT_TIP_PX_PER_MM = 30.0  # before the first insertion shows it
 DEFAULT_DIFF_PX_PER_DEG = 8.0  # change of d_lp_esp − d_lp_ts per degree up, before measured
 SAFETY_MARGIN_MM = 0.05
+MIN_SAMPLES = 3  # steps before a learned gain replaces the default
 RECOVER_AFTER_FRAMES = 40  # new frames without a repeat before a halved step doubles again
 ENABLING_APPROACH = 0.3  # shadow enabling keeps the tip this many σ_close short of the target
-LAND_CLEARANCE_MM = (0.07, 0.06)  # estimated clearance accepted at hand-off: [min, standoff + this]
+LAND_CLEARANCE_MM = (0.06, 0.05)  # estimated clearance accepted at hand-off: [min, standoff + this]
 
 
 def _clip(x: float, bound: float) -> float:
@@ -46,9 +48,13 @@ class EyeLSPlusController(PaperController):
         super().reset()
         self._prev: tuple[Measures, NeedleCommand] | None = None
         self.tip_px_per_mm = DEFAULT_TIP_PX_PER_MM
-        self._tip_measured = False
+        c = self.config
+        self._tip = RLS2((-DEFAULT_TIP_PX_PER_MM * c.step_r_mm, 0.0))  # Δahead per (ΔR, ΔV) in steps
+        self._gap = RLS2()  # Δ(tip–shadow gap) per (ΔR, ΔV) in steps
         self.gap_px_per_mm_ins: float | None = None  # Δgap per mm of insertion (k·sin θv)
         self._q_gap_px = math.inf  # the tip–shadow gap when that was last measured
+        self._probe: tuple[float, float, float] | None = None  # (Δgap/mm, tip px/mm, gap) of a back-off
+        self._probing = False
         self.diff_px_per_deg = DEFAULT_DIFF_PX_PER_DEG
         self._best = math.inf
         self._since_best = 0
@@ -57,39 +63,57 @@ class EyeLSPlusController(PaperController):
 
     # -- what the last step did to the image ----------------------------------------------------
     def _learn(self, m: Measures) -> None:
+        """Refine the image gains from what the last command did (ΔR, ΔV → Δahead, Δgap, Δesp)."""
         if self._prev is None:
             return
         pm, cmd = self._prev
         c = self.config
-        # A horizontal turn keeps the tip's height, so only ΔV must be (nearly) absent.
-        pure_r = abs(cmd.dr_mm) > 0.2 * c.step_r_mm and abs(cmd.dv_deg) < 0.1 * c.step_v_deg
-        if pure_r:
-            moved = abs(pm.ahead_px - m.ahead_px) / abs(cmd.dr_mm)
-            if moved > 1.0:  # the first measurement replaces the default guess
-                self.tip_px_per_mm = moved if not self._tip_measured else 0.5 * self.tip_px_per_mm + 0.5 * moved
-                self._tip_measured = True
-            if pm.d_n_ns_px is not None and m.d_n_ns_px is not None and m.d_n_ns_px > 0:
-                q = (pm.d_n_ns_px - m.d_n_ns_px) / cmd.dr_mm
-                if q > 0.5:  # the latest counts most: the gap is only linear in height near the retina
-                    self.gap_px_per_mm_ins = q if self.gap_px_per_mm_ins is None \
-                        else 0.3 * self.gap_px_per_mm_ins + 0.7 * q
-                    self._q_gap_px = m.d_n_ns_px
+        if cmd.dr_mm == 0.0 and cmd.dv_deg == 0.0:
+            return
+        if self._probing and cmd.dv_deg == 0.0 and cmd.dh_deg == 0.0 and cmd.dr_mm != 0.0 \
+                and pm.d_n_ns_px is not None and m.d_n_ns_px is not None:
+            # A pure back-off near the retina: the secant is exact where the gap is linear in height.
+            tip = abs(m.ahead_px - pm.ahead_px) / abs(cmd.dr_mm)
+            q = -(m.d_n_ns_px - pm.d_n_ns_px) / cmd.dr_mm
+            if q > 0.5 and tip > 0.5:
+                self._probe = (q, min(tip, 0.98 * c.image_px_per_mm), m.d_n_ns_px)
+        self._probing = False
+        x_r, x_v = cmd.dr_mm / c.step_r_mm, cmd.dv_deg / c.step_v_deg  # scaled for conditioning
+        self._tip.update(x_r, x_v, m.ahead_px - pm.ahead_px)
+        if self._tip.n >= MIN_SAMPLES:  # s·cos θv lies between a steep and a level needle
+            s_px = c.image_px_per_mm
+            self.tip_px_per_mm = min(max(-self._tip.theta[0] / c.step_r_mm, 0.15 * s_px), 0.98 * s_px)
+        if pm.d_n_ns_px is not None and m.d_n_ns_px is not None and m.d_n_ns_px > 0 and pm.d_n_ns_px > 0:
+            self._gap.update(x_r, x_v, m.d_n_ns_px - pm.d_n_ns_px)
+            q = -self._gap.theta[0] / c.step_r_mm
+            if self._gap.n >= MIN_SAMPLES and q > 0.5:
+                self.gap_px_per_mm_ins = q
+                self._q_gap_px = m.d_n_ns_px
         if abs(cmd.dv_deg) > 0.2 * c.step_v_deg and pm.d_lp_esp_px is not None and m.d_lp_esp_px is not None:
             j = (m.d_lp_esp_px - pm.d_lp_esp_px) / cmd.dv_deg
             if 0.5 < j < 500:
                 self.diff_px_per_deg = 0.5 * self.diff_px_per_deg + 0.5 * j
 
-    def gap_px_per_mm_height(self) -> float | None:
-        """k: tip–shadow gap per mm of tip height, once insertions have shown it."""
-        q = self.gap_px_per_mm_ins
-        if q is None:
+    def gap_px_per_mm_height(self, m: Measures) -> float | None:
+        """k: tip–shadow gap per mm of tip height (a fresh back-off probe, else the running fit)."""
+        if self.probe_fresh(m):
+            q, tip, _ = self._probe
+        elif self.gap_px_per_mm_ins is not None:
+            q, tip = self.gap_px_per_mm_ins, self.tip_px_per_mm
+        else:
             return None
-        cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
+        cos_v = min(tip / self.config.image_px_per_mm, 0.98)
         return q / math.sqrt(1.0 - cos_v * cos_v)
 
     def height_mm(self, m: Measures) -> float | None:
-        k = self.gap_px_per_mm_height()
+        k = self.gap_px_per_mm_height(m)
         return None if k is None or m.d_n_ns_px is None else m.d_n_ns_px / k
+
+    def probe_fresh(self, m: Measures) -> bool:
+        """A probe measured at about the present tip–shadow gap."""
+        if self._probe is None or m.d_n_ns_px is None:
+            return False
+        return abs(m.d_n_ns_px - self._probe[2]) <= 0.25 * self._probe[2] + 2.0
 
     # -- the decision ---------------------------------------------------------------------------
     def decide(self, f: Features) -> Decision:
@@ -104,7 +128,7 @@ class EyeLSPlusController(PaperController):
         d = self._escape_or_rules(f, m)
         if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != "stuck":
             d = replace(d, command=d.command.scaled(self.step_scale))
-        k = self.gap_px_per_mm_height()
+        k = self.gap_px_per_mm_height(m)
         extra = {"step_scale": self.step_scale, "tip_px_per_mm": self.tip_px_per_mm}
         if k is not None:
             extra["gap_px_per_mm"] = k
@@ -193,7 +217,7 @@ class EyeLSPlusController(PaperController):
         if m.d_lp_esp_px is None or (m.esp_sin is not None and m.esp_sin < c.collinear_sin):
             return self.light_correction(
                 m, "Light, needle and its shadow are almost in line: move the light to separate them.")
-        k = self.gap_px_per_mm_height()
+        k = self.gap_px_per_mm_height(m)
         if retinal:  # aim the trajectory at the stand-off point above the target, not at the retina
             offset = k * (c.needle_radius_mm + c.standoff_mm) if k is not None else 2.0 * c.sigma_app_px
         else:
@@ -219,10 +243,11 @@ class EyeLSPlusController(PaperController):
         why = {"d": "Shadow trajectory on the target shadow: inserting, correcting as it goes.",
                "c": "Trajectory passes above the target: rotating down (proportional step).",
                "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
-        stale = k is None or self._q_gap_px > 2.0 * m.d_n_ns_px + 10.0
-        if retinal and stale and aligned and abs(dr) < 0.3 * c.step_r_mm:
+        over = m.d_n_t_px <= 4 * c.sigma_app_fine_px
+        if retinal and over and aligned and not self.probe_fresh(m):
             # The stand-off needs k, which only a pure insertion shows: probe by backing off a little.
             dr, dh, dv = -0.5 * c.step_r_mm, 0.0, 0.0
+            self._probing = True
             why = "Measuring how the tip–shadow gap follows an insertion (backing off a little)."
         return Decision(phase, situation, NeedleCommand(dr, dh, dv), {**m.numbers(), "v_error_px": diff}, why)
 
@@ -232,7 +257,7 @@ class EyeLSPlusController(PaperController):
             return None
         retinal = f.target_type == "retinal"
         if retinal:
-            if h is None or not LAND_CLEARANCE_MM[0] <= h - c.needle_radius_mm <= c.standoff_mm + LAND_CLEARANCE_MM[1]:
+            if h is None or not self.probe_fresh(m) or not LAND_CLEARANCE_MM[0] <= h - c.needle_radius_mm <= c.standoff_mm + LAND_CLEARANCE_MM[1]:
                 return None
         elif m.d_ns_ts_px is None or m.d_ns_ts_px > c.sigma_app_fine_px:
             return None
