@@ -6,7 +6,7 @@ import argparse
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
-    from app.ui.server import add_serve_args
+    from app.ui.args import add_serve_args
 
     p = sub.add_parser("serve", help="the web dashboard for supervising and steering a session")
     add_serve_args(p)

@@ -1,7 +1,22 @@
-"""The viser dashboard: supervision and teleoperation of one EyeLS session from the browser."""
+"""The viser dashboard: supervision and teleoperation of one EyeLS session from the browser.
 
-from app.ui.dashboard import Dashboard
-from app.ui.loop import SessionLoop
-from app.ui.server import add_serve_args, main, serve, start_dashboard
+Names are imported on first use, so that ``app.ui.args`` (the CLI options) stays light.
+"""
 
-__all__ = ["Dashboard", "SessionLoop", "add_serve_args", "main", "serve", "start_dashboard"]
+from importlib import import_module
+
+_EXPORTS = {
+    "Dashboard": "app.ui.dashboard",
+    "SessionLoop": "app.ui.loop",
+    "add_serve_args": "app.ui.args",
+    "main": "app.ui.server",
+    "serve": "app.ui.server",
+    "start_dashboard": "app.ui.server",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        return getattr(import_module(_EXPORTS[name]), name)
+    raise AttributeError(f"module 'app.ui' has no attribute {name!r}")

@@ -85,6 +85,8 @@ class Dashboard:
     def _on_loop(self, what: str) -> None:
         if what == "reset":
             self._last_reset += 1
+        elif what == "stop":  # STOP halts a replay too
+            self.episode.player.stop()
         self._dirty.set()
 
     def mark_dirty(self) -> None:

@@ -13,29 +13,13 @@ import threading
 import viser
 
 from app.config import ScenarioConfig, load_scenario
-from app.control.base import CONTROLLERS
 from app.errors import USER_ERRORS, UserError
 from app.eval.session import Session
-from app.perception.pipeline import PERCEPTIONS
 from app.sim.sampling import sample_scenario
+from app.ui.args import add_serve_args
 from app.ui.dashboard import Dashboard
 from app.ui.loop import SessionLoop
 from app.ui.ports import check_port, exposure_warning, free_port
-
-DEFAULT_HOST, DEFAULT_PORT = "127.0.0.1", 8080
-
-
-def add_serve_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--host", default=DEFAULT_HOST, help=f"address to listen on (default {DEFAULT_HOST})")
-    p.add_argument("--port", type=int, default=DEFAULT_PORT,
-                   help=f"port (default {DEFAULT_PORT}; the next free one if taken; 0 = any)")
-    p.add_argument("--scenario", metavar="FILE", help="scenario JSON/YAML (default: the default scenario)")
-    p.add_argument("--seed", type=int, help="a scenario sampled from this seed instead of the default")
-    p.add_argument("--perception", default="oracle", help=f"one of: {', '.join(PERCEPTIONS)}")
-    p.add_argument("--controller", default="paper", help=f"one of: {', '.join(CONTROLLERS)}")
-    p.add_argument("--speed", type=float, default=60.0, help="autorun steps per second (default 60)")
-    p.add_argument("--headless", action="store_true", help="no browser: run the session loop here")
-    p.add_argument("--autorun", action="store_true", help="start the approach at once")
 
 
 def scenario_of(args: argparse.Namespace) -> ScenarioConfig:
