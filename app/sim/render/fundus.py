@@ -7,6 +7,7 @@ maps it onto the retina sphere so that its shorter side spans the visible retina
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from pathlib import Path
 
 import cv2
@@ -75,8 +76,12 @@ def _grow_vessel(
     out.append((np.array(pts), width_mm))
 
 
+@lru_cache(maxsize=8)
 def procedural_fundus(seed: int = 0, size_px: int = 1024, extent_mm: float = 22.0) -> np.ndarray:
-    """A fundus texture ``(size_px, size_px, 3)`` spanning ``extent_mm`` of retina (arc length)."""
+    """A fundus texture ``(size_px, size_px, 3)`` spanning ``extent_mm`` of retina (arc length).
+
+    Cached (a pure function of its arguments, ~0.5 s to make); the array is read-only.
+    """
     rng = np.random.default_rng(seed)
     px_per_mm = size_px / extent_mm
     side = 1.0 if seed % 2 == 0 else -1.0  # right or left eye: the disc sits nasal of the fovea
@@ -116,4 +121,6 @@ def procedural_fundus(seed: int = 0, size_px: int = 1024, extent_mm: float = 22.
     cup = np.clip((0.45 * disc_r_mm - r_disc) / 0.25, 0, 1)[..., None]
     img = img * (1 - disc) + DISC_RGB * disc
     img = img * (1 - cup) + CUP_RGB * cup
-    return np.clip(img, 0.0, 1.0).astype(np.float32)
+    out = np.clip(img, 0.0, 1.0).astype(np.float32)
+    out.flags.writeable = False
+    return out
