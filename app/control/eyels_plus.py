@@ -194,7 +194,9 @@ class EyeLSPlusController(PaperController):
         h = self.height_mm(m)
         floor_mm = c.needle_radius_mm + SAFETY_MARGIN_MM
         if m.d_n_ns_px is not None:
-            unsafe = (h is not None and h < floor_mm) or (h is None and m.d_n_ns_px <= c.sigma_app_px)
+            # coarse σ_app away from the target, the estimated height near it (coarse-to-fine)
+            coarse = (h is None or m.d_n_t_px > c.sigma_close_px) and m.d_n_ns_px <= c.sigma_app_px
+            unsafe = coarse or (h is not None and h < floor_mm)
             landing = self.plus_landing(f, m, h)
             if landing is not None:
                 return landing
@@ -228,9 +230,9 @@ class EyeLSPlusController(PaperController):
         ahead_mm = m.ahead_px / self.tip_px_per_mm
         if aligned:
             dr = _clip(ahead_mm, c.step_r_mm)
-        elif m.d_n_t_px > c.sigma_close_px:
+        elif m.d_n_t_px > c.sigma_close_px and diff > 0:  # above the target: approaching is safe
             dr = _clip(to_close, c.step_r_mm)
-        else:
+        else:  # below it, the trajectory meets the retina first: rotate up before going on
             dr = 0.0
         if h is not None and dr > 0:  # never let one insertion take the tip below the stand-off band
             cos_v = min(self.tip_px_per_mm / c.image_px_per_mm, 0.98)
