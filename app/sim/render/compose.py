@@ -124,7 +124,7 @@ class FrameJob:
             roi = img[b.slices]
             # Soften the strips' seams and the silhouette's staircase edge (optics are not that sharp).
             cv2.copyTo(cv2.blur(roi, (3, 3)), cv2.dilate(layer.silhouette, SMOOTH_KERNEL), roi)
-            cv2.bitwise_and(roi, self.view.window_rgb[b.slices], dst=roi)  # black beyond the limbus
+            cv2.multiply(roi, self.view.window_rgb[b.slices], dst=roi, scale=1.0 / 255)  # black beyond the limbus
         tip_px = cam.project(st.light_tip_mm)[0]
         if np.all(np.isfinite(tip_px)):
             u, v = int(np.clip(tip_px[0], 0, self.W - 1)), int(np.clip(tip_px[1], 0, self.H - 1))

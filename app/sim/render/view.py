@@ -15,6 +15,7 @@ import numpy as np
 from app.geometry.camera import Camera
 from app.geometry.shadow import ray_sphere_far
 
+RIM_FADE_PX = 10.0  # at 1024 px width
 COARSE_FACTOR = 8  # lighting grid = image / 8 (128² for a 1024² frame); light is smooth
 
 
@@ -35,7 +36,7 @@ class View:
     arc_mm: np.ndarray
     visible_arc_mm: float
     vignette_r2: np.ndarray
-    window_rgb: np.ndarray  # (H, W, 3) uint8, 255 inside the window: a mask for cv2 bit operations
+    window_rgb: np.ndarray  # (H, W, 3) uint8 window transmission, 0 outside, 255 inside, soft at the rim
 
 
 def _retina_hits(camera: Camera, uv_px: np.ndarray, radius_mm: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -79,7 +80,11 @@ def build_view(camera: Camera, radius_mm: float, limbus_z_mm: float, limbus_radi
     coarse = _grid(W, H, COARSE_FACTOR)
     coarse_hits = np.nan_to_num(_retina_hits(camera, coarse, radius_mm)[0]).astype(np.float32)
     r = np.hypot(coarse[..., 0] - W / 2, coarse[..., 1] - H / 2) / (0.5 * np.hypot(W, H))
-    window_rgb = np.repeat((window * np.uint8(255))[..., None], 3, axis=2)
+    # The lens and iris rim fade the field's edge over a few pixels instead of cutting it.
+    rim_px = RIM_FADE_PX * W / 1024
+    inside_px = cv2.distanceTransform(window.astype(np.uint8), cv2.DIST_L2, 5)
+    fade = np.clip(inside_px / rim_px, 0.0, 1.0) ** 0.7
+    window_rgb = np.repeat(np.round(255 * fade).astype(np.uint8)[..., None], 3, axis=2)
     return View(window, coarse_hits, arc, visible, (r**2).astype(np.float32), window_rgb)
 
 
@@ -91,5 +96,5 @@ def map_texture(view: View, texture: np.ndarray) -> np.ndarray:
     map_x = (tw / 2 + view.arc_mm[..., 0] * px_per_mm - 0.5).astype(np.float32)
     map_y = (th / 2 - view.arc_mm[..., 1] * px_per_mm - 0.5).astype(np.float32)
     albedo = cv2.remap(texture, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REFLECT)
-    albedo[~view.window] = 0.0
+    albedo *= view.window_rgb * np.float32(1 / 255)  # black outside the window, soft at its rim
     return np.clip(albedo * 255.0 + 0.5, 0, 255).astype(np.uint8)
