@@ -52,17 +52,37 @@ def dashboard():
     server.stop()
 
 
-def open_page(browser, dashboard, request=None, name: str | None = None):
+def _open_page(browser, dashboard):
     page = browser.new_page(viewport=VIEWPORT)
     page.goto(f"http://127.0.0.1:{dashboard.server.get_port()}")
     page.get_by_role("button", name="Step").wait_for(timeout=90_000)
     return page
 
 
+@pytest.fixture(name="wait_for")
+def wait_for_fixture():
+    """:func:`wait_for` for test modules (they cannot import conftest under importlib mode)."""
+    return wait_for
+
+
+@pytest.fixture
+def open_page(browser, dashboard):
+    """Opens further tabs on the dashboard (closed at the end)."""
+    pages = []
+
+    def opener():
+        pages.append(_open_page(browser, dashboard))
+        return pages[-1]
+
+    yield opener
+    for pg in pages:
+        pg.close()
+
+
 @pytest.fixture
 def page(browser, dashboard, request):
     """A browser tab on the dashboard (the first one: it is given control); screenshot at the end."""
-    pg = open_page(browser, dashboard)
+    pg = _open_page(browser, dashboard)
     wait_for(lambda: dashboard.lock.holder is not None, what="the first browser to get control")
     yield pg
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)

@@ -7,8 +7,6 @@ import re
 import cv2
 import numpy as np
 
-from tests.ui.conftest import open_page, wait_for
-
 STEPS = re.compile(r"^Steps: (\d+)$")
 
 
@@ -34,7 +32,7 @@ def canvas_png(page) -> np.ndarray:
     return cv2.imdecode(np.frombuffer(shot, np.uint8), cv2.IMREAD_COLOR)
 
 
-def test_page_shows_the_microscope_image(page, dashboard):
+def test_page_shows_the_microscope_image(page, dashboard, wait_for):
     imgs = page.locator("img")
 
     def microscope():
@@ -50,7 +48,7 @@ def test_page_shows_the_microscope_image(page, dashboard):
     assert dashboard.published >= 1 and dashboard.microscope.last_full.shape == (1024, 1024, 3)
 
 
-def test_step_advances_the_step_counter(page, dashboard):
+def test_step_advances_the_step_counter(page, dashboard, wait_for):
     assert steps_shown(page) == 0
     page.get_by_role("button", name="Step").click()
     wait_for(lambda: steps_shown(page) == 1, what="Steps: 1")
@@ -59,7 +57,7 @@ def test_step_advances_the_step_counter(page, dashboard):
     assert len(dashboard.loop.session.history) == 2
 
 
-def test_run_lands_the_needle_on_the_default_scenario(page, dashboard):
+def test_run_lands_the_needle_on_the_default_scenario(page, dashboard, wait_for):
     set_number(page, "Speed (steps per s)", 500)
     wait_for(lambda: dashboard.loop.steps_per_s == 500, what="speed 500 steps/s")
     page.get_by_role("button", name="Run").click()
@@ -71,7 +69,7 @@ def test_run_lands_the_needle_on_the_default_scenario(page, dashboard):
     page.wait_for_timeout(500)
 
 
-def test_click_on_the_retina_places_a_target(page, dashboard):
+def test_click_on_the_retina_places_a_target(page, dashboard, wait_for):
     session = dashboard.loop.session
     before = session.state.target_mm.copy()
     page.get_by_text("View", exact=True).click()  # open the folder
@@ -87,7 +85,7 @@ def test_click_on_the_retina_places_a_target(page, dashboard):
     page.get_by_text(re.compile(r"retinal target at")).first.wait_for()
 
 
-def test_light_slider_moves_the_light_in_the_scene(page, dashboard):
+def test_light_slider_moves_the_light_in_the_scene(page, dashboard, wait_for):
     session = dashboard.loop.session
     r0 = session.state.light.r_mm
     tip0 = dashboard.scene3d.light_tip_position.copy()
@@ -101,7 +99,7 @@ def test_light_slider_moves_the_light_in_the_scene(page, dashboard):
     assert changed.sum() > 50  # the browser's 3D view redrew the probe elsewhere
 
 
-def test_stop_halts_autorun(page, dashboard):
+def test_stop_halts_autorun(page, dashboard, wait_for):
     set_number(page, "Speed (steps per s)", 10)
     wait_for(lambda: dashboard.loop.steps_per_s == 10, what="speed 10 steps/s")
     page.get_by_role("button", name="Run").click()
@@ -114,23 +112,20 @@ def test_stop_halts_autorun(page, dashboard):
     page.get_by_text("Status: STOPPED").wait_for()
 
 
-def test_a_watcher_sees_but_cannot_steer_and_can_stop(browser, page, dashboard):
-    watcher = open_page(browser, dashboard)
-    try:
-        holder = dashboard.lock.holder
-        watcher.get_by_role("button", name="Step").click()
-        watcher.get_by_text("holds control").first.wait_for()
-        assert len(dashboard.loop.session.history) == 0 and dashboard.lock.holder == holder
-        page.get_by_role("button", name="Run").click()
-        wait_for(lambda: dashboard.loop.running, what="autorun by the holder")
-        watcher.get_by_role("button", name="STOP").click()
-        wait_for(lambda: not dashboard.loop.running, timeout_s=2.0, what="the watcher's STOP")
-        watcher.get_by_text("Status: STOPPED").wait_for(timeout=30_000)
-    finally:
-        watcher.close()
+def test_a_watcher_sees_but_cannot_steer_and_can_stop(open_page, page, dashboard, wait_for):
+    watcher = open_page()
+    holder = dashboard.lock.holder
+    watcher.get_by_role("button", name="Step").click()
+    watcher.get_by_text("holds control").first.wait_for()
+    assert len(dashboard.loop.session.history) == 0 and dashboard.lock.holder == holder
+    page.get_by_role("button", name="Run").click()
+    wait_for(lambda: dashboard.loop.running, what="autorun by the holder")
+    watcher.get_by_role("button", name="STOP").click()
+    wait_for(lambda: not dashboard.loop.running, timeout_s=2.0, what="the watcher's STOP")
+    watcher.get_by_text("Status: STOPPED").wait_for(timeout=30_000)
 
 
-def test_record_replay_and_export_a_video(page, dashboard, tmp_path):
+def test_record_replay_and_export_a_video(page, dashboard, tmp_path, wait_for):
     dashboard.episode.out_dir = tmp_path
     page.get_by_text("Episode", exact=True).click()  # open the folder
     page.get_by_text("Record", exact=True).click()
