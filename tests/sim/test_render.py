@@ -87,20 +87,32 @@ def test_needle_shadow_darkens_the_retina():
     pytest.fail("no state with a visible needle shadow")
 
 
+def _first_frame(target_type: str):
+    """The first sampled scenario with this target type whose target shadow is visible."""
+    for seed in range(60):
+        cfg = sample_scenario(seed)
+        if cfg.target.type == target_type:
+            f = render(reset(cfg))
+            if f.keypoints["target_shadow"].visible:
+                return f
+    pytest.fail(f"no {target_type} target with a visible shadow")
+
+
 def test_retinal_target_shadow_overlaps_target():
-    seed = next(s for s in range(50) if sample_scenario(s).target.type == "retinal"
-                and reset(sample_scenario(s)).scene and render(reset(sample_scenario(s))).masks["target_shadow"].any())
-    f = render(reset(sample_scenario(seed)))
-    assert (f.masks["target"] & f.masks["target_shadow"]).sum() > 0.5 * f.masks["target_shadow"].sum()
+    f = _first_frame("retinal")
+    overlap = (f.masks["target"] & f.masks["target_shadow"]).sum()
+    assert overlap > 0 and overlap > 0.5 * f.masks["target_shadow"].sum()
+    assert near(f.masks["target_shadow"], f.keypoints["target_shadow"].px)
 
 
 def test_floating_target_casts_a_separate_shadow():
-    seed = next(s for s in range(50) if sample_scenario(s).target.type == "floating")
-    f = render(reset(sample_scenario(seed)))
-    kp = f.keypoints["target_shadow"]
-    if kp.visible:
-        assert near(f.masks["target_shadow"], kp.px, 2)
+    f = _first_frame("floating")
     assert near(f.masks["target"], f.keypoints["target"].px)
+    assert near(f.masks["target_shadow"], f.keypoints["target_shadow"].px, 2)
+    # The shadow is cast on the retina, darker than the lit retina around it.
+    ring = cv2.dilate(f.masks["target_shadow"].astype(np.uint8), np.ones((15, 15), np.uint8)) > 0
+    ring &= ~f.masks["target_shadow"] & ~f.masks["target"] & ~f.masks["needle"] & (f.image.sum(axis=2) > 30)
+    assert f.image[f.masks["target_shadow"]].mean() < 0.7 * f.image[ring].mean()
 
 
 def _unlit_shadow_state():
