@@ -17,7 +17,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="dataset seed; per-image scenario seeds derive from it")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--fundus-dir", metavar="DIR", help="fundus photographs to mix with procedural fundi")
-    p.add_argument("--imgsz", type=int, metavar="PX", help="save images downscaled to this width (labels are normalised)")
+    p.add_argument("--imgsz", type=int, metavar="PX", help="render images this many px wide (the same view; saves time and disk for CPU training)")
     return p
 
 
