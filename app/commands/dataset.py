@@ -24,8 +24,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
 def run(args: argparse.Namespace) -> int:
     if args.n < 1:
         raise UserError(f"--n: {args.n} (allowed: at least 1)")
-    if args.imgsz is not None and not 32 <= args.imgsz <= 4096:
-        raise UserError(f"--imgsz: {args.imgsz} (allowed: 32 to 4096)")
+    if args.imgsz is not None and not 64 <= args.imgsz <= 4096:
+        raise UserError(f"--imgsz: {args.imgsz} (allowed: 64 to 4096)")
     photos_in(args.fundus_dir)  # refuse a bad directory before starting
     t0 = time.perf_counter()
     samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir), total=args.n, unit="img")
