@@ -47,10 +47,12 @@ class Camera:
             s = self.ortho_px_per_mm
             uv = np.stack([cx + s * pc[..., 0], cy + s * pc[..., 1]], axis=-1)
         else:
-            with np.errstate(invalid="ignore", divide="ignore"):
-                uv = np.stack(
-                    [cx + fx * pc[..., 0] / pc[..., 2], cy + fy * pc[..., 1] / pc[..., 2]], axis=-1
-                )
+            z = pc[..., 2]
+            if np.all(z != 0):  # the common case; np.errstate costs more than the projection
+                uv = np.stack([cx + fx * pc[..., 0] / z, cy + fy * pc[..., 1] / z], axis=-1)
+            else:
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    uv = np.stack([cx + fx * pc[..., 0] / z, cy + fy * pc[..., 1] / z], axis=-1)
         return uv, pc[..., 2]
 
     def pixel_to_ray(self, uv_px: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -101,21 +103,30 @@ def make_camera(
 
 
 def visible_through_limbus(
-    camera: Camera, points_mm: np.ndarray, limbus_z_mm: float, limbus_radius_mm: float
+    camera: Camera,
+    points_mm: np.ndarray,
+    limbus_z_mm: float,
+    limbus_radius_mm: float,
+    uv_px: np.ndarray | None = None,
 ) -> np.ndarray:
     """Whether points inside the eye are seen through the limbus window and inside the image.
 
     A point is seen when it lies below the limbus plane and its line of sight crosses that plane
-    inside the limbus circle (the rest of the globe is opaque sclera).
+    inside the limbus circle (the rest of the globe is opaque sclera). ``uv_px``: the points'
+    projection, when the caller has it already.
     """
     p = np.asarray(points_mm, dtype=float)
     if camera.orthographic:
         crossing = p[..., :2]
     else:
         c = camera.centre_world_mm
-        with np.errstate(invalid="ignore", divide="ignore"):
-            s = (limbus_z_mm - c[2]) / (p[..., 2] - c[2])
+        dz = p[..., 2] - c[2]
+        if np.all(dz != 0):
+            s = (limbus_z_mm - c[2]) / dz
+        else:
+            with np.errstate(invalid="ignore", divide="ignore"):
+                s = (limbus_z_mm - c[2]) / dz
         crossing = c[:2] + s[..., None] * (p[..., :2] - c[:2])
     inside = np.sum(crossing**2, axis=-1) <= limbus_radius_mm**2
-    uv, _ = camera.project(p)
+    uv = camera.project(p)[0] if uv_px is None else uv_px
     return inside & (p[..., 2] < limbus_z_mm) & camera.in_image(uv)

@@ -33,7 +33,7 @@ def oracle_features(state: SimState) -> Features:
     # rows: tip, back, shadow tip, shadow back, target, target shadow, light tip
     pts = np.stack([tip, back, shadows[0], shadows[1], target, ts, light])
     uv, _ = sc.camera.project(pts)
-    seen = visible_through_limbus(sc.camera, pts, sc.limbus_z_mm, sc.limbus_radius_mm)
+    seen = visible_through_limbus(sc.camera, pts, sc.limbus_z_mm, sc.limbus_radius_mm, uv)
     shadow_lit = lit(state, pts[[2, 5]])
     tip_px = needle_line = shadow_tip_px = shadow_line = None
     if seen[0]:

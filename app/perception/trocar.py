@@ -20,17 +20,22 @@ class TrocarEstimator:
         self.reset()
 
     def reset(self) -> None:
-        self._A = np.zeros((2, 2))
-        self._b = np.zeros(2)
+        # Normal equations A x = b with A = Σ n nᵀ (symmetric: a, c on the diagonal, o off it),
+        # kept as Python floats: this runs once per control step.
+        self._a = self._o = self._c = self._b0 = self._b1 = 0.0
         self._first_dir: np.ndarray | None = None
         self._max_sin = 0.0
         self.n_lines = 0
 
     def add(self, line: Line2D) -> None:
-        n = np.array([-line.direction[1], line.direction[0]])  # unit normal
-        P = np.outer(n, n)
-        self._A += P
-        self._b += P @ line.point_px
+        nx, ny = -float(line.direction[1]), float(line.direction[0])  # unit normal
+        px, py = float(line.point_px[0]), float(line.point_px[1])
+        d = nx * px + ny * py
+        self._a += nx * nx
+        self._o += nx * ny
+        self._c += ny * ny
+        self._b0 += nx * d
+        self._b1 += ny * d
         self.n_lines += 1
         if self._first_dir is None:
             self._first_dir = line.direction
@@ -43,4 +48,6 @@ class TrocarEstimator:
         """The point minimising the summed squared distance to all lines, once they spread."""
         if self._max_sin < MIN_SPREAD_SIN:
             return None
-        return np.linalg.solve(self._A, self._b)
+        a, o, c = self._a, self._o, self._c
+        det = a * c - o * o
+        return np.array([(c * self._b0 - o * self._b1) / det, (a * self._b1 - o * self._b0) / det])

@@ -59,14 +59,16 @@ def move_instrument(
         return clearance_mm(p, rcm_mm, shaft_radius_mm, eye_radius_mm)
 
     touched = False
-    if gap(1.0) <= 0.0 and gap(0.0) > 0.0:
+    g1 = clearance_mm(target, rcm_mm, shaft_radius_mm, eye_radius_mm)  # gap(1.0), the common case
+    g0 = clearance_mm(pose, rcm_mm, shaft_radius_mm, eye_radius_mm) if g1 <= 0.0 else 1.0
+    if g1 <= 0.0 and g0 > 0.0:
         lo, hi = 0.0, 1.0  # bisect for the last fraction that keeps the surface off the retina
         for _ in range(30):
             mid = 0.5 * (lo + hi)
             lo, hi = (mid, hi) if gap(mid) > 0.0 else (lo, mid)
         target = Pose(*(a + lo * (b - a) for a, b in zip(pose.as_tuple(), target.as_tuple(), strict=True)))
         touched, reason = True, "retina contact"
-    elif gap(1.0) <= 0.0 and gap(1.0) < gap(0.0):
+    elif g1 <= 0.0 and g1 < g0:
         # Already touching: only motions that do not go deeper are allowed.
         target, touched, reason = pose, True, "retina contact"
     if reason is None:
