@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 
 from tqdm import tqdm
 
@@ -27,6 +28,10 @@ def run(args: argparse.Namespace) -> int:
     if args.imgsz is not None and not 64 <= args.imgsz <= 4096:
         raise UserError(f"--imgsz: {args.imgsz} (allowed: 64 to 4096)")
     photos_in(args.fundus_dir)  # refuse a bad directory before starting
+    try:
+        Path(args.out).mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise UserError(f"--out: cannot create directory {args.out} ({e.strerror})") from None
     t0 = time.perf_counter()
     samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir), total=args.n, unit="img")
     counts = write_dataset(args.out, samples)
