@@ -18,6 +18,7 @@ from app.sim.state import LightCommand
 from app.sim.step import StepResult
 
 MIN_SPEED_STEPS_PER_S, MAX_SPEED_STEPS_PER_S = 1.0, 1000.0
+LIGHT_NEEDED = "light_correction_needed"  # the controller asks the surgeon to move the light
 
 Listener = Callable[[str], None]  # called with what happened: "step", "reset", "light", ...
 
@@ -104,7 +105,9 @@ class SessionLoop:
                 if self.session.done:
                     self._running.clear()
                     break
-                self.session.step()
+                rec = self.session.step()
+                if rec is not None and rec.decision.phase == LIGHT_NEEDED:
+                    self._running.clear()  # the operator's turn: move the light, then Run again
             self._notify("step")
             time.sleep(max(0.0, 1.0 / self._steps_per_s - (time.perf_counter() - t0)))
         self._notify("pause")

@@ -39,6 +39,8 @@ def status_markdown(session: Session, rec: StepRecord | None, n_steps: int, runn
         state = f"**{session.outcome.upper()}** ({session.reason})"
     elif stopped:
         state = "**STOPPED**"
+    elif rec is not None and rec.decision.phase == "light_correction_needed" and not running:
+        state = "**WAITING** — move the light probe (needle and shadow overlap), then Run"
     else:
         state = "running" if running else "paused"
     if replaying:

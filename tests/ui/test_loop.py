@@ -3,10 +3,11 @@ import time
 import pytest
 
 from app.config import ScenarioConfig
+from app.control.base import Decision
 from app.errors import UserError
 from app.eval.session import Session
-from app.sim.state import LightCommand
-from app.ui.loop import SessionLoop
+from app.sim.state import LightCommand, NeedleCommand
+from app.ui.loop import LIGHT_NEEDED, SessionLoop
 from app.ui.targets import lifted_target, retina_point_of
 
 
@@ -79,3 +80,23 @@ def test_reset_starts_a_fresh_episode():
     loop.subscribe(heard.append)
     loop.reset()
     assert loop.session.history == [] and "reset" in heard
+
+
+def test_autorun_pauses_when_the_controller_asks_for_the_light():
+    loop = make_loop(speed=1000.0)
+    asked = []
+
+    class AsksForLight:
+        name = "asks-for-light"
+
+        def reset(self):
+            pass
+
+        def decide(self, features):
+            asked.append(features)
+            return Decision(LIGHT_NEEDED, None, NeedleCommand(), {}, "needle and shadow overlap")
+
+    loop.session.controller = AsksForLight()  # a stand-in controller that always asks
+    loop.run()
+    loop.join(2.0)
+    assert not loop.running and len(asked) == 1 and not loop.session.done
