@@ -1,6 +1,7 @@
 import json
 
 import numpy as np
+import pytest
 import yaml
 
 from app.cli import main
@@ -67,3 +68,11 @@ def test_bad_fundus_dir_is_refused(tmp_path, capsys):
     assert main(["dataset", "--n", "2", "--out", str(tmp_path / "d"), "--fundus-dir", str(tmp_path / "none")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--fundus-dir" in err[0]
+
+
+@pytest.mark.parametrize("extra", [["--n", "0"], ["--imgsz", "40"], ["--out", "/proc/no/such/dir"]])
+def test_bad_dataset_arguments_are_one_line_errors(tmp_path, capsys, extra):
+    args = ["dataset", "--n", "1", "--out", str(tmp_path / "d"), *extra]
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("eyels dataset: error: --")
