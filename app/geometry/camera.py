@@ -7,6 +7,7 @@ image up, so the world→camera rotation is diag(1, −1, −1).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -29,9 +30,9 @@ class Camera:
     orthographic: bool = False
     ortho_px_per_mm: float = 0.0
 
-    @property
+    @cached_property
     def centre_world_mm(self) -> np.ndarray:
-        """Optical centre ``(3,)`` in world mm."""
+        """Optical centre ``(3,)`` in world mm (cached: the camera never moves)."""
         R, t = self.T_camera_world[:3, :3], self.T_camera_world[:3, 3]
         return -R.T @ t
 
@@ -48,7 +49,7 @@ class Camera:
             uv = np.stack([cx + s * pc[..., 0], cy + s * pc[..., 1]], axis=-1)
         else:
             z = pc[..., 2]
-            if np.all(z != 0):  # the common case; np.errstate costs more than the projection
+            if (z != 0).all():  # the common case; np.errstate costs more than the projection
                 uv = np.stack([cx + fx * pc[..., 0] / z, cy + fy * pc[..., 1] / z], axis=-1)
             else:
                 with np.errstate(invalid="ignore", divide="ignore"):
@@ -121,7 +122,7 @@ def visible_through_limbus(
     else:
         c = camera.centre_world_mm
         dz = p[..., 2] - c[2]
-        if np.all(dz != 0):
+        if (dz != 0).all():
             s = (limbus_z_mm - c[2]) / dz
         else:
             with np.errstate(invalid="ignore", divide="ignore"):

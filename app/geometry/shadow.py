@@ -16,7 +16,7 @@ def ray_sphere_far(origin_mm: np.ndarray, direction: np.ndarray, radius_mm: floa
     b = np.sum(o * d, axis=-1)
     c = np.sum(o * o, axis=-1) - radius_mm**2
     disc = b * b - c
-    if np.all(disc >= 0):  # always so from inside the eye; np.errstate is the slow part
+    if (disc >= 0).all():  # always so from inside the eye; np.errstate is the slow part
         return -b + np.sqrt(disc)
     with np.errstate(invalid="ignore"):
         return -b + np.sqrt(disc)
@@ -31,7 +31,7 @@ def cast_shadow(light_mm: np.ndarray, points_mm: np.ndarray, radius_mm: float) -
     p = np.asarray(points_mm, dtype=float)
     d = p - light
     n = np.linalg.norm(d, axis=-1, keepdims=True)
-    if np.all(n > 0):
+    if (n > 0).all():
         u = d / n
     else:
         with np.errstate(invalid="ignore", divide="ignore"):

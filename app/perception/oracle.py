@@ -8,17 +8,29 @@ Everything is projected in one batch: this runs once per control step of every b
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from app.geometry.camera import visible_through_limbus
 from app.geometry.shadow import cast_shadow
 from app.perception.features import Features, line_through
 from app.sim.observe import lit
-from app.sim.state import SimState
+from app.sim.state import Pose, SimState
 
 # Lines are taken over a short stretch behind the tip: the shadow of a straight shaft on a sphere
 # is curved, and the part near the tip is what predicts where the shadow tip goes next.
 LINE_BASE_MM = 1.5
+
+
+@lru_cache(maxsize=64)
+def _target_shadow(light_pose: tuple, target: tuple, light_rcm: bytes, radius_mm: float) -> np.ndarray:
+    """A floating target's shadow: it only changes when the light moves, so it is cached."""
+    rcm = np.frombuffer(light_rcm)
+    light_tip = Pose(*light_pose).tip_mm(rcm)
+    ts = cast_shadow(light_tip, np.array(target), radius_mm)
+    ts.flags.writeable = False
+    return ts
 
 
 def oracle_features(state: SimState) -> Features:
@@ -29,7 +41,8 @@ def oracle_features(state: SimState) -> Features:
     back = tip - LINE_BASE_MM * state.needle.axis()
     shadows = cast_shadow(light, np.stack([tip, back]), sc.eye_radius_mm)
     target = state.target_mm
-    ts = target if state.target_type == "retinal" else cast_shadow(light, target, sc.eye_radius_mm)
+    ts = target if state.target_type == "retinal" else _target_shadow(
+        state.light.as_tuple(), tuple(target), sc.light_rcm_mm.tobytes(), sc.eye_radius_mm)
     # rows: tip, back, shadow tip, shadow back, target, target shadow, light tip
     pts = np.stack([tip, back, shadows[0], shadows[1], target, ts, light])
     uv, _ = sc.camera.project(pts)
