@@ -129,7 +129,8 @@ class FrameJob:
         if np.all(np.isfinite(tip_px)):
             u, v = int(np.clip(tip_px[0], 0, self.W - 1)), int(np.clip(tip_px[1], 0, self.H - 1))
             if window[v, u]:  # glare of the fibre tip, over whatever lies around it
-                ins.draw_glow(img, tip_px, GLARE_RADIUS_PX * self.W / 1024, 0.45 * app.light_gain, window)
+                ins.draw_glow(img, tip_px, GLARE_RADIUS_PX * self.W / 1024, 0.45 * app.light_gain,
+                              self.view.window_rgb)
 
         masks = {name: np.zeros((self.H, self.W), bool) for name in MASK_CLASSES}
         nearer = np.zeros((self.H, self.W), np.uint8)

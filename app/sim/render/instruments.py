@@ -102,17 +102,21 @@ def _draw_bevel(img, camera, base_mm, tip_mm, radius_mm, light: LightModel | Non
         fill(img, camera.project(pts)[0], (np.array([0.85, 0.86, 0.9]) * 255 * level).tolist())
 
 
+GLOW_PEAK = 1.4  # the sprite's maximum, in units of 255
+
+
 @lru_cache(maxsize=8)
 def _glow_sprite(radius_px: float) -> np.ndarray:
-    """A warm-white glare ``(2r+1, 2r+1, 3)`` float32: a core and a wide halo."""
+    """A warm-white glare ``(2r+1, 2r+1, 3)`` uint8 (a core and a wide halo), scaled by 1/GLOW_PEAK."""
     r = int(np.ceil(8 * radius_px))
     yy, xx = np.mgrid[-r: r + 1, -r: r + 1].astype(np.float32)
     d2 = (xx**2 + yy**2) / radius_px**2
-    g = np.exp(-d2) + 0.4 * np.exp(-d2 / 8.0)
-    return g[..., None] * np.array([255.0, 245.0, 225.0], np.float32)
+    g = (np.exp(-d2) + 0.4 * np.exp(-d2 / 8.0)) / GLOW_PEAK
+    return np.round(g[..., None] * np.array([255.0, 245.0, 225.0], np.float32)).astype(np.uint8)
 
 
-def draw_glow(img: np.ndarray, centre_px: np.ndarray, radius_px: float, strength: float, window: np.ndarray) -> None:
+def draw_glow(img: np.ndarray, centre_px: np.ndarray, radius_px: float, strength: float,
+              window_rgb: np.ndarray) -> None:
     """Additive glare around the light tip (light scattered in the vitreous), inside the window."""
     sprite = _glow_sprite(float(radius_px))
     r = sprite.shape[0] // 2
@@ -122,8 +126,9 @@ def draw_glow(img: np.ndarray, centre_px: np.ndarray, radius_px: float, strength
     if xa >= xb or ya >= yb:
         return
     crop = sprite[ya - (cv - r): yb - (cv - r), xa - (cu - r): xb - (cu - r)]
-    add = (crop * strength * window[ya:yb, xa:xb, None]).astype(np.uint8)
-    img[ya:yb, xa:xb] = cv2.add(img[ya:yb, xa:xb], add)
+    crop = cv2.multiply(crop, window_rgb[ya:yb, xa:xb], scale=1.0 / 255)
+    roi = img[ya:yb, xa:xb]
+    cv2.addWeighted(roi, 1.0, crop, strength * GLOW_PEAK, 0.0, dst=roi)
 
 
 def draw_sphere(img: np.ndarray, mask: np.ndarray, x0: int, y0: int, camera: Camera, centre_mm: np.ndarray,
