@@ -84,7 +84,7 @@ class ClassicalSegmenter:
         dark &= ~cv2.dilate(needle.astype(np.uint8), _kernel(3)).astype(bool)
         dark = cv2.morphologyEx(dark.astype(np.uint8), cv2.MORPH_OPEN, _kernel(5))
         dark = cv2.morphologyEx(dark, cv2.MORPH_CLOSE, _kernel(5))
-        shadow, shadow_conf = _best_component(dark, 1.5, int(100 * scale**2))
+        shadow, shadow_conf = _best_component(dark, 1.5, int(800 * scale**2))
         up = {name: cv2.resize(m.astype(np.uint8), (w, h), interpolation=cv2.INTER_LINEAR) > 0
               for name, m in (("needle", needle), ("needle_shadow", shadow))}
         return Segmentation(up, {"needle": needle_conf, "needle_shadow": shadow_conf})

@@ -23,20 +23,13 @@ from app.sim.observe import KeyPoint
 class ExtractConfig:
     min_confidence: float = 0.3  # detections below this are treated as not seen
     needle_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=2.0, min_length_px=25.0)
-    shadow_limits: ShapeLimits = ShapeLimits(min_area_px=100.0, min_elongation=1.5, min_length_px=20.0)
+    shadow_limits: ShapeLimits = ShapeLimits(min_area_px=800.0, min_elongation=1.5, min_length_px=40.0)
     shadow_tip_window_px: float = 120.0  # about the 1.5 mm behind the tip the oracle's line uses
     needle_tip_window_px: float = 200.0
-    occlusion_probe_px: float = 6.0  # how far past the shadow tip to look for the needle covering it
-
-
-def shadow_tip_covered(needle_mask: np.ndarray, shadow: MaskFeature, probe_px: float) -> bool:
-    """Whether the shadow runs on under the needle: the needle lies just past the shadow's tip."""
-    h, w = needle_mask.shape
-    for step in (probe_px * 0.5, probe_px):
-        u, v = np.round(shadow.tip_px + step * shadow.line.direction).astype(int)
-        if 0 <= u < w and 0 <= v < h and needle_mask[v, u]:
-            return True
-    return False
+    touch_px: int = 3  # shadow contour points this close to the needle are its occlusion edge
+    needle_end_offset: float = 0.95  # half-widths from the needle blob's end back to its axis tip
+    shadow_end_offset: float = 0.8  # the same for the shadow (measured on oracle masks)
+    trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
 
 
 def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
@@ -45,14 +38,18 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
     needle = None
     if seg.confidence.get("needle", 0.0) >= cfg.min_confidence:
         needle = feature_from_mask(seg.masks["needle"], trocar_px, cfg.needle_limits,
-                                   seg.confidence["needle"], cfg.needle_tip_window_px)
+                                   seg.confidence["needle"], cfg.needle_tip_window_px, cfg.needle_end_offset)
     shadow = None
     if seg.confidence.get("needle_shadow", 0.0) >= cfg.min_confidence:
-        hint = needle.back_px if needle is not None else trocar_px
+        # The shaft's shadow runs back toward the trocar (points on the eye wall are their own
+        # shadows), so the shadow's back end is the one nearer the trocar, far out along the needle.
+        hint = trocar_px
+        if hint is None and needle is not None:
+            hint = needle.back_px - cfg.trocar_reach_px * needle.line.direction
+        occluder = dilate(seg.masks["needle"], cfg.touch_px) if needle is not None else None
         shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
-                                   seg.confidence["needle_shadow"], cfg.shadow_tip_window_px)
-        if shadow is not None and shadow_tip_covered(seg.masks["needle"], shadow, cfg.occlusion_probe_px):
-            shadow = None
+                                   seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
+                                   cfg.shadow_end_offset, occluder)
     return needle, shadow
 
 

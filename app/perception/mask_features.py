@@ -51,28 +51,31 @@ def _fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.array([x0, y0], dtype=float), np.array([vx, vy], dtype=float)
 
 
-def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray,
-             window_px: float, bin_px: float = 4.0) -> tuple[np.ndarray, np.ndarray, float] | None:
+def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray, window_px: float,
+             occluded: np.ndarray | None = None, bin_px: float = 4.0) -> tuple[np.ndarray, np.ndarray, float] | None:
     """Refit the centre line through the mid-points between the two edges, near the tip.
 
-    Returns the new tip (the blob's end on that line), direction and the half-width just behind
-    the end cap; None if too few cross-sections.
+    ``occluded`` flags contour points that border an occluder (a shadow's edge along the needle
+    that covers it): a cross-section whose edge is such a point has no true mid-point and is
+    skipped. Returns the new tip (the blob's end on that line), direction and the half-width just
+    behind the end cap; None if too few cross-sections.
     """
     normal = np.array([-direction[1], direction[0]])
     rel = contour - tip
     s, p = rel @ direction, rel @ normal
     sel = (s >= -window_px) & (s <= 0.0)
-    s, p = s[sel], p[sel]
+    occ = np.zeros(s.shape, bool) if occluded is None else occluded
+    s, p, occ = s[sel], p[sel], occ[sel]
     if s.size < 10:
         return None
     bins = np.floor(s / bin_px).astype(int)
     order = np.argsort(bins)
-    bins, s, p = bins[order], s[order], p[order]
+    bins, s, p, occ = bins[order], s[order], p[order], occ[order]
     edges = np.flatnonzero(np.diff(bins)) + 1
     s_mid, p_mid, half = [], [], []
-    for bs, bp in zip(np.split(s, edges), np.split(p, edges), strict=True):
+    for bs, bp, bo in zip(np.split(s, edges), np.split(p, edges), np.split(occ, edges), strict=True):
         span = float(bp.max() - bp.min())
-        if bp.size >= 2 and span > 1.0:
+        if bp.size >= 2 and span > 1.0 and not (bo[np.argmax(bp)] or bo[np.argmin(bp)]):
             s_mid.append(float(bs.mean()))
             p_mid.append(0.5 * float(bp.max() + bp.min()))
             half.append(0.5 * span)
@@ -96,13 +99,15 @@ def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray,
 
 def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
                       limits: ShapeLimits = ShapeLimits(), mask_confidence: float = 1.0,
-                      tip_window_px: float | None = None, end_offset: float = 0.0) -> MaskFeature | None:
+                      tip_window_px: float | None = None, end_offset: float = 0.0,
+                      occluder: np.ndarray | None = None) -> MaskFeature | None:
     """The line and tip of the largest blob, or None if there is none or it is implausible.
 
     The line is refitted through the blob's mid-points over ``tip_window_px`` behind the tip (a
     shadow on the curved retina is a curved wedge; the stretch next to the tip says where it goes
     next). ``end_offset`` (in half-widths) moves the tip back from the blob's end to the axis end:
-    a shaft's silhouette ends in a cap that reaches past the end of its axis.
+    a shaft's silhouette ends in a cap that reaches past the end of its axis. ``occluder``: a
+    (H, W) bool mask of what may cover the blob (the needle over its shadow), dilated a little.
 
     ``back_hint_px`` is a point on the trocar side (the trocar estimate, or the needle's back end
     for its shadow, whose shaft shadow also runs toward the trocar). Without it the end farther
@@ -131,7 +136,13 @@ def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
     back, tip = (end_a, end_b) if back_is_a else (end_b, end_a)
     direction = (tip - back) / max(length, 1e-9)
     window = length if tip_window_px is None else min(tip_window_px, length)
-    refined = _midline(contour, tip, direction, window)
+    occluded = None
+    if occluder is not None:
+        h, w = occluder.shape
+        u = np.clip(np.round(contour[:, 0]).astype(int), 0, w - 1)
+        v = np.clip(np.round(contour[:, 1]).astype(int), 0, h - 1)
+        occluded = occluder[v, u]
+    refined = _midline(contour, tip, direction, window, occluded)
     if refined is not None:
         tip, direction, half_width = refined
         tip = tip - end_offset * half_width * direction

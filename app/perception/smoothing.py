@@ -17,7 +17,7 @@ import numpy as np
 @dataclass
 class PointSmoother:
     jitter_px: float = 2.0  # below this a change is treated as noise
-    min_alpha: float = 0.35  # weight of a new measurement that is pure jitter
+    min_alpha: float = 0.3  # weight of a new measurement that is pure jitter
     outlier_px: float = 60.0  # a jump this far is believed only when the next frame confirms it
     max_missing: int = 2
     _x: np.ndarray | None = field(default=None, repr=False)
@@ -49,9 +49,9 @@ class PointSmoother:
             self._x, self._v = z.copy(), np.zeros(2)
             return z.copy()
         self._pending = None
-        alpha = float(np.clip(err / self.jitter_px, self.min_alpha, 1.0))
+        alpha = float(np.clip(err / (2.0 * self.jitter_px), self.min_alpha, 1.0))
         x_new = pred + alpha * (z - pred)
-        self._v = 0.5 * self._v + 0.5 * (x_new - self._x)
+        self._v = 0.8 * self._v + 0.2 * (x_new - self._x)  # slow to learn: noise must not drive it
         self._x = x_new
         return x_new.copy()
 
