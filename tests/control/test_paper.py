@@ -1,0 +1,170 @@
+"""The paper's decision rules, one hand-built image per situation of its Fig. case_analysis."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from app.control import ControllerConfig, make_controller
+from app.perception.features import Features, Line2D
+
+LIGHT = np.array([100.0, 500.0])
+TARGET = np.array([500.0, 500.0])
+TROCAR = np.array([900.0, 100.0])
+
+
+def _unit(v) -> np.ndarray:
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def frame(
+    d_n_t: float = 200.0,
+    heading_deg: float = 0.0,
+    esp_x: float | None = None,
+    shadow_tip: tuple[float, float] | None = None,
+    target_type: str = "floating",
+    ts_x: float = 700.0,
+    beyond: bool = False,
+    trocar: bool = True,
+    shadow_dir=(0.0, 1.0),
+) -> Features:
+    """A needle coming from the upper right toward the target (headings in degrees, y up = CCW).
+
+    The needle shadow's predicted line runs along ``shadow_dir`` (vertical by default) through
+    (esp_x, 500), so it crosses the horizontal light→target line at distance ``esp_x − 100`` from
+    the light; its tip is ``shadow_tip`` (default 60 px above that crossing). ``esp_x=None``: no
+    needle shadow in view.
+    """
+    to_t = _unit(TARGET - TROCAR)
+    a = math.radians(heading_deg)  # rotate the needle's direction by +a counter-clockwise (y up)
+    c, s = math.cos(a), math.sin(a)
+    direction = np.array([c * to_t[0] + s * to_t[1], -s * to_t[0] + c * to_t[1]])
+    dist = np.linalg.norm(TARGET - TROCAR) + (d_n_t if beyond else -d_n_t)
+    tip = TROCAR + dist * direction
+    s_tip = s_line = None
+    if esp_x is not None:
+        sd = _unit(shadow_dir)
+        s_tip = np.array(shadow_tip) if shadow_tip is not None else np.array([esp_x, 500.0]) - 60.0 * sd
+        s_line = Line2D(np.array([esp_x, 500.0]), sd)
+    ts = TARGET if target_type == "retinal" else np.array([ts_x, 500.0])
+    return Features(
+        target_px=TARGET, light_tip_px=LIGHT, target_shadow_px=ts, needle_tip_px=tip,
+        needle_line=Line2D(tip, direction), needle_shadow_tip_px=s_tip, needle_shadow_line=s_line,
+        needle_trocar_px=TROCAR if trocar else None, target_type=target_type,
+    )
+
+
+def tip_of(**kw) -> np.ndarray:
+    return frame(**kw).needle_tip_px
+
+
+def decide(f: Features, config: ControllerConfig | None = None):
+    return make_controller("paper", config).decide(f)
+
+
+# situation, features, expected phase, expected sign of (dr, dh, dv)
+CASES = [
+    ("a far: insert", frame(d_n_t=200.0), "shadow_enabling", "a", (1, 0, 0)),
+    ("a close: rotate down", frame(d_n_t=80.0), "shadow_enabling", "a", (0, 0, -1)),
+    ("b: trajectory below → up", frame(d_n_t=80.0, esp_x=650.0), "shadow_alignment", "b", (0, 0, 1)),
+    ("c: trajectory above → down", frame(d_n_t=80.0, esp_x=750.0), "shadow_alignment", "c", (0, 0, -1)),
+    ("d: aligned, behind → insert", frame(d_n_t=80.0, esp_x=705.0), "insertion", "d", (1, 0, 0)),
+    ("d: aligned, beyond → retract", frame(d_n_t=60.0, esp_x=705.0, beyond=True), "insertion", "d", (-1, 0, 0)),
+    ("e: floating reached", frame(d_n_t=5.0, esp_x=700.0, shadow_tip=(700.0, 490.0)), "landed", "e", (0, 0, 0)),
+]
+
+
+@pytest.mark.parametrize(("name", "features", "phase", "situation", "signs"), CASES, ids=[c[0] for c in CASES])
+def test_situations(name, features, phase, situation, signs):
+    d = decide(features)
+    assert (d.phase, d.situation) == (phase, situation), d.explanation
+    got = tuple(int(np.sign(round(v, 9))) for v in (d.command.dr_mm, d.command.dh_deg, d.command.dv_deg))
+    assert got == signs
+    assert d.explanation and d.numbers["d_n_t_px"] == pytest.approx(features_d_n_t(features))
+
+
+def features_d_n_t(f: Features) -> float:
+    return float(np.linalg.norm(f.needle_tip_px - f.target_px))
+
+
+def test_e_needs_the_shadow_on_the_target_shadow_too():
+    f = frame(d_n_t=5.0, esp_x=760.0, shadow_tip=(760.0, 490.0))  # tip on target, shadow 60 px off
+    d = decide(f)
+    assert d.phase != "landed" and not d.done
+
+
+def test_f_retinal_target_lands_even_with_tip_and_shadow_together():
+    # Tip 5 px from a retinal target, its shadow 8 px from it: line 3 (iOCT) beats the safety rule.
+    tip = TARGET + np.array([3.0, -4.0])
+    shadow = TARGET + np.array([-8.0, 0.0])
+    f = Features(target_px=TARGET, light_tip_px=LIGHT, target_shadow_px=TARGET, needle_tip_px=tip,
+                 needle_line=Line2D(tip, _unit(TARGET - TROCAR)), needle_shadow_tip_px=shadow,
+                 needle_shadow_line=Line2D(shadow, _unit([1.0, 2.0])), needle_trocar_px=TROCAR,
+                 target_type="retinal")
+    d = decide(f)
+    assert (d.phase, d.situation, d.done) == ("landed", "f", True)
+    assert d.command.is_zero()
+
+
+def test_safety_has_priority_over_every_motion():
+    # Misaligned heading, far from the target, trajectory below: safety still comes first.
+    tip = tip_of(d_n_t=200.0, heading_deg=10.0)
+    f = frame(d_n_t=200.0, heading_deg=10.0, esp_x=650.0, shadow_tip=(tip[0] + 6.0, tip[1] + 8.0))
+    d = decide(f)
+    assert (d.phase, d.situation) == ("safety", "safety")
+    cfg = ControllerConfig()
+    assert d.command.dr_mm == -cfg.step_r_mm and d.command.dv_deg == cfg.step_v_deg and d.command.dh_deg == 0
+
+
+@pytest.mark.parametrize(("heading_deg", "sign"), [(6.0, -1), (-6.0, 1)])
+def test_angle_based_alignment_turns_toward_the_target(heading_deg, sign):
+    # Needle turned CCW of the target: turn clockwise (−ΔH), and vice versa.
+    d = decide(frame(d_n_t=200.0, heading_deg=heading_deg))
+    assert d.phase == "horizontal_alignment"
+    assert np.sign(d.command.dh_deg) == sign and d.command.dr_mm == 0 and d.command.dv_deg == 0
+
+
+def test_angle_within_threshold_is_left_alone_far_but_not_close():
+    far = decide(frame(d_n_t=200.0, heading_deg=2.0))  # 2° < σ_align^ang = 3°
+    assert far.phase != "horizontal_alignment"
+    close = decide(frame(d_n_t=90.0, heading_deg=2.0))  # 2° at the target is several px off the line
+    assert close.phase == "horizontal_alignment" and close.command.dh_deg < 0
+
+
+def test_before_a_trocar_estimate_a_small_turn_is_made():
+    ctl = make_controller("paper")
+    d1 = ctl.decide(frame(d_n_t=200.0, heading_deg=0.01, trocar=False))
+    d2 = ctl.decide(frame(d_n_t=200.0, heading_deg=-0.01, trocar=False))
+    assert d1.phase == d2.phase == "horizontal_alignment"
+    assert abs(d1.command.dh_deg) == ControllerConfig().step_h_deg
+    assert d1.command.dh_deg == d2.command.dh_deg  # keeps turning one way so the lines spread
+
+
+def test_collinear_light_and_shadow_needs_light_correction():
+    f = frame(d_n_t=80.0, esp_x=705.0, shadow_dir=(1.0, 0.001))  # shadow line along light→target
+    d = decide(f)
+    assert d.phase == "light_correction_needed" and d.command.is_zero() and not d.done
+
+
+def test_unlit_target_shadow_needs_light_correction():
+    from dataclasses import replace
+
+    d = decide(replace(frame(d_n_t=80.0, esp_x=705.0), target_shadow_px=None))
+    assert d.phase == "light_correction_needed" and d.command.is_zero()
+
+
+def test_no_needle_stops():
+    from dataclasses import replace
+
+    d = decide(replace(frame(), needle_tip_px=None, needle_line=None))
+    assert d.phase == "no_needle" and d.done and d.command.is_zero()
+
+
+def test_steps_follow_the_config():
+    cfg = ControllerConfig(step_r_mm=0.01, step_v_deg=0.05, step_h_deg=0.05)
+    assert decide(frame(d_n_t=200.0), cfg).command.dr_mm == 0.01
+    assert decide(frame(d_n_t=80.0, esp_x=750.0), cfg).command.dv_deg == -0.05
+    assert decide(frame(d_n_t=200.0, heading_deg=6.0), cfg).command.dh_deg == -0.05

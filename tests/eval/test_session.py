@@ -1,0 +1,76 @@
+"""The shared session loop, the simulated robot and the operator's actions."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.config import ScenarioError, TargetConfig
+from app.errors import UserError
+from app.eval.session import Session
+from app.sim.robot import SimRobot
+from app.sim.sampling import sample_scenario
+from app.sim.state import NeedleCommand, reset
+
+
+def test_sim_robot_returns_what_was_applied_after_clipping():
+    state = reset(sample_scenario(2))
+    robot = SimRobot(state)
+    assert robot.send_command(NeedleCommand(0.1, 0.5, -0.2)) == NeedleCommand(0.1, 0.5, -0.2)
+    applied = robot.send_command(NeedleCommand(dr_mm=50.0))  # far past r_max and the retina
+    assert applied.dr_mm < 50.0 and robot.last.clipped is not None
+    assert robot.state.needle.r_mm == pytest.approx(state.needle.r_mm + 0.1 + applied.dr_mm)
+
+
+def test_session_steps_are_deterministic_and_recorded():
+    a, b = Session(sample_scenario(4), "paper"), Session(sample_scenario(4), "paper")
+    for _ in range(30):
+        ra, rb = a.step(), b.step()
+        assert ra.state.needle == rb.state.needle and ra.decision == rb.decision
+    assert [r.step_index for r in a.history] == list(range(30))
+    j = a.history[-1].to_json()
+    assert {"needle_pose", "features", "decision", "applied", "clearance_mm"} <= set(j)
+
+
+def test_session_stops_once_done():
+    s = Session(sample_scenario(0), "eyels+")
+    assert s.run() == "landed" and s.done
+    n, pose = len(s.history), s.state.needle
+    s.step()
+    assert len(s.history) == n and s.state.needle == pose
+
+
+def test_stuck_after_max_steps():
+    s = Session(sample_scenario(0), "paper", max_steps=5)
+    assert s.run() == "stuck" and len(s.history) == 5
+
+
+def test_bad_names_are_user_errors():
+    with pytest.raises(UserError, match="controller"):
+        Session(sample_scenario(0), "pid")
+    s = Session(sample_scenario(0))
+    with pytest.raises(UserError, match="perception"):
+        s.set_perception("telepathy")
+    with pytest.raises(UserError, match="controller"):
+        s.set_controller("pid")
+    assert s.controller.name == "paper"
+
+
+def test_light_never_goes_below_the_target():
+    s = Session(sample_scenario(3))
+    s.set_target(TargetConfig(type="floating", position_mm=(0.0, 0.0, -1.0)))  # just below the light
+    before = s.state.light
+    res = s.move_light(NeedleCommand(dr_mm=3.0))  # down the light axis, past z = -1
+    assert res.clipped == "light must stay above the target" and s.state.light == before
+    ok = s.move_light(NeedleCommand(dh_deg=1.0))
+    assert ok.clipped is None and s.state.light != before
+
+
+def test_set_target_validates_and_changes_nothing_on_error():
+    s = Session(sample_scenario(3))
+    target = s.state.target_mm.copy()
+    with pytest.raises(ScenarioError, match="target.position_mm"):
+        s.set_target(TargetConfig(type="floating", position_mm=(0.0, 0.0, -30.0)))
+    assert np.array_equal(s.state.target_mm, target)
+    s.set_target(TargetConfig(type="floating", position_mm=(0.5, 0.5, -8.0)))
+    assert np.allclose(s.state.target_mm, [0.5, 0.5, -8.0]) and s.state.target_type == "floating"
