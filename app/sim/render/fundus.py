@@ -54,15 +54,27 @@ def _grow_vessel(
     fovea_mm: np.ndarray,
     out: list[tuple[np.ndarray, float]],
     depth: int = 0,
+    orbit: float = 0.0,
 ) -> None:
-    """A wandering vessel that branches and keeps out of the macula (the arcades)."""
+    """A wandering vessel that branches and keeps out of the macula. ``orbit`` (±1: counter- /
+    clockwise) makes it an arcade that sweeps around the fovea before running on to the periphery."""
     step_mm = 0.12
     pts = [start_mm.copy()]
     p, a = start_mm.copy(), angle_rad
+    arcade_mm, swept, last = rng.uniform(3.0, 3.8), 0.0, None
     for i in range(int(length_mm / step_mm)):
         to_fovea = fovea_mm - p
         dist = float(np.hypot(*to_fovea))
-        if dist < 2.6:  # steer away from the avascular fovea
+        theta = math.atan2(-to_fovea[1], -to_fovea[0])  # position angle seen from the fovea
+        if last is not None:
+            swept += abs(math.remainder(theta - last, 2 * math.pi))
+        last = theta
+        if orbit and swept < 2.0:  # follow a circle around the fovea (tangent + radial correction)
+            radial = (dist - arcade_mm) / arcade_mm
+            want = math.atan2(orbit * math.cos(theta) - 1.5 * radial * math.sin(theta),
+                              -orbit * math.sin(theta) - 1.5 * radial * math.cos(theta))
+            a += 0.12 * math.sin(want - a)
+        elif dist < 2.6:  # steer away from the avascular fovea
             away = math.atan2(-to_fovea[1], -to_fovea[0])
             a += 0.15 * math.sin(away - a)
         a += rng.normal(0.0, 0.06)
@@ -102,7 +114,9 @@ def procedural_fundus(seed: int = 0, size_px: int = 1024, extent_mm: float = 22.
     for k, (base_deg, width_mm) in enumerate([(62, 0.19), (-62, 0.19), (150, 0.12), (-150, 0.12),
                                                (45, 0.15), (-45, 0.15), (170, 0.10), (-170, 0.10)]):
         angle = math.radians(base_deg if side > 0 else 180 - base_deg) + rng.normal(0, 0.1)
-        _grow_vessel(rng, disc_mm, angle, width_mm, rng.uniform(9.0, 13.0), fovea_mm, vessels)
+        # The temporal trunks (superior clockwise, inferior counter-clockwise for a right eye) arc.
+        orbit = -side * math.copysign(1.0, base_deg) if abs(base_deg) < 90 else 0.0
+        _grow_vessel(rng, disc_mm, angle, width_mm, rng.uniform(11.0, 15.0), fovea_mm, vessels, 0, orbit)
         if k == 3:
             artery_count = len(vessels)
     for mask_colour, chosen in ((VEIN_RGB, vessels[:artery_count]), (ARTERY_RGB, vessels[artery_count:])):
