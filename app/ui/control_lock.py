@@ -7,6 +7,7 @@ always take over), and control is freed when its holder disconnects.
 from __future__ import annotations
 
 import threading
+import traceback
 from collections.abc import Callable
 from typing import Any
 
@@ -77,6 +78,9 @@ class Guard:
                     return
                 except USER_ERRORS as e:
                     notify(client, "Refused", str(e))
+                except Exception as e:  # a bug must not pass silently: tell the operator, log it
+                    traceback.print_exc()
+                    notify(client, "Error", f"{type(e).__name__}: {e} (details in the server log)")
             if revert is not None:
                 revert()
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 import threading
+import time
 
 import viser
 
@@ -47,10 +48,13 @@ def run_headless(args: argparse.Namespace) -> int:
     if not args.autorun:
         print("headless without --autorun: nothing to do (add --autorun to run the approach)")
         return 0
+    t0 = time.perf_counter()
     outcome = loop.run_until_done()
+    wall_s = time.perf_counter() - t0
     detail = f" ({s.reason})" if s.reason else ""
     print(f"outcome: {outcome}{detail} after {len(s.history)} steps, "
-          f"min clearance {s.min_clearance_mm:.3f} mm")
+          f"min clearance {s.min_clearance_mm:.3f} mm, {wall_s:.2f} s "
+          f"({len(s.history) / max(wall_s, 1e-9):.0f} steps/s)")
     return 0 if outcome == "landed" else 1
 
 

@@ -147,3 +147,17 @@ def test_record_replay_and_export_a_video(page, dashboard, tmp_path, wait_for):
     page.get_by_role("button", name="Stop replay").click()
     page.get_by_text("Status: paused").wait_for()
     assert len(dashboard.loop.session.history) == 3  # replay never moved the live session
+
+
+def test_switching_controller_and_perception(page, dashboard, wait_for):
+    session = dashboard.loop.session
+    page.get_by_label("Controller", exact=True).click()
+    page.get_by_role("option", name="eyels+").click()
+    wait_for(lambda: session.controller.name == "eyels+", what="the eyels+ controller")
+    page.get_by_label("Perception", exact=True).click()
+    page.get_by_role("option", name="classical").click()
+    wait_for(lambda: session.perceiver.kind == "classical", what="classical perception")
+    page.get_by_role("button", name="Step").click()
+    wait_for(lambda: steps_shown(page) == 1, what="Steps: 1")
+    page.get_by_text("Controller: eyels+ · perception: classical").wait_for()
+    assert len(session.history) == 1 and session.history[0].features is not None
