@@ -63,6 +63,7 @@ class ImagePerception:
         self.needle, self.shadow = _Track(), _Track()
         self.timings_ms: dict[str, float] = {}
         self.last_frame: MicroscopeFrame | None = None
+        self.last_masks: dict[str, np.ndarray] | None = None  # the segmenter's, for the dashboard
 
     def reset(self) -> None:
         self.needle.reset()
@@ -82,6 +83,7 @@ class ImagePerception:
                         needle_shadow_tip_px=s_tip, needle_shadow_line=s_line)
         t3 = time.perf_counter()
         self.last_frame = frame
+        self.last_masks = seg.masks
         self.timings_ms = {"render": (t1 - t0) * 1e3, "segment": (t2 - t1) * 1e3, "features": (t3 - t2) * 1e3,
                            "perceive": (t3 - t1) * 1e3}
         return f
