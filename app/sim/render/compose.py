@@ -12,6 +12,7 @@ from functools import lru_cache
 import cv2
 import numpy as np
 
+from app.geometry.shadow import cast_shadow
 from app.sim.render import instruments as ins
 from app.sim.render.light import LightModel
 from app.sim.render.occlusion import Box, Layer, bbox_of, far_to_near, shaft_depth
@@ -33,6 +34,8 @@ LIGHT_ONE = 128.0
 FIBRE_RGB = (255.0, 250.0, 232.0)  # the glowing end of the light fibre
 GLARE_RADIUS_PX = 18.0  # at 1024 px width
 SMOOTH_KERNEL = np.ones((3, 3), np.uint8)
+FIBRE_DIAMETER_MM = 0.3  # light-emitting core of the endoilluminator: sets the penumbra
+MAX_SOFTNESS_PX = 30.0
 
 
 def raster(polys: list[np.ndarray], box: Box, convex: bool = False, dtype=np.uint8) -> np.ndarray:
@@ -112,7 +115,9 @@ class FrameJob:
             ts_polys = [] if poly is None else [poly]
         else:
             mark = retinal_disc(cam, st.target_mm, st.config.target.radius_mm, R)
-        self._cast_shadows(light, margin, ns_polys + ts_polys)
+        self._cast_shadows(light, margin, ns_polys, self._penumbra_px(st.needle_tip_mm))
+        if ts_polys:
+            self._cast_shadows(light, margin, ts_polys, self._penumbra_px(st.target_mm))
 
         img = cv2.multiply(self.albedo, light, scale=1.0 / LIGHT_ONE)
         if mark is not None:
@@ -155,11 +160,22 @@ class FrameJob:
             masks["target_shadow"][b.slices] = m & (margin[b.slices] >= 0.0)
         return img, masks
 
-    def _cast_shadows(self, light: np.ndarray, margin: np.ndarray, polys: list[np.ndarray]) -> None:
+    def _penumbra_px(self, occluder_mm: np.ndarray) -> float:
+        """Width in px of the penumbra behind a point: the fibre is not a point, so a shadow is
+        sharp where the occluder nearly touches the retina and blurs as it rises toward the light."""
+        light_mm = self.state.light_tip_mm
+        shadow_mm = cast_shadow(light_mm, occluder_mm, self.sc.eye_radius_mm)
+        ratio = float(np.linalg.norm(shadow_mm - occluder_mm) / max(np.linalg.norm(occluder_mm - light_mm), 1e-6))
+        cam = self.cam
+        px_per_mm = cam.ortho_px_per_mm if cam.orthographic else cam.K[0, 0] / max(float(cam.project(shadow_mm)[1]), 1e-6)
+        return FIBRE_DIAMETER_MM * ratio * px_per_mm if np.isfinite(ratio) else 0.0
+
+    def _cast_shadows(self, light: np.ndarray, margin: np.ndarray, polys: list[np.ndarray],
+                      penumbra_px: float) -> None:
         """Darken the direct light where the shadow polygons lie, with a soft (blurred) edge."""
         if not polys:
             return
-        sigma = max(self.app.shadow_softness_px, 0.3)
+        sigma = float(np.clip(self.app.shadow_softness_px * self.W / 1024 + 0.5 * penumbra_px, 0.3, MAX_SOFTNESS_PX))
         b = self.box(polys, int(np.ceil(3 * sigma)) + 1)
         if b.empty:
             return

@@ -19,7 +19,7 @@ class Randomization:
     noise_sigma: tuple[float, float] = (0.0, 8.0)  # in 8-bit levels
     vignetting: tuple[float, float] = (0.0, 0.5)
     colour_gain: tuple[float, float] = (0.85, 1.15)  # per channel
-    shadow_softness_px: tuple[float, float] = (0.5, 6.0)
+    shadow_softness_px: tuple[float, float] = (0.3, 4.0)  # added to the geometric penumbra
     shadow_depth: tuple[float, float] = (0.7, 0.95)
     gloss_exp: tuple[float, float] = (8.0, 80.0)
     specular: tuple[float, float] = (0.4, 1.2)
@@ -37,7 +37,7 @@ class Appearance:
     noise_sigma: float = 0.0
     vignetting: float = 0.25
     colour_gain: tuple[float, float, float] = (1.0, 1.0, 1.0)
-    shadow_softness_px: float = 2.5
+    shadow_softness_px: float = 1.0
     shadow_depth: float = 0.8
     gloss_exp: float = 40.0
     specular: float = 0.9
