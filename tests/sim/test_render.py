@@ -212,3 +212,16 @@ def test_many_random_scenes_render_and_agree_with_keypoints():
             seen += 1
             assert near_or_behind(f, "needle_shadow", kps["needle_shadow_tip"].px)
     assert seen >= 10
+
+
+def test_penumbra_sharpens_as_the_tip_nears_the_retina():
+    from app.sim.render.compose import FrameJob
+    from app.sim.render.randomization import Appearance
+
+    state = reset(sample_scenario(12))
+    renderer = Renderer()
+    job = FrameJob(state, renderer.view(state), renderer.albedo(state, None, 0), Appearance())
+    tip_xy = state.needle_tip_mm[:2]
+    widths = [job._penumbra_px(np.array([*tip_xy, -np.sqrt(144 - tip_xy @ tip_xy) + h])) for h in (0.2, 1.0, 4.0)]
+    assert widths[0] < widths[1] < widths[2]
+    assert widths[0] < 2.0  # nearly touching: a crisp shadow
