@@ -116,6 +116,15 @@ class Dashboard:
                 print(f"eyels dashboard: redraw failed: {type(e).__name__}: {e}")
             time.sleep(max(0.0, 1.0 / self.ui_fps - (time.perf_counter() - t0)))
 
+    def _seen_by_perception(self):
+        """(image, masks) an image-based perception last segmented, if any (call under the lock)."""
+        image_perception = getattr(self.loop.session.perceiver, "image", None)
+        frame = getattr(image_perception, "last_frame", None)
+        masks = getattr(image_perception, "last_masks", None)
+        if frame is None or masks is None or not self.loop.session.history:
+            return None
+        return frame.image, masks
+
     def publish(self, new_episode: bool = False) -> None:
         """Draw the latest state (or the replayed step) everywhere."""
         s = self.loop.session
@@ -123,6 +132,7 @@ class Dashboard:
             history = list(s.history)
             state, features = s.state, s.features
             running, stopped = self.loop.running, self.loop.stopped
+            seen = self._seen_by_perception()
         rec = history[-1] if history else None
         records, replaying = history, False
         recording = self.episode.recorder.last
@@ -130,12 +140,12 @@ class Dashboard:
             replaying = True
             records = recording.records[: self._replay_index + 1]
             rec = records[-1]
-            state, features = rec.state, rec.features
+            state, features, seen = rec.state, rec.features, None
         with self.server.atomic():
             self.scene3d.show(state, new_episode=new_episode)
             self.status.show(s, rec, len(records), running, stopped, replaying)
             self.plots.show(s, records)
-        self.microscope.show(state, features, s.controller_config)
+        self.microscope.show(state, features, s.controller_config, seen)
         if not replaying:
             self.light.sync()
         self.published += 1

@@ -12,6 +12,7 @@ from app.sim.render import render
 from app.sim.state import SimState
 from app.ui.overlays import OverlayToggles, draw_overlays
 
+Seen = tuple[np.ndarray, dict[str, np.ndarray]]
 DISPLAY_PX = 640  # sent to browsers as JPEG; full resolution stays for the video export
 OVERLAY_LABELS = {
     "masks": "Segmentation masks",
@@ -25,11 +26,18 @@ OVERLAY_LABELS = {
 
 
 def compose(state: SimState, features: Features | None, toggles: OverlayToggles,
-            controller: ControllerConfig) -> np.ndarray:
-    """The rendered microscope frame (H, W, 3) uint8 RGB with the chosen overlays."""
-    frame = render(state, state.config.fundus_path)
-    return draw_overlays(frame.image, features, toggles, frame.masks,
-                         controller.sigma_app_px, controller.sigma_close_px)
+            controller: ControllerConfig, seen: Seen | None = None) -> np.ndarray:
+    """The microscope frame (H, W, 3) uint8 RGB with the chosen overlays.
+
+    ``seen`` is (image, masks) of the frame an image-based perception segmented: then the overlay
+    shows its own masks on the very image it looked at. Otherwise ``state`` is rendered and the
+    masks are the renderer's ground truth (which is what the oracle reads).
+    """
+    if seen is None:
+        frame = render(state, state.config.fundus_path)
+        seen = (frame.image, frame.masks)
+    image, masks = seen
+    return draw_overlays(image, features, toggles, masks, controller.sigma_app_px, controller.sigma_close_px)
 
 
 class MicroscopePanel:
@@ -50,8 +58,9 @@ class MicroscopePanel:
         setattr(self.toggles, name, bool(self.boxes[name].value))
         on_toggle()
 
-    def show(self, state: SimState, features: Features | None, controller: ControllerConfig) -> None:
-        full = compose(state, features, self.toggles, controller)
+    def show(self, state: SimState, features: Features | None, controller: ControllerConfig,
+             seen: Seen | None = None) -> None:
+        full = compose(state, features, self.toggles, controller, seen)
         self.last_full = full
         h, w = full.shape[:2]
         size = (DISPLAY_PX, max(1, round(DISPLAY_PX * h / w)))
