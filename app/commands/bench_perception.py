@@ -1,0 +1,103 @@
+"""``eyels bench-perception``: closed-loop episodes on rendered images, per perception kind, with
+outcomes against the oracle on the same seeds and per-step latency medians (render, perceive, decide)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+from collections import Counter
+
+import numpy as np
+
+from app.errors import UserError
+from app.eval.bench import episode_seeds
+from app.eval.episode import scenario_for
+from app.eval.session import Session
+from app.perception.pipeline import PERCEPTIONS
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    p = sub.add_parser("bench-perception", help="closed loop on rendered images: outcomes and per-step latency")
+    p.add_argument("--n", type=int, default=10, help="episodes per perception kind (default 10)")
+    p.add_argument("--seed", type=int, default=0, help="bench seed, as `eyels bench` (default 0)")
+    p.add_argument("--perception", default="classical,yolo", help="comma-separated kinds (oracle is always run)")
+    p.add_argument("--controller", default="paper", help="controller (default paper)")
+    p.add_argument("--max-steps", type=int, default=1500, help="steps before an episode counts as stuck")
+    p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-n.pt)")
+    return p
+
+
+class _Timed:
+    """Times every call of a function into ``samples_ms``."""
+
+    def __init__(self, fn, samples_ms: list[float]) -> None:
+        self.fn, self.samples_ms = fn, samples_ms
+
+    def __call__(self, *a, **k):
+        t0 = time.perf_counter()
+        out = self.fn(*a, **k)
+        self.samples_ms.append((time.perf_counter() - t0) * 1e3)
+        return out
+
+
+def run_kind(kind: str, seeds: list[int], controller: str, max_steps: int, weights: str | None) -> dict:
+    lat: dict[str, list[float]] = {"render": [], "segment": [], "features": [], "perceive": [], "decide": []}
+    outcomes: Counter = Counter()
+    depth, xy, contacts, steps = [], [], 0, 0
+    t0 = time.perf_counter()
+    for seed in seeds:
+        s = Session(scenario_for(seed), controller, "oracle" if kind == "oracle" else kind)
+        if weights and kind == "yolo":
+            from app.perception.pipeline import Perceiver
+
+            s.perceiver = Perceiver("yolo", weights)
+        s.controller.decide = _Timed(s.controller.decide, lat["decide"])
+        s.perceiver.perceive = _Timed(s.perceiver.perceive, lat["perceive"] if kind == "oracle" else [])
+        while not s.done:
+            s.step()
+            img = s.perceiver.image
+            if img is not None:
+                for k in ("render", "segment", "features", "perceive"):
+                    lat[k].append(img.timings_ms[k])
+        outcomes[s.outcome] += 1
+        contacts += bool(s.state.contact)
+        steps += len(s.history)
+        if s.outcome == "landed":
+            tip, tgt = s.state.needle_tip_mm, s.state.target_mm
+            depth.append(abs(float(tip[2] - tgt[2])))
+            xy.append(float(np.hypot(*(tip[:2] - tgt[:2]))))
+    return {"kind": kind, "outcomes": outcomes, "contacts": contacts, "steps": steps,
+            "wall_s": time.perf_counter() - t0, "depth_mm": depth, "xy_mm": xy,
+            "latency_ms": {k: float(np.median(v)) if v else float("nan") for k, v in lat.items()}}
+
+
+def _row(r: dict, oracle: dict) -> str:
+    o, lat = r["outcomes"], r["latency_ms"]
+    landed_vs = o["landed"] / max(oracle["outcomes"]["landed"], 1)
+    med = lambda v: float(np.mean(v)) if v else float("nan")  # noqa: E731
+    return (f"{r['kind']:<10} {o['landed']:>6} {o['failed']:>6} {o['stuck']:>5} {r['contacts']:>7} "
+            f"{landed_vs:8.1%} {med(r['depth_mm']):9.3f} {med(r['xy_mm']):7.3f} "
+            f"{lat['render']:7.1f} {lat['perceive']:8.1f} {lat['segment']:7.1f} {lat['decide']:6.2f} "
+            f"{r['steps']:>6} {r['wall_s']:6.0f}")
+
+
+def run(args: argparse.Namespace) -> int:
+    kinds = [k.strip() for k in args.perception.split(",") if k.strip() and k.strip() != "oracle"]
+    bad = [k for k in kinds if k not in PERCEPTIONS]
+    if bad:
+        raise UserError(f"--perception: unknown {', '.join(bad)} (allowed: {', '.join(PERCEPTIONS)})")
+    if args.n < 1 or args.max_steps < 1:
+        raise UserError("--n and --max-steps: must be at least 1")
+    seeds = episode_seeds(args.seed, args.n)
+    results = [run_kind(k, seeds, args.controller, args.max_steps, args.weights) for k in ["oracle", *kinds]]
+    print(f"bench-perception: {args.n} episodes per kind, seed {args.seed}, controller {args.controller}, "
+          f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")
+    print(f"{'perception':<10} {'landed':>6} {'failed':>6} {'stuck':>5} {'contact':>7} {'vs oracle':>8} "
+          f"{'depth mm':>9} {'xy mm':>7} {'render':>7} {'perceive':>8} {'segment':>7} {'decide':>6} "
+          f"{'steps':>6} {'wall s':>6}")
+    for r in results:
+        print(_row(r, results[0]))
+    print("(depth/xy: mean absolute error of landed episodes; latency: median ms per step; perceive = "
+          "segment + masks to features, render apart)")
+    return 0
