@@ -33,7 +33,11 @@ class Material:
 
 
 def to_fixed(px: np.ndarray) -> np.ndarray:
-    return np.round(np.nan_to_num(px, nan=-1e4, posinf=1e4, neginf=-1e4) * SCALE).clip(-2**26, 2**26).astype(np.int32)
+    """Pixels → cv2 fixed point (SHIFT bits); non-finite points go far off-image."""
+    a = np.asarray(px, dtype=np.float64) * SCALE
+    a[~np.isfinite(a)] = -1e4 * SCALE
+    np.clip(a, -(2**26), 2**26, out=a)
+    return np.rint(a).astype(np.int32)
 
 
 def tone_map(rgb: np.ndarray) -> np.ndarray:

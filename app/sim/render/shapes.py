@@ -29,8 +29,13 @@ def view_dirs(camera: Camera, points_mm: np.ndarray) -> np.ndarray:
 def perpendicular_basis(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Two unit vectors spanning the plane perpendicular to ``axis`` (3,)."""
     helper = np.array([0.0, 0.0, 1.0]) if abs(axis[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    e1 = _unit(np.cross(axis, helper))
-    return e1, np.cross(axis, e1)
+    e1 = _unit(_cross3(axis, helper))
+    return e1, _cross3(axis, e1)
+
+
+def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product of two (3,) vectors (np.cross costs ~10x more on single vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def circle(centre_mm: np.ndarray, normal: np.ndarray, radius_mm: float, n: int = CIRCLE_SAMPLES) -> np.ndarray:
