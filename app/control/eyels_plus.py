@@ -186,7 +186,9 @@ class EyeLSPlusController(PaperController):
             c_px, n_px = f.needle_trocar_px, f.needle_tip_px
             radial_px = math.hypot(*(f.target_px - c_px)) - math.hypot(*(n_px - c_px)) - 0.7 * c.sigma_close_px
             dr = _clip(radial_px / self.tip_px_per_mm, c.step_r_mm)
-            dv = -c.step_v_deg if f.target_shadow_px is not None else 0.0
+            over_lit = f.target_shadow_px is not None and m.d_n_t_px <= 2 * c.sigma_close_px
+            dv = -c.step_v_deg if over_lit else 0.0  # blind descent only near the target's lit area
+            dr = dr if over_lit else 0.0
             return Decision("horizontal_alignment", None, NeedleCommand(dr, dh, dv), m.numbers(),
                             f"Needle heads {m.angle_deg:+.1f}° off the target: rotating horizontally.")
         if f.target_shadow_px is None:

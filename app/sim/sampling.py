@@ -62,8 +62,8 @@ def _pose_towards(rcm_mm: np.ndarray, aim_mm: np.ndarray, r_mm: float) -> Instru
     return InstrumentPose(r_mm=r_mm, theta_h_deg=math.degrees(float(th)), theta_v_deg=math.degrees(float(tv)))
 
 
-LIGHT_CANDIDATES = 256
-LIGHT_CLOCK_HOURS = (9.5, 12.0)  # the light trocar's placement range, "about 10 o'clock"
+LIGHT_CANDIDATES = 512
+LIGHT_CLOCK_HOURS = (9.0, 11.99)  # the light trocar's placement range, "about 10 o'clock"
 LIGHT_ABOVE_TARGET_MM = 3.0
 LIGHT_CONE_MARGIN_DEG = 7.0
 # The surgeon places the light so that the shadow forms beside the needle: the shadow of the tip is
@@ -91,7 +91,7 @@ def sample_light(rng: np.random.Generator, base: ScenarioConfig, target_mm: np.n
     R = eye.radius_mm
     hours = rng.uniform(*LIGHT_CLOCK_HOURS, n)
     aims = np.column_stack([rng.uniform(-5.0, 5.0, (n, 2)), np.full(n, -R)])
-    r_mm = rng.uniform(5.0, 10.0, n)
+    r_mm = rng.uniform(5.0, 13.0, n)
     polar = np.arcsin(eye.limbus_radius_mm / R) + base.light.trocar.behind_limbus_mm / R
     az = np.deg2rad(90.0 - 30.0 * hours)
     rcm = R * np.column_stack([np.sin(polar) * np.cos(az), np.sin(polar) * np.sin(az), np.full(n, np.cos(polar))])
@@ -114,12 +114,13 @@ def sample_light(rng: np.random.Generator, base: ScenarioConfig, target_mm: np.n
     # shadow still shows it clear of the retina, and large enough to see the height at all.
     d = t - tip
     tan_incidence = np.hypot(d[:, 0], d[:, 1]) / (tip[:, 2] - t[2])
-    shaped = ok & (tan_incidence >= LIGHT_TAN_INCIDENCE[0]) & (tan_incidence <= LIGHT_TAN_INCIDENCE[1])
-    ok = shaped if shaped.any() else ok
+    lo, hi = LIGHT_TAN_INCIDENCE
+    outside = np.maximum(tan_incidence - hi, 0.0) + np.maximum(lo - tan_incidence, 0.0)
     off = (t - tip)[:, :2]
     back = (base.needle.trocar.position_mm(eye) - t)[:2]
     cos_a = off @ back / (np.linalg.norm(off, axis=1) * np.linalg.norm(back) + 1e-12)
-    score = np.abs(np.degrees(np.arccos(np.clip(cos_a, -1, 1))) - BEST_SHADOW_ANGLE_DEG)
+    # the incidence range first (the nearest to it when none is inside), then the shadow direction
+    score = np.abs(np.degrees(np.arccos(np.clip(cos_a, -1, 1))) - BEST_SHADOW_ANGLE_DEG) + 1e4 * outside
     i = int(np.argmin(np.where(ok, score, np.inf)))
     _, th, tv = pose_from_tip(rcm[i], tip[i])
     pose = InstrumentPose(r_mm=float(r_mm[i]), theta_h_deg=math.degrees(float(th)), theta_v_deg=math.degrees(float(tv)))
