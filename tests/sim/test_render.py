@@ -225,3 +225,36 @@ def test_penumbra_sharpens_as_the_tip_nears_the_retina():
     widths = [job._penumbra_px(np.array([*tip_xy, -np.sqrt(144 - tip_xy @ tip_xy) + h])) for h in (0.2, 1.0, 4.0)]
     assert widths[0] < widths[1] < widths[2]
     assert widths[0] < 2.0  # nearly touching: a crisp shadow
+
+
+def test_needle_shadow_mask_matches_exact_ray_test():
+    """The rasterised shadow polygon agrees with the definition: the ray light tip → retina point
+    passes within the needle radius of its axis (away from the mask's edge pixels)."""
+    from app.geometry.shadow import ray_sphere_far, segment_segment_distance
+    from app.sim.observe import hidden_by_needle
+
+    checked = 0
+    for state in approach_states(15):
+        f = render(state)
+        m = f.masks["needle_shadow"]
+        if m.sum() < 500:
+            continue
+        sc = state.scene
+        k = np.ones((5, 5), np.uint8)
+        sure_in = cv2.erode(m.astype(np.uint8), k) > 0
+        sure_out = cv2.dilate(m.astype(np.uint8), k) == 0
+        ys, xs = np.nonzero(cv2.dilate(m.astype(np.uint8), np.ones((41, 41), np.uint8)))
+        pick = np.random.default_rng(0).choice(len(xs), min(len(xs), 3000), replace=False)
+        u, v = xs[pick], ys[pick]
+        front = f.masks["light_probe"] | f.masks["target"] | f.masks["needle"]  # what hides the retina
+        keep = (sure_in[v, u] | sure_out[v, u]) & ~front[v, u]
+        u, v = u[keep], v[keep]
+        o, d = sc.camera.pixel_to_ray(np.stack([u, v], -1).astype(float))
+        P = o + ray_sphere_far(o, d, sc.eye_radius_mm)[:, None] * d
+        light = np.broadcast_to(state.light_tip_mm, P.shape)
+        blocked = segment_segment_distance(light, P, sc.needle_rcm_mm, state.needle_tip_mm) < sc.needle_radius_mm
+        seen = visible_through_limbus(sc.camera, P, sc.limbus_z_mm, sc.limbus_radius_mm)
+        exact = blocked & lit(state, P) & ~hidden_by_needle(state, P) & seen
+        assert np.mean(exact == sure_in[v, u]) > 0.998
+        checked += 1
+    assert checked >= 3
