@@ -34,7 +34,7 @@ def test_not_landed_exits_1(capsys):
     ("argv", "message"),
     [
         (["--target", "0,0,-20"], "target is outside the eye"),
-        (["--target", "5.9,0,-6"], "not visible through the limbus"),
+        (["--target", "0,9,-5"], "not visible through the limbus"),
         (["--target", "a,b"], "--target: 'a,b' must be three numbers"),
         (["--controller", "pid"], "--controller: unknown 'pid'"),
         (["--perception", "x"], "--perception: unknown 'x'"),

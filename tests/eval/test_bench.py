@@ -28,7 +28,7 @@ def test_landings_and_no_contact(bench_dir):
     floating = [abs(r["depth_error_mm"]) for r in by["eyels+"] if r["target_type"] == "floating"]
     assert floating and sum(floating) / len(floating) <= 0.05
     retinal = [r["final_clearance_mm"] for r in by["eyels+"] if r["target_type"] == "retinal"]
-    assert retinal and 0.0 < min(retinal) and max(retinal) <= 0.35
+    assert retinal and min(retinal) > 0.0 and max(retinal) <= 0.35
 
 
 def test_summary_report_and_figures(bench_dir):
