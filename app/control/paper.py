@@ -21,6 +21,7 @@ from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
 MIN_STEP_SCALE = 1 / 16
+MAX_HANDOFF_SCALE = 2.0
 
 
 def _sign(x: float) -> float:
@@ -54,6 +55,7 @@ class PaperController:
         # The paper tuned its motion steps in the cases that got stuck; here that is automatic:
         # a frame seen before means a limit cycle, and every step is halved (down to 1/16).
         self.step_scale = 1.0
+        self.handoff_scale = 1.0  # σ_app of the iOCT hand-off, widened only in a persistent cycle
         self._visited: set[tuple[float, ...]] = set()
 
     def _track_cycle(self, f: Features) -> None:
@@ -63,6 +65,8 @@ class PaperController:
             return
         key = tuple(round(float(v), 2) for v in (*f.needle_tip_px, *f.needle_shadow_tip_px))
         if key in self._visited:
+            if self.step_scale == MIN_STEP_SCALE:  # finer steps did not help: tune the threshold
+                self.handoff_scale = min(self.handoff_scale * 1.25, MAX_HANDOFF_SCALE)
             self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
             self._visited.clear()
         self._visited.add(key)
@@ -166,13 +170,14 @@ class PaperController:
         d = self.rules(f)
         if self.step_scale != 1.0 and not d.command.is_zero():
             d = replace(d, command=d.command.scaled(self.step_scale),
-                        numbers={**d.numbers, "step_scale": self.step_scale})
+                        numbers={**d.numbers, "step_scale": self.step_scale, "handoff_scale": self.handoff_scale})
         return d
 
     def rules(self, f: Features) -> Decision:
         c = self.config
         m = self.inferred_overlap(f, measure(f))
-        for rule in (lambda: self.landing(f, m, c.sigma_app_px), lambda: self.safety(m, c.sigma_app_px),
+        for rule in (lambda: self.landing(f, m, c.sigma_app_px * self.handoff_scale),
+                     lambda: self.safety(m, c.sigma_app_px),
                      lambda: self.horizontal(m)):
             d = rule()
             if d is not None:
