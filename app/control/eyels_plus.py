@@ -206,7 +206,8 @@ class EyeLSPlusController(PaperController):
                 return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg),
                                 m.numbers(), "Tip is too close to the retina: retracting and rotating up.")
         if m.d_n_ns_px is None:
-            if m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(f, m, c.collinear_sin):
+            if self._shadow_seen and m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(
+                    f, m, c.collinear_sin):
                 return self.light_correction(
                     m, "The needle shadow hides under the needle: move the light to separate them.")
             # Insertion descends far faster than rotation: bring the tip closer before the shadow.
@@ -219,6 +220,10 @@ class EyeLSPlusController(PaperController):
                             NeedleCommand(_clip(to_near, c.step_r_mm), dh, -c.step_v_deg), m.numbers(),
                             "No needle shadow yet: rotating down while keeping the tip near the target.")
         if m.d_lp_esp_px is None or (m.esp_sin is not None and m.esp_sin < c.collinear_sin):
+            if m.d_n_t_px > c.sigma_close_px and m.ahead_px > 0:  # often passes: approach meanwhile
+                return Decision("shadow_alignment", None,
+                                NeedleCommand(_clip(max(to_close, 0.0), c.step_r_mm), dh, 0.0), m.numbers(),
+                                "Shadow line almost along the light ray here: approaching before aligning.")
             return self.light_correction(
                 m, "Light, needle and its shadow are almost in line: move the light to separate them.")
         k = self.gap_px_per_mm_height(m)

@@ -51,6 +51,7 @@ class PaperController:
         # seen. A shadow that vanishes right beside the tip has slid under the needle, i.e. tip
         # and shadow meet: the safety rule must still fire (see :meth:`inferred_overlap`).
         self._last_d_n_ns_px: float | None = None
+        self._shadow_seen = False  # a shadow never seen yet is not enabled, not hidden
         self._probe_sign = 0.0  # direction of the pre-trocar turns, kept so the lines spread
         # The paper tuned its motion steps in the cases that got stuck; here that is automatic:
         # a frame seen before means a limit cycle, and every step is halved (down to 1/16).
@@ -75,6 +76,7 @@ class PaperController:
         """Measures with ``d_n_ns_px = 0`` when the shadow just disappeared under the needle tip."""
         if m.d_n_ns_px is not None:
             self._last_d_n_ns_px = m.d_n_ns_px
+            self._shadow_seen = True
             return m
         last = self._last_d_n_ns_px
         if last is not None and last <= 4 * self.config.sigma_app_px:
@@ -185,7 +187,8 @@ class PaperController:
         if f.target_shadow_px is None:
             return self.light_correction(m, "The target's shadow is not lit: move the light over the target.")
         if m.d_n_ns_px is None:
-            if m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(f, m, c.collinear_sin):
+            if self._shadow_seen and m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(
+                    f, m, c.collinear_sin):
                 return self.light_correction(
                     m, "The needle shadow hides under the needle: move the light to separate them.")
             return self.shadow_enabling(f, m)
