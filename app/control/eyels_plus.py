@@ -19,7 +19,8 @@ from dataclasses import replace
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
-from app.control.paper import PaperController, shadow_hidden_by_needle
+from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
+from app.control.paper import PaperController
 from app.control.rls import RLS2
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
@@ -192,7 +193,7 @@ class EyeLSPlusController(PaperController):
             return Decision("horizontal_alignment", None, NeedleCommand(dr, dh, dv), m.numbers(),
                             f"Needle heads {m.angle_deg:+.1f}° off the target: rotating horizontally.")
         if f.target_shadow_px is None:
-            return self.light_correction(m, "The target's shadow is not lit: move the light over the target.")
+            return self.light_correction(m, OVERLAP_WHY["unlit"])
         h = self.height_mm(m)
         floor_mm = c.needle_radius_mm + SAFETY_MARGIN_MM
         if m.d_n_ns_px is not None:
@@ -206,10 +207,8 @@ class EyeLSPlusController(PaperController):
                 return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg),
                                 m.numbers(), "Tip is too close to the retina: retracting and rotating up.")
         if m.d_n_ns_px is None:
-            if self._shadow_seen and m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(
-                    f, m, c.collinear_sin):
-                return self.light_correction(
-                    m, "The needle shadow hides under the needle: move the light to separate them.")
+            if overlap_case(f, m, c.collinear_sin, self._shadow_seen, c.sigma_close_px) == "hidden":
+                return self.light_correction(m, OVERLAP_WHY["hidden"])
             # Insertion descends far faster than rotation: bring the tip closer before the shadow.
             to_near = (m.ahead_px - ENABLING_APPROACH * c.sigma_close_px) / self.tip_px_per_mm
             if m.d_n_t_px > 1.5 * c.sigma_close_px:  # not over the target's lit area yet: no blind descent
@@ -219,13 +218,12 @@ class EyeLSPlusController(PaperController):
             return Decision("shadow_enabling", "a",
                             NeedleCommand(_clip(to_near, c.step_r_mm), dh, -c.step_v_deg), m.numbers(),
                             "No needle shadow yet: rotating down while keeping the tip near the target.")
-        if m.d_lp_esp_px is None or (m.esp_sin is not None and m.esp_sin < c.collinear_sin):
+        if esp_ill_conditioned(m, c.collinear_sin):
             if m.d_n_t_px > c.sigma_close_px and m.ahead_px > 0:  # often passes: approach meanwhile
                 return Decision("shadow_alignment", None,
                                 NeedleCommand(_clip(max(to_close, 0.0), c.step_r_mm), dh, 0.0), m.numbers(),
                                 "Shadow line almost along the light ray here: approaching before aligning.")
-            return self.light_correction(
-                m, "Light, needle and its shadow are almost in line: move the light to separate them.")
+            return self.light_correction(m, OVERLAP_WHY["collinear"])
         k = self.gap_px_per_mm_height(m)
         if retinal:  # aim the trajectory at the stand-off point above the target, not at the retina
             offset = k * (c.needle_radius_mm + c.standoff_mm) if k is not None else 2.0 * c.sigma_app_px

@@ -17,6 +17,7 @@ from dataclasses import replace
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
+from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -26,17 +27,6 @@ MAX_HANDOFF_SCALE = 2.0
 
 def _sign(x: float) -> float:
     return 1.0 if x >= 0 else -1.0
-
-
-def shadow_hidden_by_needle(f: Features, m: Measures, collinear_sin: float) -> bool:
-    """Light tip, needle tip and needle line almost collinear: the shadow falls under the needle."""
-    lx, ly = float(f.light_tip_px[0]), float(f.light_tip_px[1])
-    nx, ny = float(f.needle_tip_px[0]), float(f.needle_tip_px[1])
-    dist = math.hypot(nx - lx, ny - ly)
-    if dist < 1e-9:
-        return True
-    d = f.needle_line.direction
-    return abs((nx - lx) * float(d[1]) - (ny - ly) * float(d[0])) / dist < collinear_sin
 
 
 class PaperController:
@@ -141,9 +131,8 @@ class PaperController:
 
     def shadow_alignment(self, f: Features, m: Measures) -> Decision:
         c = self.config
-        if m.d_lp_esp_px is None or (m.esp_sin is not None and m.esp_sin < c.collinear_sin):
-            return self.light_correction(
-                m, "Light, needle and its shadow are almost in line: move the light to separate them.")
+        if esp_ill_conditioned(m, c.collinear_sin):
+            return self.light_correction(m, OVERLAP_WHY["collinear"])
         diff = m.d_lp_esp_px - m.d_lp_ts_px
         if abs(diff) <= c.sigma_app_px:
             ahead = self.behind_target(f, m)
@@ -184,12 +173,9 @@ class PaperController:
             d = rule()
             if d is not None:
                 return d
-        if f.target_shadow_px is None:
-            return self.light_correction(m, "The target's shadow is not lit: move the light over the target.")
+        case = overlap_case(f, m, c.collinear_sin, self._shadow_seen, c.sigma_close_px)
+        if case is not None:  # the paper's Fig. diffcase (shared with eyels+): stop, ask for the light
+            return self.light_correction(m, OVERLAP_WHY[case])
         if m.d_n_ns_px is None:
-            if self._shadow_seen and m.d_n_t_px <= c.sigma_close_px and shadow_hidden_by_needle(
-                    f, m, c.collinear_sin):
-                return self.light_correction(
-                    m, "The needle shadow hides under the needle: move the light to separate them.")
             return self.shadow_enabling(f, m)
         return self.shadow_alignment(f, m)

@@ -1,0 +1,62 @@
+"""The paper's failure case (Fig. "diffcase"), detected from image features only.
+
+When the light tip, the needle and its shadow are almost collinear, the shadow either hides under
+the needle or its line runs along the light→target ray, so p_esp (their intersection) is
+undefined or ill-conditioned: an angle error δ moves it by about d·δ/sin. The controllers then
+stop the needle and ask for the light ("light_correction_needed") instead of guessing. Both
+"paper" and "eyels+" use these functions, so they agree on when that happens.
+"""
+
+from __future__ import annotations
+
+import math
+
+from app.control.measure import Measures
+from app.perception.features import Features
+
+MAX_ESP_PX = 1e5  # an intersection this far away is numerically meaningless
+OVERLAP_WHY = {
+    "hidden": "The needle shadow hides under the needle: move the light to separate them.",
+    "collinear": "Light, needle and its shadow are almost in line: move the light to separate them.",
+    "unlit": "The target's shadow is not lit: move the light over the target.",
+}
+
+
+def light_needle_sin(f: Features) -> float | None:
+    """|sin| between the ray light tip → needle tip and the needle line (0 = in line), None if unseen."""
+    if f.needle_tip_px is None or f.needle_line is None:
+        return None
+    lx, ly = float(f.light_tip_px[0]), float(f.light_tip_px[1])
+    nx, ny = float(f.needle_tip_px[0]), float(f.needle_tip_px[1])
+    dist = math.hypot(nx - lx, ny - ly)
+    if not math.isfinite(dist) or dist < 1e-9:
+        return 0.0
+    d = f.needle_line.direction
+    return abs((nx - lx) * float(d[1]) - (ny - ly) * float(d[0])) / dist
+
+
+def shadow_hidden_by_needle(f: Features, collinear_sin: float) -> bool:
+    """Light tip, needle tip and needle line almost collinear: the shadow falls under the needle."""
+    s = light_needle_sin(f)
+    return s is not None and s < collinear_sin
+
+
+def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:
+    """p_esp cannot be trusted: no intersection, a near-parallel one, or a non-finite one."""
+    if m.d_lp_esp_px is None or not math.isfinite(m.d_lp_esp_px) or abs(m.d_lp_esp_px) > MAX_ESP_PX:
+        return True
+    return m.esp_sin is not None and m.esp_sin < collinear_sin
+
+
+def overlap_case(f: Features, m: Measures, collinear_sin: float, shadow_seen: bool, near_px: float) -> str | None:
+    """Which light problem this frame shows: "unlit", "hidden", "collinear", or None.
+
+    "hidden" needs a shadow seen before (a shadow never enabled is not hidden) and the tip within
+    ``near_px`` of the target (farther away, shadow enabling brings the shadow out first).
+    """
+    if f.target_shadow_px is None:
+        return "unlit"
+    if m.d_n_ns_px is None:
+        hidden = shadow_seen and m.d_n_t_px <= near_px and shadow_hidden_by_needle(f, collinear_sin)
+        return "hidden" if hidden else None
+    return "collinear" if esp_ill_conditioned(m, collinear_sin) else None
