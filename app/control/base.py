@@ -18,6 +18,8 @@ PHASES = (
     "safety",
     "landed",
     "light_correction_needed",
+    "light_correction",  # the light probe is being moved (issue 7), the needle holds
+    "perception_lost",  # the watchdog holds, then retracts
     "no_needle",
     "stuck",
 )

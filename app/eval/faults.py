@@ -15,7 +15,8 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from app.errors import UserError
 from app.perception.features import Features, Line2D
-from app.sim.state import NeedleCommand
+from app.sim.robot import OffsetPivotRobot, SimRobot
+from app.sim.state import NeedleCommand, SimState
 
 
 class FaultConfig(BaseModel):
@@ -118,3 +119,32 @@ def perturb_command(cmd: NeedleCommand, config: FaultConfig, rng: np.random.Gene
         return cmd
     scale = 1.0 + rng.normal(0.0, config.step_error, 3)
     return NeedleCommand(cmd.dr_mm * scale[0], cmd.dh_deg * scale[1], cmd.dv_deg * scale[2])
+
+
+class FaultInjector:
+    """All the faults of one episode, seeded: perception faults, step error and the pivot offset.
+
+    The pivot offset's direction is drawn once per episode (a fixed, loose initialisation); the
+    per-frame faults come from their own stream so the two do not shift each other.
+    """
+
+    def __init__(self, config: FaultConfig | None = None, seed: int = 0) -> None:
+        self.config = config or FaultConfig()
+        self.seed = seed
+        self.reset()
+
+    def reset(self) -> None:
+        pivot_rng, frame_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(self.seed).spawn(2))
+        direction = pivot_rng.normal(size=3)
+        self.pivot_offset_mm = self.config.trocar_offset_mm * direction / np.linalg.norm(direction)
+        self.rng = frame_rng
+        self.perception = PerceptionFaults(self.config, frame_rng)
+
+    def robot(self, state: SimState) -> SimRobot:
+        return OffsetPivotRobot(state, self.pivot_offset_mm) if self.config.trocar_offset_mm else SimRobot(state)
+
+    def features(self, f: Features) -> Features:
+        return self.perception.apply(f)
+
+    def command(self, cmd: NeedleCommand) -> NeedleCommand:
+        return perturb_command(cmd, self.config, self.rng)

@@ -11,12 +11,15 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from app.config import InstrumentPose, ScenarioConfig, ScenarioError, TargetConfig, parse_scenario
-from app.control.base import Decision, make_controller
+from app.control.base import Decision
 from app.control.config import ControllerConfig
+from app.control.light_correction import LightCorrector
+from app.control.watchdog import make_supervised
 from app.errors import UserError
+from app.eval.faults import FaultConfig, FaultInjector
+from app.eval.light_assist import auto_light_decision
 from app.perception.features import Features
 from app.perception.pipeline import Perceiver
-from app.sim.robot import SimRobot
 from app.sim.scene import scene_of
 from app.sim.state import LightCommand, NeedleCommand, SimState, reset
 from app.sim.step import StepResult, clearance_mm, move_light
@@ -65,6 +68,9 @@ class Session:
         controller_config: ControllerConfig | None = None,
         max_steps: int = DEFAULT_MAX_STEPS,
         stop_on_light_correction: bool = True,
+        faults: FaultConfig | None = None,
+        fault_seed: int = 0,
+        auto_light: bool = False,
     ) -> None:
         if max_steps <= 0:
             raise UserError(f"max_steps: {max_steps} must be positive")
@@ -72,8 +78,11 @@ class Session:
         self.max_steps = max_steps
         # Headless runs have no operator to move the light; the dashboard waits for one instead.
         self.stop_on_light_correction = stop_on_light_correction
+        # Issue 7: seeded faults, the automatic light correction, and the perception watchdog.
+        self.faults = FaultInjector(faults, fault_seed)
+        self.light_corrector = LightCorrector() if auto_light else None
         try:
-            self.controller = make_controller(controller, self.controller_config)
+            self.controller = make_supervised(controller, self.controller_config)
             self.perceiver = Perceiver(perception)
         except ValueError as e:
             raise _user_error(e) from None
@@ -84,7 +93,10 @@ class Session:
         if scenario is not None:
             self.scenario = scenario
         self.state: SimState = reset(self.scenario)
-        self.robot = SimRobot(self.state)
+        self.faults.reset()
+        self.robot = self.faults.robot(self.state)
+        if self.light_corrector is not None:
+            self.light_corrector.reset()
         self.features: Features | None = None
         self.history: list[StepRecord] = []
         self.outcome: str | None = None
@@ -109,9 +121,14 @@ class Session:
         """perceive → decide → robot; once done it does nothing and returns the last record."""
         if self.done:
             return self.history[-1] if self.history else None
-        features = self.perceiver.perceive(self.state)
-        decision = self.controller.decide(features)
-        applied = self.robot.send_command(decision.command)
+        features = self.faults.features(self.perceiver.perceive(self.state))
+        lc = self.light_corrector
+        decision = auto_light_decision(self, lc, features, None) if lc is not None and lc.active else None
+        if decision is None:
+            decision = self.controller.decide(features)
+            if lc is not None:
+                decision = auto_light_decision(self, lc, features, decision)
+        applied = self.robot.send_command(self.faults.command(decision.command))
         result = self.robot.last
         self.state, self.features = result.state, features
         clear = self._clearance()
@@ -170,7 +187,7 @@ class Session:
 
     def set_controller(self, name: str) -> None:
         try:
-            self.controller = make_controller(name, self.controller_config)
+            self.controller = make_supervised(name, self.controller_config)
         except ValueError as e:
             raise _user_error(e) from None
         if self.reason in ("light_correction_needed", "stuck") or self.outcome == "stuck":

@@ -1,0 +1,104 @@
+"""A supervisor around any controller: perception lost → hold still, then retract after a bounded time.
+
+"Lost" means no needle in the frame, or a needle-shadow tip that cannot be the needle's shadow:
+the shadow of the tip lies on the image ray light tip → needle tip, beyond the tip (collinear
+points stay collinear under the camera's projection), and it cannot jump far between frames
+while the needle barely moves. A frame like that is not passed to the controller at all, so a
+spurious blob or a dropped segmentation never drives the needle; after ``hold_frames`` such
+frames in a row the needle is withdrawn along its axis (always away from the target, no image
+needed) and the episode stops for the surgeon.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from app.control.base import STOP, Controller, Decision, make_controller
+from app.control.config import ControllerConfig
+from app.perception.features import Features
+from app.sim.state import NeedleCommand
+
+LOST = "perception_lost"
+
+
+@dataclass(frozen=True)
+class WatchdogConfig:
+    hold_frames: int = 12  # lost frames held before retracting
+    retract_steps: int = 6  # axial Δ_R steps back, then stop
+    shadow_line_tol_px: float = 12.0  # shadow tip off the light→tip ray by more than this: implausible
+    shadow_jump_px: float = 40.0  # shadow-tip jump allowed beyond twice the needle tip's own motion
+
+
+def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray, np.ndarray] | None) -> str | None:
+    """Why this frame's needle shadow cannot be the needle's shadow (None when it can)."""
+    if f.needle_shadow_tip_px is None or f.needle_tip_px is None:
+        return None
+    lp, n, ns = (np.asarray(p, dtype=float) for p in (f.light_tip_px, f.needle_tip_px, f.needle_shadow_tip_px))
+    ray = n - lp
+    length = float(np.hypot(*ray))
+    if length > 1e-6:
+        u = ray / length
+        off = ns - lp
+        if abs(off[0] * u[1] - off[1] * u[0]) > cfg.shadow_line_tol_px:
+            return "the needle shadow is off the light ray through the tip"
+        if float(np.dot(ns - n, u)) < -cfg.shadow_line_tol_px:
+            return "the needle shadow is on the light's side of the tip"
+    if last is not None:
+        last_tip, last_shadow = last
+        tip_motion = float(np.hypot(*(n - last_tip)))
+        if float(np.hypot(*(ns - last_shadow))) > 2.0 * tip_motion + cfg.shadow_jump_px:
+            return "the needle shadow jumped"
+    return None
+
+
+class Watchdog:
+    """Wraps a controller with the same interface (``name``, ``reset``, ``decide``)."""
+
+    def __init__(self, inner: Controller, step_r_mm: float, config: WatchdogConfig | None = None) -> None:
+        self.inner = inner
+        self.name = inner.name
+        self.step_r_mm = step_r_mm
+        self.config = config or WatchdogConfig()
+        self.reset()
+
+    def __getattr__(self, item: str):  # the dashboard and tests read the inner controller's state
+        if item == "inner":
+            raise AttributeError(item)
+        return getattr(self.inner, item)
+
+    def reset(self) -> None:
+        self.inner.reset()
+        self.lost_frames = 0
+        self.retracted = 0
+        self._last: tuple[np.ndarray, np.ndarray] | None = None
+
+    def decide(self, f: Features) -> Decision:
+        cfg = self.config
+        why = "the needle tip is not in view" if not f.needle_visible else shadow_implausible(f, cfg, self._last)
+        if why is None:
+            self.lost_frames = 0
+            if f.needle_shadow_tip_px is not None:
+                self._last = (np.asarray(f.needle_tip_px, dtype=float), np.asarray(f.needle_shadow_tip_px, dtype=float))
+            return self.inner.decide(f)
+        self.lost_frames += 1
+        numbers = {"lost_frames": float(self.lost_frames)}
+        if self.lost_frames <= cfg.hold_frames:
+            return Decision(LOST, None, STOP, numbers, f"Perception lost ({why}): holding the needle still.")
+        if self.retracted < cfg.retract_steps:
+            self.retracted += 1
+            return Decision(LOST, None, NeedleCommand(-self.step_r_mm, 0.0, 0.0), numbers,
+                            f"Perception lost for {self.lost_frames} frames ({why}): retracting the needle.")
+        return Decision(LOST, None, STOP, numbers,
+                        f"Perception lost ({why}): needle retracted, stopping for the surgeon.", done=True)
+
+
+def make_supervised(name: str, config: ControllerConfig | None = None,
+                    watchdog: WatchdogConfig | None = None) -> Watchdog:
+    """:func:`make_controller` wrapped in a :class:`Watchdog` (ValueError on an unknown name)."""
+    cfg = config or ControllerConfig()
+    return Watchdog(make_controller(name, cfg), cfg.step_r_mm, watchdog)
+
+
+__all__ = ["LOST", "Watchdog", "WatchdogConfig", "make_supervised", "shadow_implausible"]
