@@ -15,12 +15,16 @@ class SessionControls:
 
     def __init__(self, server: viser.ViserServer, loop: SessionLoop, guard: Guard) -> None:
         self.server, self.loop, self.guard = server, loop, guard
-        s, gui = loop.session, server.gui
+        gui = server.gui
         # STOP first and for everyone: a watcher must be able to halt the robot.
         self.stop = gui.add_button("STOP", color="red", icon=viser.Icon.HAND_STOP,
                                    hint="Halt all motion now (anyone may press it)")
         self.stop.on_click(guard(lambda e: self._stop(e), anyone=True))
         self.holder = gui.add_markdown("Control: nobody")
+
+    def add_approach_folder(self, gui: viser.GuiApi) -> None:
+        """Step, Run/Pause, Reset, speed and the perception / controller switches."""
+        loop, guard, s = self.loop, self.guard, self.loop.session
         with gui.add_folder("Approach"):
             self.step = gui.add_button("Step", icon=viser.Icon.PLAYER_TRACK_NEXT)
             self.step.on_click(guard(lambda e: loop.step_once()))

@@ -40,9 +40,15 @@ class Dashboard:
         server.scene.configure_environment_map(hdri=None)
         server.scene.configure_default_lights(cast_shadow=False)
         self.scene3d = Scene3D(server.scene)
-        self.controls = SessionControls(server, loop, guard)
-        self.microscope = MicroscopePanel(gui, on_toggle=self.mark_dirty)
-        self.status = StatusPanel(gui)
+        # Left: STOP, the microscope and the status, always in view together.
+        self.side = gui.add_panel()
+        self.side.dock_left()  # docked: notifications open beside it, never over STOP
+        with self.side.add_tab("Microscope", icon=viser.Icon.EYE):
+            self.controls = SessionControls(server, loop, guard)
+            self.microscope = MicroscopePanel(gui, on_toggle=self.mark_dirty)
+            self.status = StatusPanel(gui)
+        # Right, the main panel: everything the operator changes, and the plots.
+        self.controls.add_approach_folder(gui)
         self.plots = PlotsPanel(gui)
         self.light = LightPanel(server, loop, guard)
         self.target = TargetPanel(server, loop, guard)
@@ -144,7 +150,7 @@ class Dashboard:
         with self.server.atomic():
             self.scene3d.show(state, new_episode=new_episode)
             self.status.show(s, rec, len(records), running, stopped, replaying)
-            self.plots.show(s, records)
+        self.plots.show(s, records)  # outside atomic(): a uPlot scale change inside it froze the chart
         self.microscope.show(state, features, s.controller_config, seen)
         if not replaying:
             self.light.sync()

@@ -25,6 +25,10 @@ DISTANCES = (  # decision number → plot label
     ("d_n_ns_px", "needle–shadow gap px"),
 )
 STEP_AXIS = {"x": uplot.Scale(time=False)}  # steps, not UNIX timestamps (uPlot's default)
+# Fixed, never changed after creation (viser rebuilds a chart on a scale change and then loses
+# its x range): log, so σ_app-sized gaps (15 px) and image-sized ones (1000 px) both read; a value
+# not measured in a frame is NaN (uPlot cannot auto-range those) and is simply not drawn.
+DISTANCE_AXES = {**STEP_AXIS, "y": uplot.Scale(distr=3, range=(1.0, 2000.0))}
 PLOT_COLORS = ("#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4")
 
 
@@ -91,7 +95,7 @@ class PlotsPanel:
                 (empty, *(np.full(1, np.nan) for _ in DISTANCES)),
                 (uplot.Series(label="step"),
                  *(_series(lbl, c) for (_, lbl), c in zip(DISTANCES, PLOT_COLORS, strict=True))),
-                title="Distances (px)", aspect=1.6, scales=STEP_AXIS)
+                title="Distances (px, log)", aspect=1.6, scales=DISTANCE_AXES)
 
     def show(self, session: Session, records: list[StepRecord]) -> None:
         """Plot ``records`` (the live history, or a replay up to the step shown)."""
@@ -104,5 +108,5 @@ class PlotsPanel:
         steps = np.array([r.step_index for r in recs], dtype=float)
         self.depth.data = (steps, np.array([float(r.state.needle_tip_mm[2]) for r in recs]),
                            np.array([float(r.state.target_mm[2]) for r in recs]))
-        self.dist.data = (steps, *(np.array([r.decision.numbers.get(k, np.nan) for r in recs], dtype=float)
-                                   for k, _ in DISTANCES))
+        series = [np.array([r.decision.numbers.get(k, np.nan) for r in recs], dtype=float) for k, _ in DISTANCES]
+        self.dist.data = (steps, *series)
