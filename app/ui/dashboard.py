@@ -43,6 +43,7 @@ class Dashboard:
         # Left: STOP, the microscope and the status, always in view together.
         self.side = gui.add_panel()
         self.side.dock_left()  # docked: notifications open beside it, never over STOP
+        gui.main_panel.dock_right()  # and the controls docked right: nothing covers the 3D view
         with self.side.add_tab("Microscope", icon=viser.Icon.EYE):
             self.controls = SessionControls(server, loop, guard)
             self.microscope = MicroscopePanel(gui, on_toggle=self.mark_dirty)
