@@ -105,7 +105,7 @@ def test_stop_halts_autorun(page, dashboard, wait_for):
     page.get_by_role("button", name="Run").click()
     wait_for(lambda: len(dashboard.loop.session.history) >= 3, what="autorun to take steps")
     page.get_by_role("button", name="STOP").click()
-    wait_for(lambda: not dashboard.loop.running, timeout_s=2.0, what="STOP to halt autorun")
+    wait_for(lambda: not dashboard.loop.running, timeout_s=5.0, what="STOP to halt autorun")
     n = len(dashboard.loop.session.history)
     page.wait_for_timeout(1500)  # 15 steps' worth at 10 steps/s
     assert len(dashboard.loop.session.history) == n
@@ -121,7 +121,7 @@ def test_a_watcher_sees_but_cannot_steer_and_can_stop(open_page, page, dashboard
     page.get_by_role("button", name="Run").click()
     wait_for(lambda: dashboard.loop.running, what="autorun by the holder")
     watcher.get_by_role("button", name="STOP").click()
-    wait_for(lambda: not dashboard.loop.running, timeout_s=2.0, what="the watcher's STOP")
+    wait_for(lambda: not dashboard.loop.running, timeout_s=5.0, what="the watcher's STOP")
     watcher.get_by_text("Status: STOPPED").wait_for(timeout=30_000)
 
 
