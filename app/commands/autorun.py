@@ -10,6 +10,8 @@ from app.config import load_scenario
 from app.control.base import CONTROLLERS
 from app.errors import UserError
 from app.eval.episode import parse_target, reach_problem, scenario_for
+from app.eval.faults import parse_faults
+from app.eval.light_assist import apply_due_moves, parse_light_moves
 from app.eval.session import Session
 from app.perception.pipeline import PERCEPTIONS
 
@@ -24,6 +26,13 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--perception", default="oracle", help=f"one of {', '.join(PERCEPTIONS)} (default oracle)")
     p.add_argument("--trace", metavar="FILE", help="write every step (state, features, decision) as JSONL")
     p.add_argument("--max-steps", type=int, default=3000, help="steps before the episode counts as stuck")
+    p.add_argument("--auto-light", action="store_true", help="rotate the light automatically when the "
+                   "needle and its shadow overlap (the paper's Fig. diffcase)")
+    p.add_argument("--light-move", metavar="SPEC", help="operator light moves: 'step=K,dh_deg=…,dv_deg=…,dr_mm=…' "
+                   "(';' between moves); made at step K or when the controller asks for the light")
+    p.add_argument("--light-script", metavar="FILE", help="light moves, one SPEC per line ('#' comments)")
+    p.add_argument("--faults", metavar="K=V,...", help="seeded fault injection, e.g. 'dropout=0.1,jitter_px=2' "
+                   "(keys: dropout, jitter_px, false_positive, angle_deg, step_error, trocar_offset_mm, latency_frames)")
     return p
 
 
@@ -34,6 +43,8 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--perception: unknown {args.perception!r} (allowed: {', '.join(PERCEPTIONS)})")
     if args.max_steps <= 0:
         raise UserError(f"--max-steps: {args.max_steps} must be positive")
+    faults = parse_faults(args.faults)
+    moves = parse_light_moves(args.light_move, args.light_script)
     if args.scenario:
         cfg = load_scenario(args.scenario)
         if args.target:
@@ -51,13 +62,17 @@ def run(args: argparse.Namespace) -> int:
             trace = open(args.trace, "w")  # noqa: SIM115 (kept open for the whole episode)
         except OSError as e:
             raise UserError(f"--trace: cannot write {args.trace} ({e.strerror})") from None
-    s = Session(cfg, args.controller, args.perception, max_steps=args.max_steps)
+    s = Session(cfg, args.controller, args.perception, max_steps=args.max_steps, faults=faults,
+                fault_seed=args.seed, auto_light=args.auto_light)
     t = cfg.target
     print(f"scenario {cfg.name}: {t.type} target at ({', '.join(f'{v:.3f}' for v in t.position_mm)}) mm, "
-          f"controller {args.controller}, perception {args.perception}")
+          f"controller {args.controller}, perception {args.perception}"
+          + (f", faults {faults.label()}" if not faults.clean else "") + (", auto light" if args.auto_light else ""))
     phase = None
     try:
-        while not s.done:
+        while apply_due_moves(s, moves) or not s.done:
+            if s.done:
+                continue
             rec = s.step()
             if trace is not None:
                 trace.write(json.dumps(rec.to_json()) + "\n")

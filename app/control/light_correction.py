@@ -40,16 +40,17 @@ class LightCorrector:
         self.flips = 0
         self.active = False
         self.moved = True  # whether the last proposal was carried out in full
-        self._last: tuple[float, bool] | None = None  # (separation, target shadow lit) before the last move
+        self._need_shadow = False  # the needle shadow was enabled: it must be seen again, beside the needle
+        self._last: float | None = None  # the score before the last move
 
-    @staticmethod
-    def _score(f: Features) -> tuple[float, bool]:
+    def _score(self, f: Features) -> float:
+        """Target shadow lit first, then the needle shadow seen (when needed), then the separation."""
         s = light_needle_sin(f)
-        return (0.0 if s is None else s), f.target_shadow_px is not None
+        seen = f.needle_shadow_tip_px is not None or not self._need_shadow
+        return 2.0 * (f.target_shadow_px is not None) + 1.0 * seen + (0.0 if s is None else s)
 
     def satisfied(self, f: Features) -> bool:
-        sep, lit = self._score(f)
-        return lit and sep >= self.config.usable_sin
+        return self._score(f) >= 3.0 + self.config.usable_sin
 
     def exhausted(self) -> bool:
         return self.total_deg >= self.config.max_total_deg
@@ -67,14 +68,14 @@ class LightCorrector:
         if self.exhausted():
             self.active = False
             return None
-        sep, lit = self._score(f)
-        if self._last is not None:
-            last_sep, last_lit = self._last
-            # Worse separation, or the target's shadow went dark: the other way round is better.
-            if not moved or (last_lit and not lit) or (lit == last_lit and sep < last_sep - 1e-6):
-                self.sign = -self.sign
-                self.flips += 1
+        if not self.active:  # a new request: a shadow already lit must come back into view
+            self._need_shadow = f.target_shadow_px is not None
+        score = self._score(f)
+        # Refused, or worse (a shadow went dark, or closer in line): the other way round is better.
+        if self._last is not None and (not moved or score < self._last - 1e-6):
+            self.sign = -self.sign
+            self.flips += 1
         self.active = True
-        self._last = (sep, lit)
+        self._last = score
         self.total_deg += self.config.step_deg
         return LightCommand(0.0, self.sign * self.config.step_deg, 0.0)

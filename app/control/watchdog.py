@@ -31,7 +31,7 @@ class WatchdogConfig:
     shadow_jump_px: float = 40.0  # shadow-tip jump allowed beyond twice the needle tip's own motion
 
 
-def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray, np.ndarray] | None) -> str | None:
+def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray, ...] | None) -> str | None:
     """Why this frame's needle shadow cannot be the needle's shadow (None when it can)."""
     if f.needle_shadow_tip_px is None or f.needle_tip_px is None:
         return None
@@ -45,8 +45,8 @@ def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray,
             return "the needle shadow is off the light ray through the tip"
         if float(np.dot(ns - n, u)) < -cfg.shadow_line_tol_px:
             return "the needle shadow is on the light's side of the tip"
-    if last is not None:
-        last_tip, last_shadow = last
+    if last is not None and np.allclose(last[2], lp, atol=0.5):  # a light move moves the shadow too
+        last_tip, last_shadow = last[0], last[1]
         tip_motion = float(np.hypot(*(n - last_tip)))
         if float(np.hypot(*(ns - last_shadow))) > 2.0 * tip_motion + cfg.shadow_jump_px:
             return "the needle shadow jumped"
@@ -72,7 +72,7 @@ class Watchdog:
         self.inner.reset()
         self.lost_frames = 0
         self.retracted = 0
-        self._last: tuple[np.ndarray, np.ndarray] | None = None
+        self._last: tuple[np.ndarray, ...] | None = None  # needle tip, its shadow, light tip
 
     def decide(self, f: Features) -> Decision:
         cfg = self.config
@@ -80,7 +80,8 @@ class Watchdog:
         if why is None:
             self.lost_frames = 0
             if f.needle_shadow_tip_px is not None:
-                self._last = (np.asarray(f.needle_tip_px, dtype=float), np.asarray(f.needle_shadow_tip_px, dtype=float))
+                self._last = tuple(np.asarray(p, dtype=float) for p in (f.needle_tip_px, f.needle_shadow_tip_px,
+                                                                          f.light_tip_px))
             return self.inner.decide(f)
         self.lost_frames += 1
         numbers = {"lost_frames": float(self.lost_frames)}

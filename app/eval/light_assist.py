@@ -100,3 +100,23 @@ def auto_light_decision(session: Session, corrector: LightCorrector, f: Features
     return Decision(CORRECTING, None, STOP, {"light_rotated_deg": corrector.total_deg},
                     f"Automatic light correction: rotating the light {abs(cmd.dh_deg):g}° {turn} about its "
                     "trocar (depth kept) to separate the needle from its shadow.")
+
+
+def apply_due_moves(session: Session, moves: list[LightMove], report=print) -> bool:
+    """Make the scripted moves that are due (in place: made ones leave ``moves``); True if any was.
+
+    A move is due at its step, or at once when the session stopped to ask for the light."""
+    made = False
+    while moves and (moves[0].step <= len(session.history)
+                     or (session.done and session.reason == LIGHT_NEEDED)):
+        move = moves.pop(0)
+        c = move.command
+        result = session.move_light(c)
+        what = f"dh_deg={c.dh_deg:g}, dv_deg={c.dv_deg:g}, dr_mm={c.dr_mm:g}"
+        if result.clipped:
+            report(f"light move before step {len(session.history)} ({what}): {result.clipped}")
+        else:
+            report(f"light move before step {len(session.history)} ({what}): light tip now at "
+                   f"({', '.join(f'{v:.2f}' for v in session.state.light_tip_mm)}) mm")
+        made = True
+    return made
