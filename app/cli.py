@@ -10,7 +10,7 @@ import sys
 from app.errors import USER_ERRORS
 
 # Subcommand modules, in the order ``eyels --help`` lists them.
-COMMANDS = ["scene", "train-seg", "seg-eval", "feat-eval", "bench-perception", "serve", "render", "dataset", "bench-render", "autorun", "bench"]
+COMMANDS = ["scene", "train-seg", "seg-eval", "feat-eval", "bench-perception", "serve", "render", "dataset", "bench-render", "autorun", "bench", "faults-sweep"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -10,6 +10,7 @@ from pathlib import Path
 from app.errors import UserError
 from app.eval.bench import run_bench, write_episodes
 from app.eval.episode import run_episode
+from app.eval.faults import parse_faults
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
 from app.eval.report import report_markdown, summarize, target_statistics
 
@@ -24,6 +25,10 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--max-steps", type=int, default=3000, help="steps before an episode counts as stuck")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--auto-light", action="store_true", help="automatic light correction when the needle and "
+                   "its shadow overlap (the paper's Fig. diffcase)")
+    p.add_argument("--faults", metavar="K=V,...[;K=V,...]", help="seeded fault injection; several levels "
+                   "separated by ';' print one table row per level (see eyels faults-sweep)")
     return p
 
 
@@ -55,15 +60,22 @@ def run(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise UserError(f"--out: cannot create {out} ({e.strerror})") from None
+    if args.faults and ";" in args.faults:  # several levels: the fault-sweep table, per controller
+        from app.commands.faults_sweep import run_levels
+
+        rows = [run_levels(argparse.Namespace(**{**vars(args), "controller": c}), args.faults) for c in controllers]
+        (out / "sweep.json").write_text(json.dumps(dict(zip(controllers, rows, strict=True)), indent=2) + "\n")
+        return 0
+    faults = parse_faults(args.faults)
     load_start = _load()
     records, wall = run_bench(args.n, args.seed, controllers, args.perception, args.workers, args.max_steps,
-                              progress=not args.no_progress)
+                              progress=not args.no_progress, faults=faults, auto_light=args.auto_light)
     load_end = _load()
     write_episodes(records, out / "episodes.jsonl")
     summaries = {c: summarize([r for r in records if r["controller"] == c], wall[c]) for c in controllers}
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
     meta = {"n": args.n, "seed": args.seed, "perception": args.perception, "workers": args.workers,
-            "max_steps": args.max_steps, "load_start": load_start, "load_end": load_end}
+            "max_steps": args.max_steps, "faults": faults.label(), "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},
                                                  indent=2) + "\n")
     (out / "report.md").write_text(report_markdown(summaries, targets, meta))
@@ -77,6 +89,7 @@ def run(args: argparse.Namespace) -> int:
               f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', float('nan')):.4f} mm, "
               f"retinal clearance {pt['retinal']['final_clearance_mm'].get('min', float('nan')):.3f}–"
               f"{pt['retinal']['final_clearance_mm'].get('max', float('nan')):.3f} mm, "
-              f"xy p95 {s['xy_error_mm'].get('p95_abs', float('nan')):.3f} mm, wall {s['wall_s']:.1f} s")
+              f"xy p95 {s['xy_error_mm'].get('p95_abs', float('nan')):.3f} mm, wall {s['wall_s']:.1f} s"
+              + (f", faults {faults.label()}" if not faults.clean else "") + (", auto light" if args.auto_light else ""))
     print(f"load average {load_start} (start) → {load_end} (end); report: {out / 'report.md'}")
     return 0

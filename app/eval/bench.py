@@ -18,6 +18,7 @@ from tqdm import tqdm
 from app.control.base import CONTROLLERS
 from app.errors import UserError
 from app.eval.episode import run_episode
+from app.eval.faults import FaultConfig
 from app.perception.pipeline import PERCEPTIONS
 
 
@@ -26,9 +27,10 @@ def episode_seeds(bench_seed: int, n: int) -> list[int]:
     return [int(s) for s in np.random.default_rng(bench_seed).integers(0, 2**31 - 1, n)]
 
 
-def _job(args: tuple[int, int, str, str, int]) -> tuple[int, dict]:
-    index, seed, controller, perception, max_steps = args
-    return index, run_episode(seed, controller, perception, max_steps=max_steps).record
+def _job(args: tuple) -> tuple[int, dict]:
+    index, seed, controller, perception, max_steps, faults, auto_light = args
+    return index, run_episode(seed, controller, perception, max_steps=max_steps, faults=faults,
+                              auto_light=auto_light).record
 
 
 def check_args(n: int, controllers: list[str], perception: str, workers: int) -> None:
@@ -51,6 +53,8 @@ def run_bench(
     workers: int = 2,
     max_steps: int = 3000,
     progress: bool = True,
+    faults: FaultConfig | None = None,
+    auto_light: bool = False,
 ) -> tuple[list[dict], dict[str, float]]:
     """All episodes (controller-major, seed order) and the wall time per controller in seconds."""
     check_args(n, controllers, perception, workers)
@@ -59,7 +63,7 @@ def run_bench(
     wall: dict[str, float] = {}
     ctx = get_context("fork") if hasattr(os, "fork") else get_context()
     for controller in controllers:
-        jobs = [(i, s, controller, perception, max_steps) for i, s in enumerate(seeds)]
+        jobs = [(i, s, controller, perception, max_steps, faults, auto_light) for i, s in enumerate(seeds)]
         out: list[dict | None] = [None] * n
         t0 = time.perf_counter()
         bar = tqdm(total=n, desc=f"bench {controller}", unit="ep", disable=not progress)

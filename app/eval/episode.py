@@ -10,6 +10,7 @@ from pydantic import ValidationError
 
 from app.config import ScenarioConfig, ScenarioError, TargetConfig, describe_validation_error
 from app.control.config import ControllerConfig
+from app.eval.faults import FaultConfig
 from app.eval.session import DEFAULT_MAX_STEPS, Session
 from app.geometry.eye import retina_point_below, vertical_clearance_mm
 from app.sim.observe import needle_shadow_tip_mm, target_shadow_mm
@@ -77,9 +78,12 @@ def run_episode(
     max_steps: int = DEFAULT_MAX_STEPS,
     keep_z: bool = False,
     scenario: ScenarioConfig | None = None,
+    faults: FaultConfig | None = None,
+    auto_light: bool = False,
 ) -> EpisodeResult:
     cfg = scenario or scenario_for(seed)
-    s = Session(cfg, controller, perception, controller_config, max_steps)
+    s = Session(cfg, controller, perception, controller_config, max_steps, faults=faults, fault_seed=seed,
+                auto_light=auto_light)
     start = s.state
     z: list[tuple[float, float]] = []
     while not s.done:
@@ -115,5 +119,8 @@ def run_episode(
         "shadow_xy_error_mm": round(float(np.hypot(*(ns[:2] - ts[:2]))), 5),
         "shadow_error_px": round(float(np.hypot(*(uv[0] - uv[1]))), 3),
         "contact": bool(end.contact),
+        "faults": s.faults.config.label(),
+        "auto_light": auto_light,
+        "light_rotated_deg": round(s.light_corrector.total_deg, 3) if s.light_corrector else 0.0,
     }
     return EpisodeResult(record, z if keep_z else None)

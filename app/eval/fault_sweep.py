@@ -1,0 +1,83 @@
+"""The fault sweep: the benchmark repeated at a few levels of each fault type, one row per level.
+
+Every level runs the very same episode seeds, so a row differs from the clean one only by its
+faults (themselves seeded per episode).
+"""
+
+from __future__ import annotations
+
+import math
+
+from app.eval.bench import run_bench
+from app.eval.faults import FaultConfig, parse_faults
+
+DEFAULT_LEVELS: dict[str, tuple[float, ...]] = {
+    "dropout": (0.05, 0.15, 0.3),
+    "jitter_px": (1.0, 2.0, 4.0),
+    "false_positive": (0.02, 0.05, 0.1),
+    "angle_deg": (1.0, 2.0, 4.0),
+    "step_error": (0.05, 0.1, 0.2),
+    "trocar_offset_mm": (0.25, 0.5, 1.0),
+    "latency_frames": (1, 2, 4),
+}
+
+
+def default_levels() -> list[FaultConfig]:
+    """The clean level first, then each fault type alone at increasing levels."""
+    levels = [FaultConfig()]
+    for key, values in DEFAULT_LEVELS.items():
+        levels += [FaultConfig.model_validate({key: v}) for v in values]
+    return levels
+
+
+def parse_levels(spec: str | None) -> list[FaultConfig]:
+    """``"dropout=0.1;jitter_px=2,angle_deg=1"``: one level per ``;`` part (default levels if empty)."""
+    if not spec:
+        return default_levels()
+    return [parse_faults(part.strip()) for part in spec.split(";") if part.strip()]
+
+
+def sweep_row(level: FaultConfig, records: list[dict]) -> dict:
+    outcomes = [r["outcome"] for r in records]
+    reasons = [r["reason"] for r in records]
+    n = len(records)
+    return {
+        "faults": level.label(),
+        "n": n,
+        "landed": outcomes.count("landed"),
+        "landing_rate": outcomes.count("landed") / n if n else math.nan,
+        "failed": outcomes.count("failed"),
+        "stuck": outcomes.count("stuck"),
+        "perception_lost": reasons.count("perception_lost"),
+        "contacts": sum(bool(r["contact"]) for r in records),
+        "min_clearance_mm": min((r["min_clearance_mm"] for r in records), default=math.nan),
+    }
+
+
+def run_sweep(n: int, seed: int, controller: str, levels: list[FaultConfig], workers: int = 2,
+              max_steps: int = 3000, auto_light: bool = False, progress: bool = False,
+              on_row=None) -> list[dict]:
+    """One row per level (see :func:`sweep_row`); ``on_row(row)`` is called as each finishes."""
+    rows = []
+    for level in levels:
+        records, wall = run_bench(n, seed, [controller], "oracle", workers, max_steps, progress,
+                                  faults=level, auto_light=auto_light)
+        row = {**sweep_row(level, records), "wall_s": round(wall[controller], 1)}
+        rows.append(row)
+        if on_row is not None:
+            on_row(row)
+    return rows
+
+
+TABLE_HEADER = ("| faults | landed | landing rate | failed | stuck | perception lost | contacts | "
+                "min clearance (mm) |\n|---|---|---|---|---|---|---|---|")
+
+
+def table_line(row: dict) -> str:
+    return (f"| {row['faults']} | {row['landed']}/{row['n']} | {100 * row['landing_rate']:.1f} % | "
+            f"{row['failed']} | {row['stuck']} | {row['perception_lost']} | {row['contacts']} | "
+            f"{row['min_clearance_mm']:.3f} |")
+
+
+def sweep_table(rows: list[dict]) -> str:
+    return "\n".join([TABLE_HEADER, *(table_line(r) for r in rows)]) + "\n"
