@@ -40,10 +40,12 @@ class Dashboard:
         server.scene.configure_environment_map(hdri=None)
         server.scene.configure_default_lights(cast_shadow=False)
         self.scene3d = Scene3D(server.scene)
-        # Left: STOP, the microscope and the status, always in view together.
+        # Both panels docked, so nothing covers the 3D view in the middle and notifications open
+        # beside the left panel, never over STOP.
+        gui.main_panel.dock_right()
         self.side = gui.add_panel()
-        self.side.dock_left()  # docked: notifications open beside it, never over STOP
-        gui.main_panel.dock_right()  # and the controls docked right: nothing covers the 3D view
+        self.side.dock_left()
+        # Left: STOP, the microscope and the status, always in view together.
         with self.side.add_tab("Microscope", icon=viser.Icon.EYE):
             self.controls = SessionControls(server, loop, guard)
             self.microscope = MicroscopePanel(gui, on_toggle=self.mark_dirty)

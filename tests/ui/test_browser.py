@@ -123,6 +123,13 @@ def test_a_watcher_sees_but_cannot_steer_and_can_stop(open_page, page, dashboard
     watcher.get_by_role("button", name="STOP").click()
     wait_for(lambda: not dashboard.loop.running, timeout_s=5.0, what="the watcher's STOP")
     watcher.get_by_text("Status: STOPPED").wait_for(timeout=30_000)
+    # The watcher takes over: now it steers and the first browser is the one refused.
+    watcher.get_by_role("button", name="Take control").click()
+    wait_for(lambda: dashboard.lock.holder not in (None, holder), what="the watcher to hold control")
+    page.get_by_text("took control").first.wait_for()
+    n = len(dashboard.loop.session.history)
+    watcher.get_by_role("button", name="Step").click()
+    wait_for(lambda: len(dashboard.loop.session.history) == n + 1, what="the watcher's step")
 
 
 def test_record_replay_and_export_a_video(page, dashboard, tmp_path, wait_for):
