@@ -104,6 +104,8 @@ class Dashboard:
     def _show_replay(self, record: StepRecord | None) -> None:
         rec = self.episode.recorder.last
         self._replay_index = None if record is None or rec is None else rec.records.index(record)
+        if self._replay_index in (None, 0):  # a replay starts or ends: restart the tip's trail
+            self._last_reset += 1
         self._dirty.set()
 
     def _frame_of(self, record: StepRecord):
