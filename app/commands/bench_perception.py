@@ -24,7 +24,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--perception", default="classical,yolo", help="comma-separated kinds (oracle is always run)")
     p.add_argument("--controller", default="paper", help="controller (default paper)")
     p.add_argument("--max-steps", type=int, default=1500, help="steps before an episode counts as stuck")
-    p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-n.pt)")
+    p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-p.pt)")
     return p
 
 

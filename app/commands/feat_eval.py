@@ -15,7 +15,7 @@ def add_heldout_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--n", type=int, default=300, help="held-out images to render (default 300)")
     p.add_argument("--seed", type=int, default=9001, help="held-out set seed (default 9001)")
     p.add_argument("--fundus", metavar="PATH", help="fundus photograph for every held-out image")
-    p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-n.pt)")
+    p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-p.pt)")
 
 
 def add_parser(sub) -> argparse.ArgumentParser:

@@ -24,6 +24,7 @@ WORK_PX = 512  # processing width
 class ClassicalParams:
     max_needle_chroma: float = 0.35  # (max - min) / max of a grey pixel
     min_needle_value: float = 30.0  # 8-bit; the dark light probe stays below
+    min_needle_blue: float = 0.88  # blue / max(red, green) of steel
     max_shadow_ratio: float = 0.45  # shadowed / local illumination
     min_lit_value: float = 22.0  # the local illumination must be at least this to see a shadow
     min_shadow_chroma: float = 0.4  # a shadow is darkened red fundus; the light probe is dark grey
@@ -67,6 +68,8 @@ class ClassicalSegmenter:
         value = cv2.max(cv2.max(r, g), b).astype(np.float32)
         chroma = value - cv2.min(cv2.min(r, g), b).astype(np.float32)
         grey = (chroma < p.max_needle_chroma * value) & (value > p.min_needle_value)
+        # Steel is neutral to bluish; the pale target and its mark are yellowish (blue-poor).
+        grey &= b.astype(np.float32) >= p.min_needle_blue * cv2.max(r, g).astype(np.float32)
         grey = cv2.morphologyEx(grey.astype(np.uint8), cv2.MORPH_OPEN, _kernel(3))
         grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, _kernel(7))
         needle, needle_conf = _best_component(grey, p.min_elongation, int(150 * scale**2))
@@ -81,7 +84,7 @@ class ClassicalSegmenter:
         window = self._window(value)
         dark = (value < p.max_shadow_ratio * lit) & (lit > p.min_lit_value) & window
         dark &= chroma >= p.min_shadow_chroma * value
-        dark &= ~cv2.dilate(needle.astype(np.uint8), _kernel(3)).astype(bool)
+        dark &= ~needle
         dark = cv2.morphologyEx(dark.astype(np.uint8), cv2.MORPH_OPEN, _kernel(5))
         dark = cv2.morphologyEx(dark, cv2.MORPH_CLOSE, _kernel(5))
         shadow, shadow_conf = _best_component(dark, 1.5, int(800 * scale**2))

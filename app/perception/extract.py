@@ -30,6 +30,7 @@ class ExtractConfig:
     needle_end_offset: float = 0.95  # half-widths from the needle blob's end back to its axis tip
     shadow_end_offset: float = 0.8  # the same for the shadow (measured on oracle masks)
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
+    max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
 
 
 def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
@@ -57,6 +58,11 @@ def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], t
                                trocar_px: np.ndarray | None = None,
                                cfg: ExtractConfig = ExtractConfig()) -> Features:
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg)
+    shadow_tip = None if shadow is None else shadow.tip_px
+    if shadow_tip is not None and needle is not None:
+        shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px)
+    if shadow_tip is None:
+        shadow = None
     ts = kps["target_shadow"]
     return Features(
         target_px=kps["target"].px,
@@ -64,12 +70,32 @@ def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], t
         target_shadow_px=ts.px if ts.visible else None,
         needle_tip_px=None if needle is None else needle.tip_px,
         needle_line=None if needle is None else needle.line,
-        needle_shadow_tip_px=None if shadow is None else shadow.tip_px,
-        needle_shadow_line=None if shadow is None else shadow.line,
+        needle_shadow_tip_px=shadow_tip,
+        needle_shadow_line=None if shadow is None else Line2D(shadow_tip, shadow.line.direction),
         target_type=target_type,
         confidence={"needle": 0.0 if needle is None else needle.confidence,
                     "needle_shadow": 0.0 if shadow is None else shadow.confidence},
     )
+
+
+def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip_px: np.ndarray,
+                 max_offset_px: float) -> np.ndarray | None:
+    """The shadow tip moved onto the image ray light tip → needle tip, where it must lie.
+
+    The shadow of the tip is on the 3D ray from the light through the tip, and a ray stays a ray
+    in the image (the paper's prior for the target and its shadow). A mask estimate off the ray
+    by more than ``max_offset_px`` is not the needle's shadow (None).
+    """
+    ray = np.asarray(needle_tip_px, float) - np.asarray(light_tip_px, float)
+    n = float(np.hypot(*ray))
+    if n < 1e-6:
+        return shadow_tip_px
+    u = ray / n
+    rel = np.asarray(shadow_tip_px, float) - needle_tip_px
+    along = float(rel @ u)
+    if abs(float(rel[0] * u[1] - rel[1] * u[0])) > max_offset_px:
+        return None
+    return needle_tip_px + max(along, 0.0) * u  # beyond the tip, never on the light's side
 
 
 def line_angle_deg(a: Line2D, b: Line2D) -> float:

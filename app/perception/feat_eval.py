@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from app.perception.extract import extract_needle_and_shadow, line_angle_deg
+from app.perception.extract import features_from_segmentation, line_angle_deg
 from app.perception.heldout import HeldOut
 from app.perception.oracle import oracle_features
 from app.perception.segmentation import Segmenter
@@ -52,24 +51,25 @@ class FeatureEvaluator:
             if truth_mask.any():
                 union = np.count_nonzero(truth_mask | seg.masks[name])
                 ious.append(np.count_nonzero(truth_mask & seg.masks[name]) / union)
-        needle, shadow = extract_needle_and_shadow(seg, None)
+        f = features_from_segmentation(seg, smp.frame.keypoints, smp.state.target_type)
         truth = oracle_features(smp.state)
-        for name, got, tip_t, line_t in (
-            ("needle", needle, truth.needle_tip_px, truth.needle_line),
-            ("needle_shadow", shadow, truth.needle_shadow_tip_px, truth.needle_shadow_line),
+        for name, tip, line, tip_t, line_t in (
+            ("needle", f.needle_tip_px, f.needle_line, truth.needle_tip_px, truth.needle_line),
+            ("needle_shadow", f.needle_shadow_tip_px, f.needle_shadow_line, truth.needle_shadow_tip_px,
+             truth.needle_shadow_line),
         ):
             st = self.stats[name]
             st.frames += 1
             if tip_t is None:
-                st.found_when_hidden += got is not None
+                st.found_when_hidden += tip is not None
                 continue
             st.truth_visible += 1
-            if got is None:
+            if tip is None:
                 continue
             st.found_when_visible += 1
-            st.tip_err_px.append(float(np.linalg.norm(got.tip_px - tip_t)))
-            if line_t is not None:
-                st.angle_err_deg.append(line_angle_deg(got.line, line_t))
+            st.tip_err_px.append(float(np.linalg.norm(tip - tip_t)))
+            if line_t is not None and line is not None:
+                st.angle_err_deg.append(line_angle_deg(line, line_t))
 
     def report(self) -> str:
         rows = [f"{'stream':<14} {'n':>4} {'tip med':>8} {'tip p95':>8} {'ang med':>8} {'ang p95':>8} "
@@ -82,10 +82,3 @@ class FeatureEvaluator:
                         f"{s['false_rate']:6.3f} {iou:8.3f}")
         return "\n".join(rows) + "\n(tip errors px at full resolution, angles deg; recall: found when the " \
             "truth is visible; false: found when it is not; mask IoU median over frames with the class)"
-
-
-def evaluate_features(samples: Iterable[HeldOut], segmenter: Segmenter) -> FeatureEvaluator:
-    ev = FeatureEvaluator(segmenter)
-    for smp in samples:
-        ev.add(smp)
-    return ev

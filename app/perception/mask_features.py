@@ -14,6 +14,8 @@ import numpy as np
 
 from app.perception.features import Line2D
 
+OCCLUDED_END = 0.8  # share of a blob's end bordering an occluder at which the end is wholly a cut
+
 
 @dataclass(frozen=True)
 class ShapeLimits:
@@ -145,7 +147,11 @@ def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
     refined = _midline(contour, tip, direction, window, occluded)
     if refined is not None:
         tip, direction, half_width = refined
-        tip = tip - end_offset * half_width * direction
+        end = (contour - tip) @ direction >= -half_width
+        # An end cut by an occluder is not the rounded cap: the tip lies under the occluder, at
+        # least as far as the cut, so it is not pulled back (the safe side for a shadow tip).
+        cut = 0.0 if occluded is None else float(occluded[end].mean())
+        tip = tip - end_offset * half_width * float(np.clip(1.0 - cut / OCCLUDED_END, 0.0, 1.0)) * direction
         width = 2.0 * half_width
     # Confidence: the segmenter's, lowered for stubby blobs (a bar is much longer than wide).
     shape = float(np.clip((length / max(area / max(length, 1e-9), 1e-9) - limits.min_elongation) / 4.0, 0.0, 1.0))

@@ -19,7 +19,7 @@ from app.errors import UserError
 
 SEG_CLASSES = ("needle", "needle_shadow")
 SEGMENTERS = ("yolo", "classical", "oracle")
-DEFAULT_WEIGHTS = Path(__file__).resolve().parents[2] / "models" / "eyels-seg-n.pt"
+DEFAULT_WEIGHTS = Path(__file__).resolve().parents[2] / "models" / "eyels-seg-p.pt"
 
 
 @dataclass(frozen=True)

@@ -56,8 +56,8 @@ def train_seg(data: Path, out: Path, epochs: int, imgsz: int, *, model: str = "y
         raise UserError("--imgsz: must be a multiple of 32 and >= 64")
     if hours is not None and hours <= 0:
         raise UserError("--hours: must be > 0")
-    if init is None and model not in MODEL_YAMLS:
-        raise UserError(f"--model: {model!r} not allowed (allowed: {', '.join(MODEL_YAMLS)})")
+    if init is None and model not in MODEL_YAMLS and not Path(model).is_file():
+        raise UserError(f"--model: {model!r} is not a file nor one of {', '.join(MODEL_YAMLS)}")
     if init is not None and not Path(init).is_file():
         raise UserError(f"--init: no weights file {init}")  # a missing .pt name would be downloaded
     data_yaml = find_data_yaml(data)
@@ -68,7 +68,7 @@ def train_seg(data: Path, out: Path, epochs: int, imgsz: int, *, model: str = "y
     extra = {"time": hours} if hours is not None else {}
     yolo.train(data=str(data_yaml), epochs=epochs, imgsz=imgsz, batch=batch, device=_device(),
                amp=False, workers=workers, project=str(RUNS_DIR), name=name, exist_ok=True,
-               plots=False, cache="ram", flipud=0.5, patience=1000, seed=0, deterministic=False,
+               plots=False, cache="ram", flipud=0.5, scale=0.25, patience=1000, seed=0, deterministic=False,
                # Few epochs fit on a CPU: short warm-up, mosaic off for the last 2, and validation
                # only at the end (`eyels seg-eval` is the real held-out measure).
                warmup_epochs=1, close_mosaic=2, val=False, verbose=True, **extra)
