@@ -48,7 +48,9 @@ def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray,
     if last is not None and np.allclose(last[2], lp, atol=0.5):  # a light move moves the shadow too
         last_tip, last_shadow = last[0], last[1]
         tip_motion = float(np.hypot(*(n - last_tip)))
-        if float(np.hypot(*(ns - last_shadow))) > 2.0 * tip_motion + cfg.shadow_jump_px:
+        # seen from the light, the shadow moves by the tip's motion times their distance ratio
+        lever = max(1.0, float(np.hypot(*(ns - lp))) / max(float(np.hypot(*(n - lp))), 1.0))
+        if float(np.hypot(*(ns - last_shadow))) > 2.0 * lever * tip_motion + cfg.shadow_jump_px:
             return "the needle shadow jumped"
     return None
 
@@ -79,9 +81,9 @@ class Watchdog:
         why = "the needle tip is not in view" if not f.needle_visible else shadow_implausible(f, cfg, self._last)
         if why is None:
             self.lost_frames = 0
-            if f.needle_shadow_tip_px is not None:
-                self._last = tuple(np.asarray(p, dtype=float) for p in (f.needle_tip_px, f.needle_shadow_tip_px,
-                                                                          f.light_tip_px))
+            # A shadow that (re)appears may be anywhere: the jump test compares consecutive frames only.
+            self._last = None if f.needle_shadow_tip_px is None else tuple(
+                np.asarray(p, dtype=float) for p in (f.needle_tip_px, f.needle_shadow_tip_px, f.light_tip_px))
             return self.inner.decide(f)
         self.lost_frames += 1
         numbers = {"lost_frames": float(self.lost_frames)}
