@@ -7,7 +7,7 @@ import argparse
 import importlib
 import sys
 
-from app.errors import USER_ERRORS
+from app.errors import USER_ERRORS, UserError
 
 # Subcommand modules, in the order ``eyels --help`` lists them.
 COMMANDS = ["scene", "train-seg", "seg-eval", "feat-eval", "bench-perception", "serve", "render", "dataset", "bench-render", "autorun", "bench", "faults-sweep"]
@@ -27,6 +27,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        seed = getattr(args, "seed", None)
+        if isinstance(seed, int) and seed < 0:  # every seeded command: numpy refuses negative seeds
+            raise UserError(f"--seed: {seed} (allowed: a whole number >= 0)")
         return int(args._run(args) or 0)
     except USER_ERRORS as e:
         print(f"eyels {args.command}: error: {e}", file=sys.stderr)

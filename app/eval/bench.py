@@ -58,6 +58,8 @@ def run_bench(
 ) -> tuple[list[dict], dict[str, float]]:
     """All episodes (controller-major, seed order) and the wall time per controller in seconds."""
     check_args(n, controllers, perception, workers)
+    if bench_seed < 0:
+        raise UserError(f"--seed: {bench_seed} (allowed: a whole number >= 0)")
     seeds = episode_seeds(bench_seed, n)
     records: list[dict] = []
     wall: dict[str, float] = {}

@@ -65,7 +65,11 @@ def make_segmenter(kind: str, weights: str | Path | None = None) -> Segmenter:
         if path.is_file():
             from app.perception.yolo_seg import YoloSegmenter
 
-            return YoloSegmenter(path)
+            try:
+                return YoloSegmenter(path)
+            except Exception as e:  # corrupt, truncated or foreign files fail in many ways inside ultralytics
+                why = (str(e).strip().splitlines() or [type(e).__name__])[0][:160]
+                raise UserError(f"weights: {path} is not a usable YOLO segmentation model ({why})") from None
         if weights is not None:
             raise UserError(f"--weights: no weights file {path}")
         warnings.warn(f"no YOLO weights at {path}; falling back to the classical segmenter", stacklevel=2)

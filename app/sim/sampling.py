@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from app.config import InstrumentPose, LightConfig, ScenarioConfig, TargetConfig
+from app.config import InstrumentPose, LightConfig, ScenarioConfig, ScenarioError, TargetConfig
 from app.geometry.camera import visible_through_limbus
 from app.geometry.eye import retina_point_below
 from app.geometry.kinematics import pose_from_tip
@@ -150,6 +150,8 @@ def sample_needle_pose(rng: np.random.Generator, base: ScenarioConfig) -> Instru
 
 def sample_scenario(seed: int, base: ScenarioConfig | None = None, target: TargetConfig | None = None) -> ScenarioConfig:
     """A random scenario: target (paper's distribution, unless given), light pose, initial needle pose."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ScenarioError(f"seed: {seed!r} (allowed: a whole number >= 0)")
     base = base or ScenarioConfig()
     rng = np.random.default_rng(seed)
     sampled = sample_target(rng, base)
