@@ -29,6 +29,7 @@ ESCAPE_RETRACT_STEPS = 6
 DEFAULT_TIP_PX_PER_MM = 30.0  # before the first insertion shows it
 DEFAULT_DIFF_PX_PER_DEG = 8.0  # change of d_lp_esp − d_lp_ts per degree up, before measured
 SAFETY_MARGIN_MM = 0.05
+HIDDEN_BACKOFF_STEPS = 15
 MIN_SAMPLES = 3  # steps before a learned gain replaces the default
 RECOVER_AFTER_FRAMES = 40  # new frames without a repeat before a halved step doubles again
 ENABLING_APPROACH = 0.3  # shadow enabling keeps the tip this many σ_close short of the target
@@ -56,6 +57,7 @@ class EyeLSPlusController(PaperController):
         self._q_gap_px = math.inf  # the tip–shadow gap when that was last measured
         self._probe: tuple[float, float, float] | None = None  # (Δgap/mm, tip px/mm, gap) of a back-off
         self._probing = False
+        self._hidden_steps = 0
         self.diff_px_per_deg = DEFAULT_DIFF_PX_PER_DEG
         self._best = math.inf
         self._since_best = 0
@@ -195,6 +197,8 @@ class EyeLSPlusController(PaperController):
         if f.target_shadow_px is None:
             return self.light_correction(m, OVERLAP_WHY["unlit"])
         h = self.height_mm(m)
+        if m.d_n_ns_px is not None:
+            self._hidden_steps = 0
         floor_mm = c.needle_radius_mm + SAFETY_MARGIN_MM
         if m.d_n_ns_px is not None:
             # coarse σ_app away from the target, the estimated height near it (coarse-to-fine)
@@ -208,6 +212,11 @@ class EyeLSPlusController(PaperController):
                                 m.numbers(), "Tip is too close to the retina: retracting and rotating up.")
         if m.d_n_ns_px is None:
             if overlap_case(f, m, c.collinear_sin, self._shadow_seen, c.sigma_close_px) == "hidden":
+                # A way out before asking for the light: backing off and up moves the shadow.
+                self._hidden_steps += 1
+                if self._hidden_steps <= HIDDEN_BACKOFF_STEPS:
+                    return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg),
+                                    m.numbers(), "Needle shadow lost near the needle: backing off to find it.")
                 return self.light_correction(m, OVERLAP_WHY["hidden"])
             # Insertion descends far faster than rotation: bring the tip closer before the shadow.
             to_near = (m.ahead_px - ENABLING_APPROACH * c.sigma_close_px) / self.tip_px_per_mm
