@@ -47,7 +47,9 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
         hint = trocar_px
         if hint is None and needle is not None:
             hint = needle.back_px - cfg.trocar_reach_px * needle.line.direction
-        occluder = dilate(seg.masks["needle"], cfg.touch_px) if needle is not None else None
+        occluder = None
+        if needle is not None:
+            occluder = near_mask(seg.masks["needle"], seg.masks["needle_shadow"], cfg.touch_px)
         shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
                                    seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
                                    cfg.shadow_end_offset, occluder)
@@ -104,6 +106,13 @@ def line_angle_deg(a: Line2D, b: Line2D) -> float:
     return float(np.degrees(np.arccos(c)))
 
 
-def dilate(mask: np.ndarray, px: int) -> np.ndarray:
+def near_mask(mask: np.ndarray, region: np.ndarray, px: int) -> np.ndarray:
+    """``mask`` dilated by ``px``, computed only around ``region``'s bounding box (for speed)."""
+    out = np.zeros(mask.shape, bool)
+    x, y, w, h = cv2.boundingRect(region.astype(np.uint8))
+    if w == 0 or h == 0:
+        return out
+    y0, y1, x0, x1 = max(y - px, 0), y + h + px, max(x - px, 0), x + w + px
     k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * px + 1, 2 * px + 1))
-    return cv2.dilate(mask.astype(np.uint8), k).astype(bool)
+    out[y0:y1, x0:x1] = cv2.dilate(mask[y0:y1, x0:x1].astype(np.uint8), k).astype(bool)
+    return out

@@ -71,19 +71,21 @@ def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray, window
     if s.size < 10:
         return None
     bins = np.floor(s / bin_px).astype(int)
-    order = np.argsort(bins)
+    order = np.argsort(bins, kind="stable")
     bins, s, p, occ = bins[order], s[order], p[order], occ[order]
-    edges = np.flatnonzero(np.diff(bins)) + 1
-    s_mid, p_mid, half = [], [], []
-    for bs, bp, bo in zip(np.split(s, edges), np.split(p, edges), np.split(occ, edges), strict=True):
-        span = float(bp.max() - bp.min())
-        if bp.size >= 2 and span > 1.0 and not (bo[np.argmax(bp)] or bo[np.argmin(bp)]):
-            s_mid.append(float(bs.mean()))
-            p_mid.append(0.5 * float(bp.max() + bp.min()))
-            half.append(0.5 * span)
-    if len(s_mid) < 4:
+    starts = np.flatnonzero(np.r_[True, np.diff(bins) != 0])
+    counts = np.diff(np.r_[starts, bins.size])
+    p_max, p_min = np.maximum.reduceat(p, starts), np.minimum.reduceat(p, starts)
+    # A section whose extreme point borders the occluder has no true edge there.
+    free_max = np.maximum.reduceat(np.where(occ, -np.inf, p), starts)
+    free_min = np.minimum.reduceat(np.where(occ, np.inf, p), starts)
+    ok = (counts >= 2) & (p_max - p_min > 1.0) & (free_max >= p_max - 0.5) & (free_min <= p_min + 0.5)
+    if ok.sum() < 4:
         return None
-    s_arr, p_arr, half_arr = np.asarray(s_mid), np.asarray(p_mid), np.asarray(half)
+    s_mid = (np.add.reduceat(s, starts) / counts)[ok]
+    p_mid = 0.5 * (p_max + p_min)[ok]
+    half = 0.5 * (p_max - p_min)[ok]
+    s_arr, p_arr, half_arr = s_mid, p_mid, half
     # The cap rounds the last stretch; keep the sections whose width is near the shaft's.
     full = half_arr >= 0.8 * np.median(half_arr)
     if full.sum() >= 4:

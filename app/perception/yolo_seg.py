@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from app.perception.segmentation import SEG_CLASSES, Segmentation
@@ -40,13 +41,18 @@ class YoloSegmenter:
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         h, w = image.shape[:2]
-        bgr = np.ascontiguousarray(image[..., ::-1])  # ultralytics reads numpy images as BGR
+        # Downscale as the training images were made (INTER_AREA), predict at that size, and
+        # scale the masks back: thin needles alias less, and the model sees fewer pixels.
+        sw, sh = self.imgsz, max(32, round(h * self.imgsz / w))
+        small = cv2.resize(image, (sw, sh), interpolation=cv2.INTER_AREA)
+        bgr = np.ascontiguousarray(small[..., ::-1])  # ultralytics reads numpy images as BGR
         r = self.model.predict(bgr, imgsz=self.imgsz, conf=self.conf, retina_masks=True, verbose=False,
                                device=self.device)[0]
         out = Segmentation.empty((h, w))
         if r.masks is None or r.boxes is None or len(r.boxes) == 0:
             return out
-        masks = r.masks.data.cpu().numpy() > 0.5
+        soft = r.masks.data.cpu().numpy().astype(np.float32)
+        masks = np.stack([cv2.resize(m, (w, h), interpolation=cv2.INTER_LINEAR) for m in soft]) > 0.5
         cls = r.boxes.cls.cpu().numpy().astype(int)
         conf = r.boxes.conf.cpu().numpy()
         for i in np.argsort(-conf):  # union of the instances of a class; confidence of the best

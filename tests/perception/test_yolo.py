@@ -1,0 +1,66 @@
+"""The shipped YOLO weights: loaded and run strictly offline, and they find the needle in a fresh render."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+
+from app.perception.segmentation import DEFAULT_WEIGHTS, make_segmenter
+from app.sim.approach import sample_approach_state
+from app.sim.render import Renderer
+from app.sim.sampling import sample_scenario
+from app.sim.state import reset
+
+HELD_OUT_SEED = 424242  # not a training scenario seed (those derive from dataset seed 1)
+
+
+def test_weights_are_shipped() -> None:
+    assert DEFAULT_WEIGHTS.is_file(), f"{DEFAULT_WEIGHTS} missing: train with `eyels train-seg`"
+    assert DEFAULT_WEIGHTS.stat().st_size < 20_000_000  # a few MB, fit for git
+
+
+def test_nothing_is_fetched_while_loading_and_predicting(tmp_path) -> None:
+    """Sockets blocked before ultralytics is imported; every attempt to connect is recorded."""
+    code = textwrap.dedent(f"""
+        import json, socket
+        attempts = []
+        def refuse(*a, **k):
+            attempts.append(repr(a[1:] if a else k)[:120])
+            raise OSError("network blocked by the offline test")
+        socket.socket.connect = refuse
+        socket.socket.connect_ex = refuse
+        socket.create_connection = refuse
+        socket.getaddrinfo = refuse
+        import numpy as np
+        from app.perception.yolo_seg import YoloSegmenter
+        seg = YoloSegmenter({str(DEFAULT_WEIGHTS)!r})
+        img = (np.random.default_rng(0).random((1024, 1024, 3)) * 255).astype(np.uint8)
+        out = seg.segment(img)
+        print(json.dumps({{"attempts": attempts, "classes": sorted(out.masks)}}))
+    """)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                       cwd=str(DEFAULT_WEIGHTS.parents[1]))
+    assert r.returncode == 0, r.stderr[-2000:]
+    result = json.loads(r.stdout.strip().splitlines()[-1])
+    assert result["attempts"] == []
+    assert result["classes"] == ["needle", "needle_shadow"]
+
+
+def test_shipped_weights_find_the_needle_in_a_fresh_render() -> None:
+    seg = make_segmenter("yolo")
+    assert seg.name == "yolo"
+    rng = np.random.default_rng(7)
+    found = 0
+    for k in range(3):
+        state, _ = sample_approach_state(reset(sample_scenario(HELD_OUT_SEED + k)), rng, phase="close")
+        frame = Renderer().render(state)
+        out = seg.segment(frame.image)
+        truth = frame.masks["needle"]
+        inter = np.count_nonzero(out.masks["needle"] & truth)
+        iou = inter / max(np.count_nonzero(out.masks["needle"] | truth), 1)
+        found += out.confidence["needle"] > 0.25 and iou > 0.5
+    assert found >= 2
