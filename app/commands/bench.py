@@ -8,7 +8,7 @@ import os
 from pathlib import Path
 
 from app.errors import UserError
-from app.eval.bench import run_bench, write_episodes
+from app.eval.bench import check_args, run_bench, write_episodes
 from app.eval.episode import run_episode
 from app.eval.faults import parse_faults
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
@@ -55,6 +55,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--controller: give at least one controller")
     if args.max_steps <= 0:
         raise UserError(f"--max-steps: {args.max_steps} must be positive")
+    check_args(args.n, controllers, args.perception, args.workers)  # refuse before creating anything
+    for level in (args.faults or "").split(";"):
+        parse_faults(level.strip() or None)
     out = Path(args.out)
     try:
         out.mkdir(parents=True, exist_ok=True)
