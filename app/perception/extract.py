@@ -24,7 +24,9 @@ class ExtractConfig:
     min_confidence: float = 0.3  # detections below this are treated as not seen
     needle_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=2.0, min_length_px=25.0)
     shadow_limits: ShapeLimits = ShapeLimits(min_area_px=800.0, min_elongation=1.5, min_length_px=40.0)
-    shadow_tip_window_px: float = 120.0  # about the 1.5 mm behind the tip the oracle's line uses
+    shadow_tip_window_px: float = 120.0  # first pass; then shadow_window_widths × its width
+    # Stretches behind the shadow tip, in shadow widths, for its tip and for its direction.
+    shadow_window_widths: tuple[float, float] | None = (3.0, 1.5)
     needle_tip_window_px: float = 200.0
     touch_px: int = 3  # shadow contour points this close to the needle are its occlusion edge
     needle_end_offset: float = 0.95  # half-widths from the needle blob's end back to its axis tip
@@ -52,7 +54,7 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
             occluder = near_mask(seg.masks["needle"], seg.masks["needle_shadow"], cfg.touch_px)
         shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
                                    seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
-                                   cfg.shadow_end_offset, occluder)
+                                   cfg.shadow_end_offset, occluder, cfg.shadow_window_widths)
     return needle, shadow
 
 

@@ -104,7 +104,8 @@ def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray, window
 def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
                       limits: ShapeLimits = ShapeLimits(), mask_confidence: float = 1.0,
                       tip_window_px: float | None = None, end_offset: float = 0.0,
-                      occluder: np.ndarray | None = None) -> MaskFeature | None:
+                      occluder: np.ndarray | None = None,
+                      window_widths: tuple[float, float] | None = None) -> MaskFeature | None:
     """The line and tip of the largest blob, or None if there is none or it is implausible.
 
     The line is refitted through the blob's mid-points over ``tip_window_px`` behind the tip (a
@@ -147,6 +148,16 @@ def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
         v = np.clip(np.round(contour[:, 1]).astype(int), 0, h - 1)
         occluded = occluder[v, u]
     refined = _midline(contour, tip, direction, window, occluded)
+    if refined is not None and window_widths is not None:
+        # Second passes over stretches proportional to the blob's width near the tip (a shadow's
+        # size scales with its magnification, so this is a fixed stretch of shaft): a longer one
+        # places the tip, a shorter one gives the direction the shadow has at its tip.
+        width_px = 2.0 * refined[2]
+        for_tip = _midline(contour, tip, direction, min(window_widths[0] * width_px, length), occluded)
+        for_dir = _midline(contour, tip, direction, min(window_widths[1] * width_px, length), occluded)
+        refined = for_tip or refined
+        if for_dir is not None:
+            refined = (refined[0], for_dir[1], refined[2])
     if refined is not None:
         tip, direction, half_width = refined
         end = (contour - tip) @ direction >= -half_width
