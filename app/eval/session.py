@@ -193,6 +193,12 @@ class Session:
         if self.reason in ("light_correction_needed", "stuck") or self.outcome == "stuck":
             self.outcome = self.reason = None
 
+    def set_auto_light(self, on: bool) -> None:
+        """Switch the automatic light correction (the dashboard's toggle); a stop for the light resumes."""
+        self.light_corrector = LightCorrector() if on else None
+        if on and self.reason == "light_correction_needed":
+            self.outcome = self.reason = None
+
     def set_perception(self, name: str) -> None:
         try:
             self.perceiver = Perceiver(name)

@@ -121,3 +121,10 @@ def test_light_move_below_the_target_is_refused(diffcase):
     result = s.move_light(LightCommand(3.0, 0.0, -20.0))  # deeper and steeper: tip below the target
     assert result.clipped == "light must stay above the target" and s.state.light == before
     assert s.move_light(LightCommand(0.0, 5.0, 0.0)).clipped is None  # a horizontal turn is fine
+
+
+def test_switching_auto_light_on_resumes_a_stopped_session(diffcase):
+    s = Session(diffcase, "eyels+")
+    assert s.run() == "failed" and s.reason == "light_correction_needed"
+    s.set_auto_light(True)
+    assert not s.done and s.run() == "landed"
