@@ -18,7 +18,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--init", type=Path, help="start from these weights instead of random (fine-tuning)")
     p.add_argument("--hours", type=float, help="wall-time budget in hours (training stops on time)")
     p.add_argument("--batch", type=int, default=8, help="batch size (default 8)")
-    p.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
+    p.add_argument("--threads", type=int, default=1,
+                   help="CPU threads for torch (default 1: more stall on a shared machine)")
     p.add_argument("--name", default="train", help="run name under runs/seg/ (default train)")
     return p
 

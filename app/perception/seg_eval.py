@@ -26,7 +26,7 @@ def write_heldout(heldout: Iterable[HeldOut], out_dir: Path) -> Path:
 
 
 def yolo_metrics(weights: Path, heldout: Iterable[HeldOut], imgsz: int | None = None,
-                 threads: int = 2) -> dict[str, dict[str, dict[str, float]]]:
+                 threads: int = 1) -> dict[str, dict[str, dict[str, float]]]:
     """``{"box"|"mask": {class|"all": {P, R, mAP50, mAP50-95}}}`` on the held-out frames."""
     import torch
 

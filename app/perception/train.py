@@ -48,7 +48,7 @@ def _device() -> str:
 
 def train_seg(data: Path, out: Path, epochs: int, imgsz: int, *, model: str = "yolov8n-seg.yaml",
               init: Path | None = None, hours: float | None = None, batch: int = 8,
-              threads: int = 2, name: str = "train", workers: int = 1) -> TrainResult:
+              threads: int = 1, name: str = "train", workers: int = 1) -> TrainResult:
     """Train and copy the best weights to ``out``; returns where everything went."""
     if epochs < 1:
         raise UserError("--epochs: must be >= 1")

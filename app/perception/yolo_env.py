@@ -41,7 +41,12 @@ def configure_offline(config_dir: Path = CONFIG_DIR) -> None:
 
 
 def set_cpu_threads(n_threads: int) -> None:
-    """Threads ultralytics gives torch on CPU; it resets them to cpu_count - 1 in every select_device."""
+    """Threads ultralytics gives torch on CPU; it resets them to cpu_count - 1 in every select_device.
+
+    On a shared two-core machine one thread is the right number: with two, OpenMP's threads wait
+    on each other whenever another process holds a core (measured: a forward pass 180 ms with one
+    thread, 6.7 s with two, under load 8).
+    """
     from ultralytics.utils import torch_utils
 
     torch_utils.NUM_THREADS = max(1, int(n_threads))
@@ -59,6 +64,5 @@ def ultralytics() -> ModuleType:
         off = ("sync", "wandb", "mlflow", "clearml", "comet", "dvc", "neptune", "raytune", "tensorboard")
         SETTINGS.update({k: False for k in off if k in SETTINGS})
         SETTINGS.update({k: str(PROJECT_ROOT / "runs") for k in ("runs_dir",) if k in SETTINGS})
-        set_cpu_threads(os.cpu_count() or 1)
         _module = ul
     return _module

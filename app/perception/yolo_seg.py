@@ -24,7 +24,7 @@ class YoloSegmenter:
     name = "yolo"
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
-                 threads: int = 2) -> None:
+                 threads: int = 1) -> None:
         ul = ultralytics()
         set_cpu_threads(threads)
         self.weights = Path(weights)
