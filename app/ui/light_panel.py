@@ -46,6 +46,10 @@ class LightPanel:
                                     step=0.5, initial_value=pose.theta_v_deg)
             self.gizmo_on = gui.add_checkbox("Drag gizmo", initial_value=False,
                                              hint="Drag the light tip in 3D")
+            self.auto = gui.add_checkbox("Automatic correction", initial_value=loop.session.light_corrector is not None,
+                                         hint="When the needle hides its shadow, rotate the light about its "
+                                              "trocar (depth kept) until they separate")
+        self.auto.on_update(guard(self._auto, revert=self.sync))
         for slider in (self.r, self.h, self.v):
             slider.on_update(guard(self._from_sliders, revert=self.sync))
         self.gizmo = server.scene.add_transform_controls(
@@ -60,6 +64,10 @@ class LightPanel:
         if result.clipped:
             notify(event.client, "Light probe", f"Refused or clipped: {result.clipped}.")
         self.sync()
+
+    def _auto(self, event) -> None:
+        with self.loop.lock:
+            self.loop.session.set_auto_light(bool(self.auto.value))
 
     def _from_sliders(self, event) -> None:
         self._apply(event, Pose(float(self.r.value), float(self.h.value), float(self.v.value)))
@@ -76,3 +84,4 @@ class LightPanel:
         self.h.value = round(wrap_deg(pose.theta_h_deg), 3)
         self.v.value = round(pose.theta_v_deg, 3)
         self.gizmo.position = tuple(state.light_tip_mm)
+        self.auto.value = self.loop.session.light_corrector is not None
