@@ -47,6 +47,7 @@ class PaperController:
         # a frame seen before means a limit cycle, and every step is halved (down to 1/16).
         self.step_scale = 1.0
         self.handoff_scale = 1.0  # σ_app of the iOCT hand-off, widened only in a persistent cycle
+        self.insert_while_rotating = False
         self._visited: set[tuple[float, ...]] = set()
 
     def _track_cycle(self, f: Features) -> None:
@@ -57,6 +58,8 @@ class PaperController:
         key = tuple(round(float(v), 2) for v in (*f.needle_tip_px, *f.needle_shadow_tip_px))
         if key in self._visited:
             if self.step_scale == MIN_STEP_SCALE:  # finer steps did not help: tune the threshold
+                if self.handoff_scale == MAX_HANDOFF_SCALE:
+                    self.insert_while_rotating = True
                 self.handoff_scale = min(self.handoff_scale * 1.25, MAX_HANDOFF_SCALE)
             self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
             self._visited.clear()
@@ -140,10 +143,13 @@ class PaperController:
             why = ("Shadow trajectory passes the target shadow: inserting." if ahead
                    else "Shadow trajectory passes the target shadow, tip past the target: retracting.")
             return Decision("insertion", "d", cmd, m.numbers(), why)
+        # Last resort of the threshold tuning: MoveNeedle(J_n, Δ_R) read as "keep inserting while
+        # rotating", which walks the tip out of a rotate-only cycle.
+        dr = ((1.0 if self.behind_target(f, m) else -1.0) * c.step_r_mm) if self.insert_while_rotating else 0.0
         if diff > 0:  # d_lp_ts < d_lp_esp: the trajectory passes above the target
-            return Decision("shadow_alignment", "c", NeedleCommand(0.0, 0.0, -c.step_v_deg), m.numbers(),
+            return Decision("shadow_alignment", "c", NeedleCommand(dr, 0.0, -c.step_v_deg), m.numbers(),
                             "Needle trajectory passes above the target: rotating down.")
-        return Decision("shadow_alignment", "b", NeedleCommand(0.0, 0.0, c.step_v_deg), m.numbers(),
+        return Decision("shadow_alignment", "b", NeedleCommand(dr, 0.0, c.step_v_deg), m.numbers(),
                         "Needle trajectory passes below the target: rotating up.")
 
     @staticmethod
