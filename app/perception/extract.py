@@ -23,7 +23,8 @@ from app.sim.observe import KeyPoint
 class ExtractConfig:
     min_confidence: float = 0.3  # detections below this are treated as not seen
     needle_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=2.0, min_length_px=25.0)
-    shadow_limits: ShapeLimits = ShapeLimits(min_area_px=800.0, min_elongation=1.5, min_length_px=40.0)
+    # Long enough that the dark bore at the needle's open end is not taken for a shadow.
+    shadow_limits: ShapeLimits = ShapeLimits(min_area_px=1200.0, min_elongation=1.5, min_length_px=70.0)
     shadow_tip_window_px: float = 120.0  # first pass; then shadow_window_widths × its width
     # Stretches behind the shadow tip, in shadow widths, for its tip and for its direction.
     shadow_window_widths: tuple[float, float] | None = (3.0, 1.5)
@@ -33,6 +34,7 @@ class ExtractConfig:
     shadow_end_offset: float = 0.8  # the same for the shadow (measured on oracle masks)
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
+    max_trocar_offset_px: float = 40.0  # every needle line passes through the trocar (once estimated)
 
 
 def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
@@ -42,6 +44,10 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
     if seg.confidence.get("needle", 0.0) >= cfg.min_confidence:
         needle = feature_from_mask(seg.masks["needle"], trocar_px, cfg.needle_limits,
                                    seg.confidence["needle"], cfg.needle_tip_window_px, cfg.needle_end_offset)
+        off_trocar = trocar_px is not None and needle is not None and \
+            needle.line.distance_px(trocar_px) > cfg.max_trocar_offset_px
+        if off_trocar:
+            needle = None  # not through the trocar: another instrument (the light probe, say)
     shadow = None
     if seg.confidence.get("needle_shadow", 0.0) >= cfg.min_confidence:
         # The shaft's shadow runs back toward the trocar (points on the eye wall are their own
