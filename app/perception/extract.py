@@ -21,7 +21,7 @@ from app.sim.observe import KeyPoint
 
 @dataclass(frozen=True)
 class ExtractConfig:
-    min_confidence: float = 0.3  # detections below this are treated as not seen
+    min_confidence: float = 0.25  # detections below this are treated as not seen (= YOLO predict conf)
     needle_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=2.0, min_length_px=25.0)
     # Long enough that the dark bore at the needle's open end is not taken for a shadow.
     shadow_limits: ShapeLimits = ShapeLimits(min_area_px=1200.0, min_elongation=1.5, min_length_px=70.0)
