@@ -57,6 +57,7 @@ class EyeLSPlusController(PaperController):
         self._q_gap_px = math.inf  # the tip–shadow gap when that was last measured
         self._probe: tuple[float, float, float] | None = None  # (Δgap/mm, tip px/mm, gap) of a back-off
         self._probing = False
+        self.secant_height_mm: float | None = None  # a lower bound on the tip height (see _learn)
         self._hidden_steps = 0
         self.diff_px_per_deg = DEFAULT_DIFF_PX_PER_DEG
         self._best = math.inf
@@ -81,6 +82,7 @@ class EyeLSPlusController(PaperController):
             if q > 0.5 and tip > 0.5:
                 self._probe = (q, min(tip, 0.98 * c.image_px_per_mm), m.d_n_ns_px)
         self._probing = False
+        self.secant_height_mm = self._secant_height(pm, m, cmd)
         x_r, x_v = cmd.dr_mm / c.step_r_mm, cmd.dv_deg / c.step_v_deg  # scaled for conditioning
         self._tip.update(x_r, x_v, m.ahead_px - pm.ahead_px)
         if self._tip.n >= MIN_SAMPLES:  # s·cos θv lies between a steep and a level needle
@@ -96,6 +98,22 @@ class EyeLSPlusController(PaperController):
             j = (m.d_lp_esp_px - pm.d_lp_esp_px) / cmd.dv_deg
             if 0.5 < j < 500:
                 self.diff_px_per_deg = 0.5 * self.diff_px_per_deg + 0.5 * j
+
+    def _secant_height(self, pm: Measures, m: Measures, cmd: NeedleCommand) -> float | None:
+        """A lower bound on the tip height from the last step alone, immune to a drifting gain fit.
+
+        An insertion with a downward (or no) rotation lowers the tip by at least ΔR·sin θv, and
+        the gap shrinks no faster than linearly in height near the retina (it is convex there),
+        so h ≥ gap·ΔR·sin θv / |Δgap|. The RLS fit of k cannot tell ΔR from ΔV when they always
+        move together and then overestimates h; this bound needs no such separation.
+        """
+        if cmd.dr_mm <= 0.0 or cmd.dv_deg > 0.0 or pm.d_n_ns_px is None or m.d_n_ns_px is None:
+            return None
+        shrink_px = pm.d_n_ns_px - m.d_n_ns_px
+        if shrink_px <= 1e-6:
+            return None
+        cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
+        return m.d_n_ns_px * cmd.dr_mm * math.sqrt(1.0 - cos_v * cos_v) / shrink_px
 
     def gap_px_per_mm_height(self, m: Measures) -> float | None:
         """k: tip–shadow gap per mm of tip height (a fresh back-off probe, else the running fit)."""
@@ -248,9 +266,10 @@ class EyeLSPlusController(PaperController):
             dr = _clip(to_close, c.step_r_mm)
         else:  # below it, the trajectory meets the retina first: rotate up before going on
             dr = 0.0
-        if h is not None and dr > 0:  # never let one insertion take the tip below the stand-off band
+        h_low = h if self.secant_height_mm is None else min(math.inf if h is None else h, self.secant_height_mm)
+        if h_low is not None and dr > 0:  # never let one insertion take the tip below the stand-off band
             cos_v = min(self.tip_px_per_mm / c.image_px_per_mm, 0.98)
-            drop_ok = h - (c.needle_radius_mm + 0.5 * c.standoff_mm)
+            drop_ok = h_low - (c.needle_radius_mm + 0.5 * c.standoff_mm)
             dr = min(dr, max(drop_ok, 0.0) / math.sqrt(1.0 - cos_v * cos_v))
         situation = "d" if aligned else ("c" if diff > 0 else "b")
         phase = "insertion" if aligned else "shadow_alignment"
