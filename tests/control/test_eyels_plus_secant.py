@@ -1,0 +1,58 @@
+"""eyels+ near the retina: the secant height bound that keeps it off the retina (issue 4 follow-up).
+
+Seed 1481179909 of the 1926-episode benchmark (bench seed 0) once touched the retina: insertion
+and downward rotation moved together every step, so the RLS gap fit could not separate them, its
+k collapsed and the estimated tip height grew to ~3 mm as the tip reached the retina.
+"""
+
+from __future__ import annotations
+
+import math
+
+from app.control import make_controller
+from app.control.measure import Measures
+from app.eval.episode import run_episode, scenario_for
+from app.eval.session import Session
+from app.geometry.eye import vertical_clearance_mm
+from app.sim.state import NeedleCommand
+
+CONTACT_SEED = 1481179909
+
+
+def _m(gap_px: float | None) -> Measures:
+    return Measures(d_n_t_px=10.0, angle_deg=0.0, trocar_based=True, line_offset_px=0.0, ahead_px=10.0,
+                    d_n_ns_px=gap_px)
+
+
+def test_regression_seed_lands_without_contact():
+    rec = run_episode(CONTACT_SEED, "eyels+").record
+    assert not rec["contact"]
+    assert rec["outcome"] == "landed", rec["reason"]
+    assert rec["min_clearance_mm"] > 0.03
+    assert 0.05 <= rec["final_clearance_mm"] <= 0.30
+
+
+def test_secant_bound_stays_below_the_true_height_on_the_regression_seed():
+    s = Session(scenario_for(CONTACT_SEED), "eyels+", "oracle")
+    seen = 0
+    while not s.done:
+        h_true = float(vertical_clearance_mm(s.state.needle_tip_mm, s.state.scene.eye_radius_mm))
+        s.step()
+        h_sec = s.controller.secant_height_mm
+        if h_sec is not None:
+            seen += 1
+            assert h_sec <= h_true, (len(s.history), h_sec, h_true)
+    assert seen > 10  # the bound was in force through the descent
+
+
+def test_secant_bound_formula_and_when_it_does_not_apply():
+    ctl = make_controller("eyels+")
+    c = ctl.config
+    cos_v = ctl.tip_px_per_mm / c.image_px_per_mm
+    down = NeedleCommand(c.step_r_mm, 0.0, -0.1)
+    h = ctl._secant_height(_m(12.0), _m(10.0), down)
+    assert math.isclose(h, 10.0 * c.step_r_mm * math.sqrt(1 - cos_v**2) / 2.0)
+    assert ctl._secant_height(_m(12.0), _m(10.0), NeedleCommand(c.step_r_mm, 0.0, 0.1)) is None  # rotating up
+    assert ctl._secant_height(_m(12.0), _m(10.0), NeedleCommand(-c.step_r_mm, 0.0, 0.0)) is None  # retracting
+    assert ctl._secant_height(_m(10.0), _m(11.0), down) is None  # the gap grew
+    assert ctl._secant_height(_m(None), _m(10.0), down) is None  # no shadow before
