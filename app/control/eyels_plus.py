@@ -107,11 +107,14 @@ class EyeLSPlusController(PaperController):
         so h ≥ gap·ΔR·sin θv / |Δgap|. The RLS fit of k cannot tell ΔR from ΔV when they always
         move together and then overestimates h; this bound needs no such separation.
         """
-        if cmd.dr_mm <= 0.0 or cmd.dv_deg > 0.0 or pm.d_n_ns_px is None or m.d_n_ns_px is None:
+        if pm.d_n_ns_px is None or m.d_n_ns_px is None or m.d_n_ns_px <= 0.0:
             return None
         shrink_px = pm.d_n_ns_px - m.d_n_ns_px
-        if shrink_px <= 1e-6:
-            return None
+        if cmd.dr_mm <= 0.0 or cmd.dv_deg > 0.0 or shrink_px <= 1e-6:
+            # No fresh secant: carry the last bound. A shrinking gap scales it down linearly (still a
+            # lower bound where the gap is convex in height); a growing one leaves it as it was.
+            last = self.secant_height_mm
+            return None if last is None else last * min(1.0, m.d_n_ns_px / pm.d_n_ns_px)
         cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
         return m.d_n_ns_px * cmd.dr_mm * math.sqrt(1.0 - cos_v * cos_v) / shrink_px
 
@@ -266,11 +269,16 @@ class EyeLSPlusController(PaperController):
             dr = _clip(to_close, c.step_r_mm)
         else:  # below it, the trajectory meets the retina first: rotate up before going on
             dr = 0.0
-        h_low = h if self.secant_height_mm is None else min(math.inf if h is None else h, self.secant_height_mm)
+        # The running fit's h can be far too high (see _secant_height); a fresh probe's is not.
+        fit_only = self.secant_height_mm is not None and not self.probe_fresh(m)
+        h_low = min(math.inf if h is None else h, self.secant_height_mm) if fit_only else h
+        secant_capped = False
         if h_low is not None and dr > 0:  # never let one insertion take the tip below the stand-off band
             cos_v = min(self.tip_px_per_mm / c.image_px_per_mm, 0.98)
             drop_ok = h_low - (c.needle_radius_mm + 0.5 * c.standoff_mm)
-            dr = min(dr, max(drop_ok, 0.0) / math.sqrt(1.0 - cos_v * cos_v))
+            capped = min(dr, max(drop_ok, 0.0) / math.sqrt(1.0 - cos_v * cos_v))
+            secant_capped = fit_only and capped < 0.1 * dr
+            dr = capped
         situation = "d" if aligned else ("c" if diff > 0 else "b")
         phase = "insertion" if aligned else "shadow_alignment"
         if not heading_ok:  # still turning: no insertion past σ_close yet, none at all far off
@@ -279,7 +287,7 @@ class EyeLSPlusController(PaperController):
                "c": "Trajectory passes above the target: rotating down (proportional step).",
                "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
         over = m.d_n_t_px <= 4 * c.sigma_app_fine_px
-        if retinal and over and aligned and not self.probe_fresh(m):
+        if retinal and (secant_capped or (over and aligned)) and not self.probe_fresh(m):
             # The stand-off needs k, which only a pure insertion shows: probe by backing off a little.
             dr, dh, dv = -0.5 * c.step_r_mm, 0.0, 0.0
             self._probing = True

@@ -2,12 +2,15 @@
 
 Seed 1481179909 of the 1926-episode benchmark (bench seed 0) once touched the retina: insertion
 and downward rotation moved together every step, so the RLS gap fit could not separate them, its
-k collapsed and the estimated tip height grew to ~3 mm as the tip reached the retina.
+k collapsed and the estimated tip height grew to ~3 mm as the tip reached the retina. Seed
+11303643 touched it once the bound held an insertion back for one step and then lapsed.
 """
 
 from __future__ import annotations
 
 import math
+
+import pytest
 
 from app.control import make_controller
 from app.control.measure import Measures
@@ -16,7 +19,7 @@ from app.eval.session import Session
 from app.geometry.eye import vertical_clearance_mm
 from app.sim.state import NeedleCommand
 
-CONTACT_SEED = 1481179909
+CONTACT_SEEDS = (1481179909, 11303643)
 
 
 def _m(gap_px: float | None) -> Measures:
@@ -24,16 +27,18 @@ def _m(gap_px: float | None) -> Measures:
                     d_n_ns_px=gap_px)
 
 
-def test_regression_seed_lands_without_contact():
-    rec = run_episode(CONTACT_SEED, "eyels+").record
+@pytest.mark.parametrize("seed", CONTACT_SEEDS)
+def test_regression_seed_lands_without_contact(seed):
+    rec = run_episode(seed, "eyels+").record
     assert not rec["contact"]
     assert rec["outcome"] == "landed", rec["reason"]
     assert rec["min_clearance_mm"] > 0.03
     assert 0.05 <= rec["final_clearance_mm"] <= 0.30
 
 
-def test_secant_bound_stays_below_the_true_height_on_the_regression_seed():
-    s = Session(scenario_for(CONTACT_SEED), "eyels+", "oracle")
+@pytest.mark.parametrize("seed", CONTACT_SEEDS)
+def test_secant_bound_stays_below_the_true_height_on_the_regression_seeds(seed):
+    s = Session(scenario_for(seed), "eyels+", "oracle")
     seen = 0
     while not s.done:
         h_true = float(vertical_clearance_mm(s.state.needle_tip_mm, s.state.scene.eye_radius_mm))
@@ -52,7 +57,10 @@ def test_secant_bound_formula_and_when_it_does_not_apply():
     down = NeedleCommand(c.step_r_mm, 0.0, -0.1)
     h = ctl._secant_height(_m(12.0), _m(10.0), down)
     assert math.isclose(h, 10.0 * c.step_r_mm * math.sqrt(1 - cos_v**2) / 2.0)
-    assert ctl._secant_height(_m(12.0), _m(10.0), NeedleCommand(c.step_r_mm, 0.0, 0.1)) is None  # rotating up
-    assert ctl._secant_height(_m(12.0), _m(10.0), NeedleCommand(-c.step_r_mm, 0.0, 0.0)) is None  # retracting
-    assert ctl._secant_height(_m(10.0), _m(11.0), down) is None  # the gap grew
+    up, back = NeedleCommand(c.step_r_mm, 0.0, 0.1), NeedleCommand(-c.step_r_mm, 0.0, 0.0)
+    assert ctl._secant_height(_m(12.0), _m(10.0), up) is None  # rotating up, and nothing to carry
     assert ctl._secant_height(_m(None), _m(10.0), down) is None  # no shadow before
+    ctl.secant_height_mm = 0.8  # no fresh secant: the last bound is carried
+    assert ctl._secant_height(_m(10.0), _m(11.0), back) == 0.8  # the gap grew: kept as it was
+    assert math.isclose(ctl._secant_height(_m(10.0), _m(8.0), up), 0.8 * 8.0 / 10.0)  # shrank: scaled
+    assert ctl._secant_height(_m(10.0), _m(None), down) is None  # the shadow is gone
