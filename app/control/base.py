@@ -20,6 +20,7 @@ PHASES = (
     "light_correction_needed",
     "light_correction",  # the light probe is being moved (issue 7), the needle holds
     "perception_lost",  # the watchdog holds, then retracts
+    "awaiting_frame",  # the watchdog holds until a frame shows the last motion (latency)
     "no_needle",
     "stuck",
 )

@@ -21,6 +21,7 @@ from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
 LOST = "perception_lost"
+AWAIT = "awaiting_frame"
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,9 @@ class WatchdogConfig:
     retract_steps: int = 6  # axial Δ_R steps back, then stop
     shadow_line_tol_px: float = 12.0  # shadow tip off the light→tip ray by more than this: implausible
     shadow_jump_px: float = 40.0  # shadow-tip jump allowed beyond twice the needle tip's own motion
+    # Frames between capture and decision (measured from frame timestamps): after each motion the
+    # needle waits that many frames, so the next decision sees the result of the last motion.
+    latency_frames: int = 0
 
 
 def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray, ...] | None) -> str | None:
@@ -75,16 +79,24 @@ class Watchdog:
         self.lost_frames = 0
         self.retracted = 0
         self._last: tuple[np.ndarray, ...] | None = None  # needle tip, its shadow, light tip
+        self._waiting = 0  # frames still in flight since the last motion
 
     def decide(self, f: Features) -> Decision:
         cfg = self.config
+        if self._waiting > 0:  # this frame was captured before the last motion: not worth deciding on
+            self._waiting -= 1
+            return Decision(AWAIT, None, STOP, {"frames_in_flight": float(self._waiting + 1)},
+                            "Waiting for a frame that shows the last motion (camera latency).")
         why = "the needle tip is not in view" if not f.needle_visible else shadow_implausible(f, cfg, self._last)
         if why is None:
             self.lost_frames = 0
             # A shadow that (re)appears may be anywhere: the jump test compares consecutive frames only.
             self._last = None if f.needle_shadow_tip_px is None else tuple(
                 np.asarray(p, dtype=float) for p in (f.needle_tip_px, f.needle_shadow_tip_px, f.light_tip_px))
-            return self.inner.decide(f)
+            d = self.inner.decide(f)
+            if not d.command.is_zero():
+                self._waiting = cfg.latency_frames
+            return d
         self.lost_frames += 1
         numbers = {"lost_frames": float(self.lost_frames)}
         if self.lost_frames <= cfg.hold_frames:

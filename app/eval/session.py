@@ -14,7 +14,7 @@ from app.config import InstrumentPose, ScenarioConfig, ScenarioError, TargetConf
 from app.control.base import Decision
 from app.control.config import ControllerConfig
 from app.control.light_correction import LightCorrector
-from app.control.watchdog import make_supervised
+from app.control.watchdog import WatchdogConfig, make_supervised
 from app.errors import UserError
 from app.eval.faults import FaultConfig, FaultInjector
 from app.eval.light_assist import auto_light_decision
@@ -81,8 +81,9 @@ class Session:
         # Issue 7: seeded faults, the automatic light correction, and the perception watchdog.
         self.faults = FaultInjector(faults, fault_seed)
         self.light_corrector = LightCorrector() if auto_light else None
+        self.watchdog_config = WatchdogConfig(latency_frames=self.faults.config.latency_frames)  # known latency
         try:
-            self.controller = make_supervised(controller, self.controller_config)
+            self.controller = make_supervised(controller, self.controller_config, self.watchdog_config)
             self.perceiver = Perceiver(perception)
         except ValueError as e:
             raise _user_error(e) from None
@@ -187,7 +188,7 @@ class Session:
 
     def set_controller(self, name: str) -> None:
         try:
-            self.controller = make_supervised(name, self.controller_config)
+            self.controller = make_supervised(name, self.controller_config, self.watchdog_config)
         except ValueError as e:
             raise _user_error(e) from None
         if self.reason in ("light_correction_needed", "stuck") or self.outcome == "stuck":

@@ -131,3 +131,16 @@ def test_faults_sweep_cli(capsys, tmp_path):
     assert "| latency_frames=1 | " in out and (tmp_path / "sweep.md").exists()
     assert main(["faults-sweep", "--n", "2", "--levels", "latency_frames=99"]) == 2
     assert "latency_frames" in capsys.readouterr().err
+
+
+def test_watchdog_waits_out_the_latency_after_each_motion():
+    w = Watchdog(Echo(), step_r_mm=0.2, config=WatchdogConfig(latency_frames=2))
+    phases = [w.decide(_f()).phase for _ in range(6)]
+    assert phases == ["insertion", "awaiting_frame", "awaiting_frame"] * 2
+    assert w.inner.calls == 2  # frames captured before the last motion never reach the controller
+
+
+def test_latency_episode_lands_without_contact():
+    s = Session(scenario_for(4), "eyels+", faults=FaultConfig(latency_frames=2), fault_seed=4)
+    assert s.run() == "landed" and not s.state.contact
+    assert any(r.decision.phase == "awaiting_frame" for r in s.history)
