@@ -269,8 +269,9 @@ class EyeLSPlusController(PaperController):
             dr = _clip(to_close, c.step_r_mm)
         else:  # below it, the trajectory meets the retina first: rotate up before going on
             dr = 0.0
-        # The running fit's h can be far too high (see _secant_height); a fresh probe's is not.
-        fit_only = self.secant_height_mm is not None and not self.probe_fresh(m)
+        # The running fit's h can be far too high (see _secant_height); a fresh probe's is not. Only a
+        # retinal target brings the tip that near the retina, and only there is a probe at hand.
+        fit_only = retinal and self.secant_height_mm is not None and not self.probe_fresh(m)
         h_low = min(math.inf if h is None else h, self.secant_height_mm) if fit_only else h
         secant_capped = False
         if h_low is not None and dr > 0:  # never let one insertion take the tip below the stand-off band

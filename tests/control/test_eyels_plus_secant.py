@@ -64,3 +64,11 @@ def test_secant_bound_formula_and_when_it_does_not_apply():
     assert ctl._secant_height(_m(10.0), _m(11.0), back) == 0.8  # the gap grew: kept as it was
     assert math.isclose(ctl._secant_height(_m(10.0), _m(8.0), up), 0.8 * 8.0 / 10.0)  # shrank: scaled
     assert ctl._secant_height(_m(10.0), _m(None), down) is None  # the shadow is gone
+
+
+def test_floating_target_near_the_retina_is_not_held_back_by_the_bound():
+    # The bound once held a floating target 0.66 mm above the retina out of reach (stuck).
+    rec = run_episode(319457530, "eyels+").record
+    assert rec["target_type"] == "floating"
+    assert rec["outcome"] == "landed", rec["reason"]
+    assert abs(rec["depth_error_mm"]) <= 0.05 and not rec["contact"]
