@@ -11,8 +11,9 @@ from collections import deque
 from dataclasses import replace
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from app.config import describe_validation_error
 from app.errors import UserError
 from app.perception.features import Features, Line2D
 from app.sim.robot import OffsetPivotRobot, SimRobot
@@ -56,9 +57,8 @@ def parse_faults(spec: str | None) -> FaultConfig:
         raise UserError(f"--faults: unknown fault {sorted(unknown)[0]!r} (allowed: {', '.join(FaultConfig.model_fields)})")
     try:
         return FaultConfig.model_validate(values)
-    except Exception as e:  # pydantic ValidationError: report the first field and its range
-        first = e.errors()[0]  # type: ignore[attr-defined]
-        raise UserError(f"--faults: {first['loc'][0]}: {first['msg']}") from None
+    except ValidationError as e:
+        raise UserError(f"--faults: {describe_validation_error(e)}") from None
 
 
 def _rotate(direction: np.ndarray, angle_rad: float) -> np.ndarray:
