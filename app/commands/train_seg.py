@@ -20,12 +20,15 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--batch", type=int, default=8, help="batch size (default 8)")
     p.add_argument("--threads", type=int, default=1,
                    help="CPU threads for torch (default 1: more stall on a shared machine)")
+    p.add_argument("--close-mosaic", type=int, default=2,
+                   help="train the last N epochs without mosaic, on whole frames (default 2)")
     p.add_argument("--name", default="train", help="run name under runs/seg/ (default train)")
     return p
 
 
 def run(args: argparse.Namespace) -> int:
     r = train_seg(args.data, args.out, args.epochs, args.imgsz, model=args.model, init=args.init,
-                  hours=args.hours, batch=args.batch, threads=args.threads, name=args.name)
+                  hours=args.hours, batch=args.batch, threads=args.threads, name=args.name,
+                  close_mosaic=args.close_mosaic)
     print(f"trained {r.epochs_done} epochs in {r.wall_s / 60:.1f} min; weights {r.weights} (run {r.run_dir})")
     return 0

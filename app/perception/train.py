@@ -48,12 +48,14 @@ def _device() -> str:
 
 def train_seg(data: Path, out: Path, epochs: int, imgsz: int, *, model: str = "yolov8n-seg.yaml",
               init: Path | None = None, hours: float | None = None, batch: int = 8,
-              threads: int = 1, name: str = "train", workers: int = 1) -> TrainResult:
+              threads: int = 1, name: str = "train", workers: int = 1, close_mosaic: int = 2) -> TrainResult:
     """Train and copy the best weights to ``out``; returns where everything went."""
     if epochs < 1:
         raise UserError("--epochs: must be >= 1")
     if imgsz < 64 or imgsz % 32:
         raise UserError("--imgsz: must be a multiple of 32 and >= 64")
+    if close_mosaic < 0:
+        raise UserError("--close-mosaic: must be >= 0")
     if hours is not None and hours <= 0:
         raise UserError("--hours: must be > 0")
     if init is None and model not in MODEL_YAMLS and not Path(model).is_file():
@@ -69,9 +71,10 @@ def train_seg(data: Path, out: Path, epochs: int, imgsz: int, *, model: str = "y
     yolo.train(data=str(data_yaml), epochs=epochs, imgsz=imgsz, batch=batch, device=_device(),
                amp=False, workers=workers, project=str(RUNS_DIR), name=name, exist_ok=True,
                plots=False, cache="ram", flipud=0.5, scale=0.25, patience=1000, seed=0, deterministic=False,
-               # Few epochs fit on a CPU: short warm-up, mosaic off for the last 2, and validation
-               # only at the end (`eyels seg-eval` is the real held-out measure).
-               warmup_epochs=1, close_mosaic=2, val=False, verbose=True, **extra)
+               # Few epochs fit on a CPU: short warm-up, mosaic off for the last few (the model then
+               # sees whole frames, as at run time), and validation only at the end (`eyels
+               # seg-eval` is the real held-out measure).
+               warmup_epochs=1, close_mosaic=close_mosaic, val=False, verbose=True, **extra)
     wall_s = time.perf_counter() - t0
     run_dir = Path(yolo.trainer.save_dir)
     best = run_dir / "weights" / "best.pt"

@@ -10,6 +10,7 @@ import numpy as np
 
 from app.perception.segmentation import SEG_CLASSES, Segmentation
 from app.perception.yolo_env import set_cpu_threads, ultralytics
+from app.sim.dataset import downscale
 
 MIN_CONF = 0.25
 
@@ -43,8 +44,7 @@ class YoloSegmenter:
         h, w = image.shape[:2]
         # Downscale as the training images were made (INTER_AREA), predict at that size, and
         # scale the masks back: thin needles alias less, and the model sees fewer pixels.
-        sw, sh = self.imgsz, max(32, round(h * self.imgsz / w))
-        small = cv2.resize(image, (sw, sh), interpolation=cv2.INTER_AREA)
+        small = downscale(image, self.imgsz)
         bgr = np.ascontiguousarray(small[..., ::-1])  # ultralytics reads numpy images as BGR
         r = self.model.predict(bgr, imgsz=self.imgsz, conf=self.conf, retina_masks=True, verbose=False,
                                device=self.device)[0]

@@ -92,12 +92,26 @@ def scaled_camera(camera: CameraConfig, width_px: int | None) -> CameraConfig:
                                      "focal_px": camera.focal_px * k, "ortho_px_per_mm": camera.ortho_px_per_mm * k})
 
 
+def downscale(image: np.ndarray, width_px: int | None) -> np.ndarray:
+    """``image`` resized to ``width_px`` wide (aspect kept) with INTER_AREA: the one way both the
+    training images and the YOLO segmenter's inputs are made from full-resolution frames."""
+    h, w = image.shape[:2]
+    if width_px is None or width_px == w:
+        return image
+    return cv2.resize(image, (width_px, max(32, round(h * width_px / w))), interpolation=cv2.INTER_AREA)
+
+
 def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None) -> Iterator[Sample]:
-    """Rendered, randomised, labelled samples, deterministic in ``seed``; ``imgsz`` renders
-    ``imgsz``-wide frames of the same view (labels are normalised, so they do not change)."""
+    """Rendered, randomised, labelled samples, deterministic in ``seed``; ``imgsz`` gives
+    ``imgsz``-wide images of the same view (labels are normalised, so they do not change).
+
+    Frames are rendered at the camera's full resolution and downscaled, never rendered small:
+    the renderer's blur and noise are in pixels, so a small render is blurrier and noisier than
+    a downscaled full one, and the model would train on images unlike those it sees at run time.
+    """
     photos = photos_in(fundus_dir)
     renderer = Renderer(randomization=Randomization())
-    camera = scaled_camera(CameraConfig(), imgsz)
+    camera = CameraConfig()
     for i in range(n):
         s = scenario_seed(seed, i)
         rng = np.random.default_rng([s, 1])
@@ -107,7 +121,7 @@ def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None
         photo = photos[int(rng.integers(len(photos)))] if photos and rng.random() < 0.5 else None
         frame = renderer.render(state, rng, fundus_path=photo)
         split = "val" if (s % 1000) < VAL_FRACTION * 1000 else "train"
-        yield Sample(i, s, split, phase, frame.image, label_lines(frame.masks))
+        yield Sample(i, s, split, phase, downscale(frame.image, imgsz), label_lines(frame.masks))
 
 
 def write_dataset(out_dir: str | Path, samples: Iterator[Sample]) -> dict[str, int]:

@@ -7,6 +7,7 @@ import yaml
 from app.cli import main
 from app.sim.dataset import (
     DATASET_CLASSES,
+    downscale,
     generate,
     label_lines,
     mask_polygons,
@@ -76,3 +77,12 @@ def test_bad_dataset_arguments_are_one_line_errors(tmp_path, capsys, extra):
     assert main(args) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("eyels dataset: error: --")
+
+
+def test_small_images_are_downscaled_full_renders():
+    # The segmenter downscales full-resolution frames; training images must be made the same way.
+    full = next(generate(1, 4)).image
+    small = next(generate(1, 4, imgsz=256))
+    assert full.shape == (1024, 1024, 3) and small.image.shape == (256, 256, 3)
+    assert np.array_equal(small.image, downscale(full, 256))
+    assert small.labels == next(generate(1, 4)).labels  # labels come from the full-resolution masks
