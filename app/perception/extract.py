@@ -13,8 +13,15 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from app.perception.candidates import Candidate, ChoiceConfig, angle_deg, choose_needle
 from app.perception.features import Features, Line2D
-from app.perception.mask_features import MaskFeature, ShapeLimits, feature_from_mask
+from app.perception.mask_features import (
+    MaskFeature,
+    ShapeLimits,
+    blobs,
+    feature_from_contour,
+    feature_from_mask,
+)
 from app.perception.segmentation import Segmentation
 from app.sim.observe import KeyPoint
 
@@ -34,20 +41,30 @@ class ExtractConfig:
     shadow_end_offset: float = 0.8  # the same for the shadow (measured on oracle masks)
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
-    max_trocar_offset_px: float = 40.0  # every needle line passes through the trocar (once estimated)
+    max_blobs: int = 4  # needle-class blobs considered (the light probe may be one of them)
+    choice: ChoiceConfig = ChoiceConfig()  # which of them is the needle
 
 
 def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
-                              cfg: ExtractConfig = ExtractConfig()) -> tuple[MaskFeature | None, MaskFeature | None]:
-    """The needle and shadow features of a segmentation (None where absent or implausible)."""
+                              cfg: ExtractConfig = ExtractConfig(), light_tip_px: np.ndarray | None = None,
+                              prior: Line2D | None = None, image: np.ndarray | None = None,
+                              ) -> tuple[MaskFeature | None, MaskFeature | None]:
+    """The needle and shadow features of a segmentation (None where absent or implausible).
+
+    ``light_tip_px`` (the operator-marked light tip) and ``image`` tell the light probe from the
+    needle; ``prior`` is the previous frame's needle (tip and direction), for continuity.
+    """
     needle = None
+    mask = seg.masks["needle"]
     if seg.confidence.get("needle", 0.0) >= cfg.min_confidence:
-        needle = feature_from_mask(seg.masks["needle"], trocar_px, cfg.needle_limits,
-                                   seg.confidence["needle"], cfg.needle_tip_window_px, cfg.needle_end_offset)
-        off_trocar = trocar_px is not None and needle is not None and \
-            needle.line.distance_px(trocar_px) > cfg.max_trocar_offset_px
-        if off_trocar:
-            needle = None  # not through the trocar: another instrument (the light probe, say)
+        prior_dir = None if prior is None else prior.direction
+        cands = []
+        for c in blobs(mask, cfg.max_blobs, cfg.needle_limits.min_area_px):
+            f = feature_from_contour(c, mask.shape, trocar_px, cfg.needle_limits, seg.confidence["needle"],
+                                     cfg.needle_tip_window_px, cfg.needle_end_offset, prior_direction=prior_dir)
+            if f is not None:
+                cands.append(Candidate(f, c))
+        needle = choose_needle(cands, trocar_px, light_tip_px, prior, image, cfg.choice)
     shadow = None
     if seg.confidence.get("needle_shadow", 0.0) >= cfg.min_confidence:
         # The shaft's shadow runs back toward the trocar (points on the eye wall are their own
@@ -57,7 +74,7 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
             hint = needle.back_px - cfg.trocar_reach_px * needle.line.direction
         occluder = None
         if needle is not None:
-            occluder = near_mask(seg.masks["needle"], seg.masks["needle_shadow"], cfg.touch_px)
+            occluder = near_mask(mask, seg.masks["needle_shadow"], cfg.touch_px)
         shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
                                    seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
                                    cfg.shadow_end_offset, occluder, cfg.shadow_window_widths)
@@ -66,8 +83,9 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
 
 def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
                                trocar_px: np.ndarray | None = None,
-                               cfg: ExtractConfig = ExtractConfig()) -> Features:
-    needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg)
+                               cfg: ExtractConfig = ExtractConfig(), prior: Line2D | None = None,
+                               image: np.ndarray | None = None) -> Features:
+    needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
     shadow_tip = None if shadow is None else shadow.tip_px
     if shadow_tip is not None and needle is not None:
         shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px)
@@ -108,10 +126,7 @@ def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip
     return needle_tip_px + max(along, 0.0) * u  # beyond the tip, never on the light's side
 
 
-def line_angle_deg(a: Line2D, b: Line2D) -> float:
-    """Unsigned angle between two directed lines, degrees in [0, 180]."""
-    c = float(np.clip(a.direction @ b.direction, -1.0, 1.0))
-    return float(np.degrees(np.arccos(c)))
+line_angle_deg = angle_deg  # the name feat-eval and the tests use
 
 
 def near_mask(mask: np.ndarray, region: np.ndarray, px: int) -> np.ndarray:

@@ -51,7 +51,7 @@ class FeatureEvaluator:
             if truth_mask.any():
                 union = np.count_nonzero(truth_mask | seg.masks[name])
                 ious.append(np.count_nonzero(truth_mask & seg.masks[name]) / union)
-        f = features_from_segmentation(seg, smp.frame.keypoints, smp.state.target_type)
+        f = features_from_segmentation(seg, smp.frame.keypoints, smp.state.target_type, image=smp.frame.image)
         truth = oracle_features(smp.state)
         for name, tip, line, tip_t, line_t in (
             ("needle", f.needle_tip_px, f.needle_line, truth.needle_tip_px, truth.needle_line),

@@ -38,17 +38,22 @@ class _Track:
 
     def __init__(self) -> None:
         self.tip, self.direction = PointSmoother(), DirectionSmoother()
+        self.last: Line2D | None = None  # the last frame's output: the prior for the next one
 
     def reset(self) -> None:
         self.tip.reset()
         self.direction.reset()
+        self.last = None
 
     def update(self, tip_px: np.ndarray | None, line: Line2D | None) -> tuple[np.ndarray | None, Line2D | None]:
         tip = self.tip.update(tip_px)
         d = self.direction.update(None if line is None else line.direction)
-        if tip is None or d is None:
-            return None, None
-        return tip, Line2D(tip, d)
+        if tip is not None and d is not None:
+            self.last = Line2D(tip, d)
+            return tip, self.last
+        if not self.tip.tracking:  # kept over a few missed frames, like the smoother's own track
+            self.last = None
+        return None, None
 
 
 class ImagePerception:
@@ -75,12 +80,15 @@ class ImagePerception:
         t1 = time.perf_counter()
         seg = self.segmenter.segment(frame.image, frame.masks)
         t2 = time.perf_counter()
-        f = features_from_segmentation(seg, frame.keypoints, state.target_type, trocar_px, self.cfg)
+        f = features_from_segmentation(seg, frame.keypoints, state.target_type, trocar_px, self.cfg, self.needle.last,
+                                       frame.image)
         if self.smooth:
             n_tip, n_line = self.needle.update(f.needle_tip_px, f.needle_line)
             s_tip, s_line = self.shadow.update(f.needle_shadow_tip_px, f.needle_shadow_line)
             f = replace(f, needle_tip_px=n_tip, needle_line=n_line,
                         needle_shadow_tip_px=s_tip, needle_shadow_line=s_line)
+        else:
+            self.needle.last = f.needle_line
         t3 = time.perf_counter()
         self.last_frame = frame
         self.last_masks = seg.masks

@@ -38,14 +38,23 @@ class MaskFeature:
     confidence: float
 
 
-def largest_blob(mask: np.ndarray) -> np.ndarray | None:
-    """The contour (N, 2) of the largest 8-connected blob of a boolean mask, or None."""
+def blobs(mask: np.ndarray, max_blobs: int = 4, min_area_px: float = 0.0) -> list[np.ndarray]:
+    """Contours (N, 2) of the largest 8-connected blobs of a boolean mask, largest first.
+
+    A segmenter may give the light probe (or a vessel) the needle's class too, so callers choose
+    among the blobs instead of trusting the largest one.
+    """
     m = np.ascontiguousarray(mask, dtype=np.uint8)
     contours, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
-    if not contours:
-        return None
-    c = max(contours, key=cv2.contourArea)
-    return c.reshape(-1, 2).astype(np.float64)
+    areas = [cv2.contourArea(c) for c in contours]
+    order = [i for i in np.argsort(areas)[::-1][:max_blobs] if areas[i] >= min_area_px]
+    return [contours[i].reshape(-1, 2).astype(np.float64) for i in order]
+
+
+def largest_blob(mask: np.ndarray) -> np.ndarray | None:
+    """The contour (N, 2) of the largest 8-connected blob of a boolean mask, or None."""
+    found = blobs(mask, 1)
+    return found[0] if found else None
 
 
 def _fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -106,7 +115,21 @@ def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
                       tip_window_px: float | None = None, end_offset: float = 0.0,
                       occluder: np.ndarray | None = None,
                       window_widths: tuple[float, float] | None = None) -> MaskFeature | None:
-    """The line and tip of the largest blob, or None if there is none or it is implausible.
+    """:func:`feature_from_contour` of the largest blob of ``mask`` (None if there is none)."""
+    contour = largest_blob(mask)
+    if contour is None:
+        return None
+    return feature_from_contour(contour, mask.shape, back_hint_px, limits, mask_confidence, tip_window_px,
+                                end_offset, occluder, window_widths)
+
+
+def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hint_px: np.ndarray | None = None,
+                         limits: ShapeLimits = ShapeLimits(), mask_confidence: float = 1.0,
+                         tip_window_px: float | None = None, end_offset: float = 0.0,
+                         occluder: np.ndarray | None = None,
+                         window_widths: tuple[float, float] | None = None,
+                         prior_direction: np.ndarray | None = None) -> MaskFeature | None:
+    """The line and tip of one blob's contour (N, 2), or None if it is implausible.
 
     The line is refitted through the blob's mid-points over ``tip_window_px`` behind the tip (a
     shadow on the curved retina is a curved wedge; the stretch next to the tip says where it goes
@@ -115,11 +138,12 @@ def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
     (H, W) bool mask of what may cover the blob (the needle over its shadow), dilated a little.
 
     ``back_hint_px`` is a point on the trocar side (the trocar estimate, or the needle's back end
-    for its shadow, whose shaft shadow also runs toward the trocar). Without it the end farther
-    from the image centre is taken as the back: the needle enters the view at the limbus rim.
+    for its shadow, whose shaft shadow also runs toward the trocar). Without it, the blob is
+    oriented like ``prior_direction`` (the previous frame's, where there is one: a needle does not
+    turn round between frames); failing both, the end farther from the image centre is the back:
+    the needle enters the view at the limbus rim.
     """
-    contour = largest_blob(mask)
-    if contour is None or len(contour) < 5:
+    if len(contour) < 5:
         return None
     area = float(cv2.contourArea(contour.astype(np.float32)))
     if area < limits.min_area_px:
@@ -132,8 +156,10 @@ def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
     if length < limits.min_length_px or length / max(width, 1e-9) < limits.min_elongation:
         return None
     end_a, end_b = c + t_min * d, c + t_max * d
-    if back_hint_px is None:
-        centre = np.array(mask.shape[::-1], dtype=float) / 2.0
+    if back_hint_px is None and prior_direction is not None:
+        back_is_a = float(d @ np.asarray(prior_direction, float)) >= 0.0  # a → b runs the prior's way
+    elif back_hint_px is None:
+        centre = np.array([shape_hw[1], shape_hw[0]], dtype=float) / 2.0
         back_is_a = np.linalg.norm(end_a - centre) >= np.linalg.norm(end_b - centre)
     else:
         h = np.asarray(back_hint_px, dtype=float)

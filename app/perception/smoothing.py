@@ -28,6 +28,11 @@ class PointSmoother:
     def reset(self) -> None:
         self._x, self._v, self._pending, self._missing = None, np.zeros(2), None, 0
 
+    @property
+    def tracking(self) -> bool:
+        """Whether a track is kept (possibly across a few missed frames)."""
+        return self._x is not None
+
     def update(self, z_px: np.ndarray | None) -> np.ndarray | None:
         """Feed one measurement (None = not detected); returns the filtered point (or None)."""
         if z_px is None:
