@@ -60,14 +60,19 @@ CONTROLLERS = ("paper", "eyels+")
 
 
 def make_controller(name: str, config: ControllerConfig | None = None) -> Controller:
-    """A fresh controller by name ("paper" | "eyels+"); ValueError naming the allowed ones."""
+    """A fresh controller by name ("paper" | "eyels+"); ValueError naming the allowed ones.
+
+    Every controller comes wrapped in the retina guard (:mod:`app.control.guard`), which has the
+    last word on each command: no branch of any controller can command a motion onto the retina."""
     cfg = config or ControllerConfig()
+    from app.control.guard import RetinaGuard
+
     if name == "paper":
         from app.control.paper import PaperController
 
-        return PaperController(cfg)
+        return RetinaGuard(PaperController(cfg), cfg)
     if name == "eyels+":
         from app.control.eyels_plus import EyeLSPlusController
 
-        return EyeLSPlusController(cfg)
+        return RetinaGuard(EyeLSPlusController(cfg), cfg)
     raise ValueError(f"controller: unknown {name!r} (allowed: {', '.join(CONTROLLERS)})")

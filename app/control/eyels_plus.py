@@ -18,10 +18,12 @@ from dataclasses import replace
 
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
+from app.control.guard import MARGIN_MM, PRIOR_K_PX_PER_MM, Z_FRAME, SafetyModel
 from app.control.measure import Measures, measure
 from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
 from app.control.paper import PaperController
 from app.control.rls import RLS2
+from app.control.tip_height import TipHeight
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -33,7 +35,11 @@ HIDDEN_BACKOFF_STEPS = 15
 MIN_SAMPLES = 3  # steps before a learned gain replaces the default
 RECOVER_AFTER_FRAMES = 40  # new frames without a repeat before a halved step doubles again
 ENABLING_APPROACH = 0.3  # shadow enabling keeps the tip this many σ_close short of the target
-LAND_CLEARANCE_MM = (0.06, 0.05)  # estimated clearance accepted at hand-off: [min, standoff + this]
+LAND_CLEARANCE_MM = (0.06, 0.10)  # clearance bounds accepted at hand-off: [min, standoff + this]
+TIP_RLS_SAMPLES = 20.0  # about how many steps the tip-gain fit averages (forgetting 0.95)
+MAX_PROBE_MOVES = 40  # a probe goes on (once started) until its gain is trusted, or this many moves
+MOTION_EMA = 0.1
+NOISY_PX = 0.5  # gap noise above which a probe uses full, repeated axial moves
 
 
 def _clip(x: float, bound: float) -> float:
@@ -54,9 +60,14 @@ class EyeLSPlusController(PaperController):
         self._tip = RLS2((-DEFAULT_TIP_PX_PER_MM * c.step_r_mm, 0.0))  # Δahead per (ΔR, ΔV) in steps
         self._gap = RLS2()  # Δ(tip–shadow gap) per (ΔR, ΔV) in steps
         self.gap_px_per_mm_ins: float | None = None  # Δgap per mm of insertion (k·sin θv)
-        self._q_gap_px = math.inf  # the tip–shadow gap when that was last measured
-        self._probe: tuple[float, float, float] | None = None  # (Δgap/mm, tip px/mm, gap) of a back-off
-        self._probing = False
+        self.tip_h = TipHeight(c)  # the gap-per-height gain from probes, with error bars (see height.py)
+        self._probe_leg = 0  # moves made in the present probe direction
+        self._probing_now = False  # the last decision was a probe move
+        self._probe_moves = 0
+        self._motion_n = 0
+        self._motion_var = 0.0  # running mean square of the relative motion error (see _track_motion_error)
+        self._probe_dir = -1.0  # a probe starts by backing off
+        self._decided = False  # whether the last command sent was this controller's own
         self.secant_height_mm: float | None = None  # a lower bound on the tip height (see _learn)
         self._hidden_steps = 0
         self.diff_px_per_deg = DEFAULT_DIFF_PX_PER_DEG
@@ -66,24 +77,34 @@ class EyeLSPlusController(PaperController):
         self._escaping = 0
 
     # -- what the last step did to the image ----------------------------------------------------
-    def _learn(self, m: Measures) -> None:
+    def notify_sent(self, cmd: NeedleCommand) -> None:
+        """The command really sent after this controller's decision (the retina guard may shrink it);
+        a move sent without a decision (the watchdog's) leaves nothing to learn from."""
+        if self._decided and self._prev is not None:
+            self._prev = (self._prev[0], cmd)
+        else:
+            self._prev = None
+        self._decided = False
+
+    def _learn(self, m: Measures, f: Features) -> None:
         """Refine the image gains from what the last command did (ΔR, ΔV → Δahead, Δgap, Δesp)."""
+        c = self.config
+        cmd = None if self._prev is None else self._prev[1]
+        x_r = 0.0 if cmd is None else cmd.dr_mm / c.step_r_mm  # scaled for conditioning
+        x_v = 0.0 if cmd is None else cmd.dv_deg / c.step_v_deg
+        # The tip gain averages ~TIP_RLS_SAMPLES steps, each as noisy as the gap (two tips' jitter).
+        tip_rel_se = (self.tip_h.sigma_px / (self.tip_px_per_mm * c.step_r_mm) + self.motion_rel_sd) \
+            / math.sqrt(TIP_RLS_SAMPLES)
+        predicted = self._gap.theta[0] * x_r + self._gap.theta[1] * x_v
+        self.tip_h.observe(f, cmd, predicted, self.tip_px_per_mm, tip_rel_se, self.motion_rel_sd)
         if self._prev is None:
             return
         pm, cmd = self._prev
-        c = self.config
         if cmd.dr_mm == 0.0 and cmd.dv_deg == 0.0:
             return
-        if self._probing and cmd.dv_deg == 0.0 and cmd.dh_deg == 0.0 and cmd.dr_mm != 0.0 \
-                and pm.d_n_ns_px is not None and m.d_n_ns_px is not None:
-            # A pure back-off near the retina: the secant is exact where the gap is linear in height.
-            tip = abs(m.ahead_px - pm.ahead_px) / abs(cmd.dr_mm)
-            q = -(m.d_n_ns_px - pm.d_n_ns_px) / cmd.dr_mm
-            if q > 0.5 and tip > 0.5:
-                self._probe = (q, min(tip, 0.98 * c.image_px_per_mm), m.d_n_ns_px)
-        self._probing = False
         self.secant_height_mm = self._secant_height(pm, m, cmd)
-        x_r, x_v = cmd.dr_mm / c.step_r_mm, cmd.dv_deg / c.step_v_deg  # scaled for conditioning
+        if cmd.dv_deg == 0.0 and cmd.dh_deg == 0.0:  # a pure axial move: how far off was it?
+            self._track_motion_error(cmd.dr_mm, m.ahead_px - pm.ahead_px)
         self._tip.update(x_r, x_v, m.ahead_px - pm.ahead_px)
         if self._tip.n >= MIN_SAMPLES:  # s·cos θv lies between a steep and a level needle
             s_px = c.image_px_per_mm
@@ -93,11 +114,25 @@ class EyeLSPlusController(PaperController):
             q = -self._gap.theta[0] / c.step_r_mm
             if self._gap.n >= MIN_SAMPLES and q > 0.5:
                 self.gap_px_per_mm_ins = q
-                self._q_gap_px = m.d_n_ns_px
         if abs(cmd.dv_deg) > 0.2 * c.step_v_deg and pm.d_lp_esp_px is not None and m.d_lp_esp_px is not None:
             j = (m.d_lp_esp_px - pm.d_lp_esp_px) / cmd.dv_deg
             if 0.5 < j < 500:
                 self.diff_px_per_deg = 0.5 * self.diff_px_per_deg + 0.5 * j
+
+    def _track_motion_error(self, dr_mm: float, moved_px: float) -> None:
+        """How far a pure axial move's image motion departs from the command, relative: the robot's
+        step error (and the image noise) as the image shows it; it widens every gain bound."""
+        predicted = -dr_mm * self.tip_px_per_mm  # the target comes nearer as the tip goes in
+        if self._tip.n < MIN_SAMPLES or abs(predicted) < 1.0:
+            return
+        rel = min(abs(moved_px - predicted) / abs(predicted), 1.0)
+        self._motion_n += 1
+        w = max(MOTION_EMA, 1.0 / self._motion_n)  # the first moves count fully
+        self._motion_var = (1.0 - w) * self._motion_var + w * rel * rel
+
+    @property
+    def motion_rel_sd(self) -> float:
+        return math.sqrt(self._motion_var)
 
     def _secant_height(self, pm: Measures, m: Measures, cmd: NeedleCommand) -> float | None:
         """A lower bound on the tip height from the last step alone, immune to a drifting gain fit.
@@ -116,35 +151,62 @@ class EyeLSPlusController(PaperController):
             last = self.secant_height_mm
             return None if last is None else last * min(1.0, m.d_n_ns_px / pm.d_n_ns_px)
         cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
-        return m.d_n_ns_px * cmd.dr_mm * math.sqrt(1.0 - cos_v * cos_v) / shrink_px
+        # A noisy image may show a shrink that is too small: take it as large as the noise allows.
+        shrink_px += Z_FRAME * math.sqrt(2.0) * self.tip_h.sigma_px
+        return max(m.d_n_ns_px - Z_FRAME * self.tip_h.sigma_px, 0.0) * cmd.dr_mm * math.sqrt(1.0 - cos_v * cos_v) / shrink_px
+
+    def _bounds(self, m: Measures):
+        return self.tip_h.carried() if m.d_n_ns_px is not None else None
 
     def gap_px_per_mm_height(self, m: Measures) -> float | None:
-        """k: tip–shadow gap per mm of tip height (a fresh back-off probe, else the running fit)."""
-        if self.probe_fresh(m):
-            q, tip, _ = self._probe
-        elif self.gap_px_per_mm_ins is not None:
-            q, tip = self.gap_px_per_mm_ins, self.tip_px_per_mm
-        else:
+        """k: tip–shadow gap per mm of tip height (a trusted probe, else the running fit)."""
+        b = self._bounds(m)
+        if b is not None:
+            return b.k_px_per_mm
+        if self.gap_px_per_mm_ins is None:
             return None
-        cos_v = min(tip / self.config.image_px_per_mm, 0.98)
-        return q / math.sqrt(1.0 - cos_v * cos_v)
+        cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
+        return self.gap_px_per_mm_ins / math.sqrt(1.0 - cos_v * cos_v)
 
     def height_mm(self, m: Measures) -> float | None:
+        b = self._bounds(m)
+        if b is not None:
+            return b.h_mm
         k = self.gap_px_per_mm_height(m)
         return None if k is None or m.d_n_ns_px is None else m.d_n_ns_px / k
 
+    def height_low_mm(self, m: Measures) -> float | None:
+        """A lower bound on the height: the probe's, else the running fit's with the noise taken off."""
+        b = self._bounds(m)
+        if b is not None:
+            return b.h_low_mm
+        k = self.gap_px_per_mm_height(m)
+        if k is None or m.d_n_ns_px is None:
+            return None
+        return max(m.d_n_ns_px - Z_FRAME * self.tip_h.sigma_px, 0.0) / k
+
     def probe_fresh(self, m: Measures) -> bool:
-        """A probe measured at about the present tip–shadow gap."""
-        if self._probe is None or m.d_n_ns_px is None:
+        """A gain measured by pure axial moves near the present gap, with a small enough error."""
+        return m.d_n_ns_px is not None and self.tip_h.trusted
+
+    def safety_model(self) -> SafetyModel:
+        """What the retina guard may rely on: upper bounds only."""
+        return SafetyModel(self.tip_h.k_high(), self.tip_h.sin_v_high())
+
+    def near_prior_floor(self) -> bool:
+        """The gap is near where the guard, without a measured gain, stops every descent."""
+        r = self.tip_h.reading
+        if r is None:
             return False
-        return abs(m.d_n_ns_px - self._probe[2]) <= 0.25 * self._probe[2] + 2.0
+        floor_px = PRIOR_K_PX_PER_MM * (self.config.needle_radius_mm + MARGIN_MM)
+        return r.gap_px - Z_FRAME * self.tip_h.sigma_px <= 1.3 * floor_px
 
     # -- the decision ---------------------------------------------------------------------------
     def decide(self, f: Features) -> Decision:
         if not f.needle_visible:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         m = self.inferred_overlap(f, measure(f))
-        self._learn(m)
+        self._learn(m, f)
         self._track_cycle(f)
         if self.step_scale < 1.0 and len(self._visited) > RECOVER_AFTER_FRAMES:  # the cycle is over
             self.step_scale = min(1.0, 2 * self.step_scale)
@@ -153,14 +215,20 @@ class EyeLSPlusController(PaperController):
         if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != "stuck":
             d = replace(d, command=d.command.scaled(self.step_scale))
         k = self.gap_px_per_mm_height(m)
-        extra = {"step_scale": self.step_scale, "tip_px_per_mm": self.tip_px_per_mm}
+        extra = {"step_scale": self.step_scale, "tip_px_per_mm": self.tip_px_per_mm,
+                 "motion_rel_sd": self.motion_rel_sd}
         if k is not None:
             extra["gap_px_per_mm"] = k
             h = self.height_mm(m)
             if h is not None:
                 extra["tip_height_mm"] = h
+        b = self.tip_h.bounds()
+        if b is not None:
+            extra.update(tip_height_low_mm=b.h_low_mm, tip_height_high_mm=b.h_high_mm,
+                         gap_noise_px=self.tip_h.sigma_px)
         d = replace(d, numbers={**d.numbers, **extra})
         self._prev = (m, d.command)
+        self._decided = True
         return d
 
     def _escape_or_rules(self, f: Features, m: Measures) -> Decision:
@@ -224,7 +292,8 @@ class EyeLSPlusController(PaperController):
         if m.d_n_ns_px is not None:
             # coarse σ_app away from the target, the estimated height near it (coarse-to-fine)
             coarse = (h is None or m.d_n_t_px > c.sigma_close_px) and m.d_n_ns_px <= c.sigma_app_px
-            unsafe = coarse or (h is not None and h < floor_mm)
+            h_low_now = self.height_low_mm(m)
+            unsafe = coarse or (h_low_now is not None and h_low_now < floor_mm)
             landing = self.plus_landing(f, m, h)
             if landing is not None:
                 return landing
@@ -272,7 +341,8 @@ class EyeLSPlusController(PaperController):
         # The running fit's h can be far too high (see _secant_height); a fresh probe's is not. Only a
         # retinal target brings the tip that near the retina, and only there is a probe at hand.
         fit_only = retinal and self.secant_height_mm is not None and not self.probe_fresh(m)
-        h_low = min(math.inf if h is None else h, self.secant_height_mm) if fit_only else h
+        h_low = self.height_low_mm(m)
+        h_low = min(math.inf if h_low is None else h_low, self.secant_height_mm) if fit_only else h_low
         secant_capped = False
         if h_low is not None and dr > 0:  # never let one insertion take the tip below the stand-off band
             cos_v = min(self.tip_px_per_mm / c.image_px_per_mm, 0.98)
@@ -288,26 +358,47 @@ class EyeLSPlusController(PaperController):
                "c": "Trajectory passes above the target: rotating down (proportional step).",
                "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
         over = m.d_n_t_px <= 4 * c.sigma_app_fine_px
-        if retinal and (secant_capped or (over and aligned)) and not self.probe_fresh(m):
-            # The stand-off needs k, which only a pure insertion shows: probe by backing off a little.
-            dr, dh, dv = -0.5 * c.step_r_mm, 0.0, 0.0
-            self._probing = True
-            why = "Measuring how the tip–shadow gap follows an insertion (backing off a little)."
+        probing, self._probing_now = self._probing_now, False
+        wanted = (retinal and (secant_capped or (over and aligned))) or self.near_prior_floor()
+        if (wanted or (probing and self._probe_moves < MAX_PROBE_MOVES)) and not self.probe_fresh(m):
+            # The height needs k, which only pure axial moves show: probe by backing off and back in.
+            dr, dh, dv = self._probe_move(probing), 0.0, 0.0
+            self._probing_now = True
+            why = (f"Measuring how the tip–shadow gap follows pure insertions (move {dr:+.3f} mm; "
+                   f"image noise {self.tip_h.sigma_px:.1f} px).")
         return Decision(phase, situation, NeedleCommand(dr, dh, dv), {**m.numbers(), "v_error_px": diff}, why)
+
+    def _probe_move(self, continuing: bool) -> float:
+        """One axial probe move: back off first; in a noisy image full moves in legs, for a long baseline."""
+        c = self.config
+        noisy = self.tip_h.sigma_px >= NOISY_PX
+        leg = min(2 + int(self.tip_h.sigma_px), 6) if noisy else 1
+        if not continuing:
+            self._probe_dir, self._probe_leg, self._probe_moves = -1.0, 0, 0
+        self._probe_moves += 1
+        dr = self._probe_dir * (c.step_r_mm if noisy else 0.5 * c.step_r_mm)
+        self._probe_leg += 1
+        if self._probe_leg >= leg:
+            self._probe_dir, self._probe_leg = -self._probe_dir, 0
+        return dr
 
     def plus_landing(self, f: Features, m: Measures, h: float | None) -> Decision | None:
         c = self.config
         if m.d_n_t_px > c.sigma_app_fine_px:
             return None
         retinal = f.target_type == "retinal"
-        if retinal:
-            if h is None or not self.probe_fresh(m) or not LAND_CLEARANCE_MM[0] <= h - c.needle_radius_mm <= c.standoff_mm + LAND_CLEARANCE_MM[1]:
+        b = self.tip_h.bounds()
+        if retinal:  # both bounds of the clearance inside the band, not just the estimate
+            if b is None or not self.probe_fresh(m):
+                return None
+            low, high = b.h_low_mm - c.needle_radius_mm, b.h_high_mm - c.needle_radius_mm
+            if not (LAND_CLEARANCE_MM[0] <= low and high <= c.standoff_mm + LAND_CLEARANCE_MM[1]):
                 return None
         elif m.d_ns_ts_px is None or m.d_ns_ts_px > c.sigma_app_fine_px:
             return None
         return Decision(
             "landed", "f" if retinal else "e", STOP, m.numbers(),
-            "Tip on the target" + (f", {h - c.needle_radius_mm:.2f} mm clear of the retina" if retinal
+            "Tip on the target" + (f", {low:.2f}–{high:.2f} mm clear of the retina" if retinal
                                    else " and its shadow on the target's shadow") + ": handing off to iOCT.",
             done=True,
         )

@@ -51,7 +51,7 @@ def test_secant_bound_stays_below_the_true_height_on_the_regression_seeds(seed):
 
 
 def test_secant_bound_formula_and_when_it_does_not_apply():
-    ctl = make_controller("eyels+")
+    ctl = make_controller("eyels+").inner  # the controller itself, inside its retina guard
     c = ctl.config
     cos_v = ctl.tip_px_per_mm / c.image_px_per_mm
     down = NeedleCommand(c.step_r_mm, 0.0, -0.1)

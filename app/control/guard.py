@@ -1,0 +1,143 @@
+"""The retina guard: the last word on every command, for every controller.
+
+Its one job: never let a motion through that could bring the needle to the retina. It sees the
+same image features as the controller and keeps its own, deliberately simple, evidence:
+
+- the tip–shadow gap of this frame minus ``Z_FRAME`` times the image noise it measures itself
+  (:mod:`app.control.gap`), with no filtering that could lag behind a descending tip;
+- a gap-per-height gain ``k``: the controller's upper confidence bound when it has measured one
+  (``safety_model()``), else a fixed, calibrated upper bound (``PRIOR_K_PX_PER_MM``, the steepest
+  light ray the trocar geometry allows), which makes its floor (~14 px) the paper's σ_app rule.
+
+Rules, in order, each stated in the decision's explanation:
+1. the conservative height is at the floor (needle radius + margin): a descending command becomes
+   a small retreat (back off and rotate up);
+2. the worst-case descent of the command (the robot may overshoot by ``STEP_OVERSHOOT``) would cross
+   the floor: its descending part is shrunk to what fits (only when the controller tells the
+   needle's elevation; without it rule 1 alone applies, so "paper" is never slowed);
+3. the shadow vanished while the tip was near the floor: no descent until it is seen again.
+A non-descending command (retreat, rotation up, a stop, the landing) always passes unchanged.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+from app.control.base import Controller, Decision
+from app.control.config import ControllerConfig
+from app.control.gap import GapNoise, read_gap
+from app.perception.features import Features
+from app.sim.state import NeedleCommand
+
+PRIOR_K_PX_PER_MM = 40.0  # gap px per mm of tip height: above what the light geometry can give
+MARGIN_MM = 0.03  # kept between the needle's surface and the retina by the guard alone
+Z_FRAME = 3.0  # noise standard deviations taken off one frame's gap
+STEP_OVERSHOOT = 0.5  # the robot may move this much more than commanded
+NEAR_FLOORS = 2.0  # a shadow lost within this many floors of the tip blocks descents
+LOST_MEMORY_FRAMES = 30
+MAX_REACH_MM = 24.0  # the longest horizontal lever a ΔV rotation can have, before a trocar estimate
+
+
+@dataclass(frozen=True)
+class SafetyModel:
+    """What a controller may tell the guard (all upper bounds, so that trusting them is safe)."""
+
+    k_high_px_per_mm: float | None  # gap px per mm of tip height, upper bound (None: not measured)
+    sin_v_high: float | None  # descent per mm of insertion, upper bound (None: unknown)
+
+
+def _descending(cmd: NeedleCommand) -> tuple[float, float]:
+    """The parts of a command that can lower the tip: insertion (the needle points down) and ΔV < 0."""
+    return max(cmd.dr_mm, 0.0), max(-cmd.dv_deg, 0.0)
+
+
+class RetinaGuard:
+    """Wraps a controller with the same interface (``name``, ``reset``, ``decide``)."""
+
+    def __init__(self, inner: Controller, config: ControllerConfig | None = None) -> None:
+        self.inner = inner
+        self.name = inner.name
+        self.config = config or ControllerConfig()
+        self.noise = GapNoise()
+        self.reset()
+
+    def __getattr__(self, item: str):  # the dashboard and tests read the inner controller's state
+        if item == "inner":
+            raise AttributeError(item)
+        return getattr(self.inner, item)
+
+    def reset(self) -> None:
+        self.inner.reset()
+        self.noise.reset()
+        self._near_lost = 0  # frames since a shadow near the floor vanished (0: none)
+        self.interventions = 0
+
+    def _k_high(self) -> tuple[float, SafetyModel | None]:
+        model_of = getattr(self.inner, "safety_model", None)
+        model = model_of() if callable(model_of) else None
+        k = model.k_high_px_per_mm if model is not None else None
+        return (k if k is not None and k > 0 else PRIOR_K_PX_PER_MM), model
+
+    def decide(self, f: Features) -> Decision:
+        d = self._check(f, self.inner.decide(f))
+        sent = getattr(self.inner, "notify_sent", None)
+        if callable(sent):  # a controller that learns from its moves must know the one really sent
+            sent(d.command)
+        return d
+
+    def _check(self, f: Features, d: Decision) -> Decision:
+        c = self.config
+        reading = read_gap(f)
+        sigma_px = self.noise.update(reading) if reading is not None else self.noise.sigma_px
+        dr_down, dv_down = _descending(d.command)
+        k_hi, model = self._k_high()
+        floor_mm = c.needle_radius_mm + MARGIN_MM
+        if reading is None:
+            if self._near_lost:
+                self._near_lost += 1
+                if self._near_lost > LOST_MEMORY_FRAMES:
+                    self._near_lost = 0
+            if self._near_lost and (dr_down or dv_down):
+                return self._block(d, 0.0, "the needle shadow vanished next to the tip near the retina", {})
+            return d
+        gap_low_px = reading.gap_px - Z_FRAME * sigma_px
+        h_low_mm = gap_low_px / k_hi
+        self._near_lost = 1 if h_low_mm <= NEAR_FLOORS * floor_mm else 0
+        if not (dr_down or dv_down):
+            return d
+        numbers = {"guard_gap_low_px": gap_low_px, "guard_sigma_px": sigma_px, "guard_k_high_px_per_mm": k_hi,
+                   "guard_h_low_mm": h_low_mm}
+        if h_low_mm <= floor_mm:
+            self.interventions += 1
+            cmd = NeedleCommand(-0.5 * c.step_r_mm, 0.0, 0.5 * c.step_v_deg)
+            return replace(d, phase="safety", situation="safety", command=cmd,
+                           numbers={**d.numbers, **numbers},
+                           explanation=(f"Retina guard: the tip may be only {h_low_mm:.2f} mm above the retina "
+                                        f"(gap {reading.gap_px:.1f} px, noise {sigma_px:.1f} px): backing off "
+                                        f"instead of '{d.explanation}'"))
+        if model is None or model.sin_v_high is None:
+            return d
+        # Worst-case descent: the insertion along a needle at most this steep, the rotation about a
+        # lever no longer than the trocar-to-tip distance seen in the image (see module docstring).
+        lever_mm = MAX_REACH_MM
+        if f.needle_trocar_px is not None and f.needle_tip_px is not None:
+            lever_mm = 1.1 * math.hypot(*(f.needle_tip_px - f.needle_trocar_px)) / c.image_px_per_mm
+        drop_mm = (1.0 + STEP_OVERSHOOT) * (dr_down * model.sin_v_high + math.radians(dv_down) * lever_mm)
+        room_mm = h_low_mm - floor_mm
+        if drop_mm <= room_mm:
+            return d
+        return self._block(d, max(room_mm, 0.0) / drop_mm,
+                           f"a full step could drop the tip {drop_mm:.2f} mm with only {room_mm:.2f} mm to spare",
+                           {**numbers, "guard_drop_mm": drop_mm})
+
+    def _block(self, d: Decision, fraction: float, why: str, numbers: dict[str, float]) -> Decision:
+        """Shrink the descending part of the command to ``fraction`` (0: none); the rest passes."""
+        self.interventions += 1
+        cmd = d.command
+        dr = cmd.dr_mm * fraction if cmd.dr_mm > 0 else cmd.dr_mm
+        dv = cmd.dv_deg * fraction if cmd.dv_deg < 0 else cmd.dv_deg
+        verb = "holding the descent" if fraction <= 0 else f"shrinking the descent to {100 * fraction:.0f} %"
+        return replace(d, command=NeedleCommand(dr, cmd.dh_deg, dv),
+                       numbers={**d.numbers, **numbers, "guard_fraction": fraction},
+                       explanation=f"{d.explanation} Retina guard: {why}, {verb}.")

@@ -1,0 +1,155 @@
+"""The needle tip's height above the retina from image cues, with honest error bars.
+
+Near the retina the tip–shadow gap g (px) is about proportional to the tip height h: g ≈ k·h. k is
+not known in advance (it depends on where the light is), so it is measured: a pure axial move of
+ΔR mm lowers the tip by ΔR·sin θv and changes the gap by −q·ΔR, with q = k·sin θv; sin θv comes
+from how far the tip moves in the image per mm of insertion (s·cos θv, s the calibrated scale).
+
+Nothing here rests on one noisy number:
+- q is a least-squares fit over several pure axial moves, each with its own error; its standard
+  error comes from the scatter of the moves (which the robot's step error inflates) and is never
+  below what the measured image noise implies (see :mod:`app.control.gap`);
+- the gap is Kalman-filtered over frames, predicted through each commanded move, so a still or
+  slowly moving tip is averaged over many frames while a clean image is taken as it is;
+- every bound is one-sided and conservative: ``h_low`` uses the lower gap bound and the upper
+  gain bound, ``h_high`` the reverse.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+Z_GAP = 2.5  # one-sided standard errors taken off the filtered gap
+Z_GAIN = 2.0  # ... added to the gain q
+MIN_PROBE_SAMPLES = 2  # one move cannot show the robot's step error; two can
+TRUSTED_REL_SE = 0.12  # q is trusted once its standard error is this small relative to itself
+COS_REL_MARGIN = 0.04  # perspective and the fit's lag in s·cos θv
+MAX_SAMPLES = 30
+
+
+@dataclass(frozen=True)
+class HeightBounds:
+    h_mm: float
+    h_low_mm: float
+    h_high_mm: float
+    k_px_per_mm: float
+    k_high_px_per_mm: float
+
+
+class GapFilter:
+    """1-D Kalman filter on the gap: predicted through each move, corrected by each frame."""
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self.gap_px: float | None = None
+        self.var_px2 = 0.0
+
+    def predict(self, change_px: float, sd_px: float) -> None:
+        if self.gap_px is not None:
+            self.gap_px += change_px
+            self.var_px2 += sd_px * sd_px
+
+    def update(self, gap_px: float, noise_px: float) -> None:
+        r = noise_px * noise_px
+        if self.gap_px is None or r <= 1e-12:
+            self.gap_px, self.var_px2 = gap_px, r
+            return
+        gain = self.var_px2 / (self.var_px2 + r)
+        self.gap_px += gain * (gap_px - self.gap_px)
+        self.var_px2 *= 1.0 - gain
+
+    @property
+    def sd_px(self) -> float:
+        return math.sqrt(self.var_px2)
+
+
+class GainFit:
+    """q (gap px per mm of insertion) from one run of consecutive pure axial moves.
+
+    The gap is regressed on the commanded cumulative insertion over the run: the command is known
+    exactly, so image noise only scatters the gap (averaged over the run's frames) and the robot's
+    step error shows up as scatter too, widening the standard error instead of biasing q. A move
+    that is not purely axial ends the run; its fit stays usable while the gap is near it.
+    """
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self.run: list[tuple[float, float]] = []  # (cumulative commanded insertion mm, gap px)
+        self.open = False
+        self.moves = 0
+
+    def add_move(self, dr_mm: float, gap_before_px: float, gap_after_px: float) -> None:
+        if not self.open:
+            self.run, self.moves, self.open = [(0.0, gap_before_px)], 0, True
+        x = self.run[-1][0] + dr_mm
+        self.run.append((x, gap_after_px))
+        self.moves += 1
+        del self.run[:-MAX_SAMPLES]
+
+    def close(self) -> None:
+        self.open = False
+
+    def fit(self, gap_px: float | None, noise_px: float) -> tuple[float, float, int] | None:
+        """(q, its standard error, moves in the run), or None without a run near this gap."""
+        pts = self.run
+        if len(pts) < 2 or gap_px is None:
+            return None
+        lo, hi = min(g for _, g in pts), max(g for _, g in pts)
+        tol = 0.25 * abs(gap_px) + 2.0 + 2.0 * noise_px
+        if not lo - tol <= gap_px <= hi + tol:
+            return None
+        n = len(pts)
+        mx, my = sum(x for x, _ in pts) / n, sum(g for _, g in pts) / n
+        sxx = sum((x - mx) ** 2 for x, _ in pts)
+        if sxx <= 1e-12:
+            return None
+        slope = sum((x - mx) * (g - my) for x, g in pts) / sxx
+        floor = noise_px * noise_px
+        if n >= 3:
+            resid = sum((g - my - slope * (x - mx)) ** 2 for x, g in pts) / (n - 2)
+            var = max(resid, floor)
+        else:
+            var = floor
+        return -slope, math.sqrt(var / sxx), self.moves
+
+
+def cos_bounds(tip_px_per_mm: float, image_px_per_mm: float, tip_rel_se: float) -> tuple[float, float, float]:
+    """(cos θv, a lower and an upper bound) from the tip's image motion per mm of insertion."""
+    c = min(max(tip_px_per_mm / image_px_per_mm, 0.15), 0.98)
+    rel = COS_REL_MARGIN + 2.0 * tip_rel_se
+    return c, max(c * (1.0 - rel), 0.1), min(c * (1.0 + rel), 0.98)
+
+
+def _sin(c: float) -> float:
+    return math.sqrt(max(1.0 - c * c, 1e-6))
+
+
+def height_bounds(gap: GapFilter, noise_px: float, fit: tuple[float, float, int] | None,
+                  cos: tuple[float, float, float], motion_rel_sd: float = 0.0) -> HeightBounds | None:
+    """h with its one-sided bounds, or None while there is no gain measurement or no gap.
+
+    ``motion_rel_sd``: the robot's relative step error as the image shows it. A probe's moves may
+    all overshoot alike (a few moves cannot show that in their scatter), so q's bounds widen by it.
+    """
+    if fit is None or gap.gap_px is None:
+        return None
+    q, se, moves = fit
+    if q <= 0.5:
+        return None
+    c, c_lo, c_hi = cos
+    robot = Z_GAIN * motion_rel_sd / math.sqrt(max(moves, 1))
+    k = q / _sin(c)
+    k_hi = (q + Z_GAIN * se) * (1.0 + robot) / _sin(c_hi)
+    k_lo = max(q - Z_GAIN * se, 0.25 * q) * max(1.0 - robot, 0.25) / _sin(c_lo)
+    sd = math.hypot(gap.sd_px, 0.0)
+    g = gap.gap_px
+    return HeightBounds(g / k, max(g - Z_GAP * sd, 0.0) / k_hi, (g + Z_GAP * sd) / k_lo, k, k_hi)
+
+
+def trusted(fit: tuple[float, float, int] | None) -> bool:
+    return fit is not None and fit[2] >= MIN_PROBE_SAMPLES and fit[0] > 0.5 and fit[1] <= TRUSTED_REL_SE * fit[0]
