@@ -80,6 +80,7 @@ class Session:
         self.stop_on_light_correction = stop_on_light_correction
         # Issue 7: seeded faults, the automatic light correction, and the perception watchdog.
         self.faults = FaultInjector(faults, fault_seed)
+        self._clean = self.faults.config.clean
         self.light_corrector = LightCorrector() if auto_light else None
         self.watchdog_config = WatchdogConfig(latency_frames=self.faults.config.latency_frames)  # known latency
         try:
@@ -112,7 +113,7 @@ class Session:
 
     def _clearance(self) -> float:
         sc = self.state.scene
-        return clearance_mm(self.state.needle, sc.needle_rcm_mm, sc.needle_radius_mm, sc.eye_radius_mm)
+        return clearance_mm(self.state.needle, sc.needle_rcm_xyz, sc.needle_radius_mm, sc.eye_radius_mm)
 
     def _finish(self, outcome: str, reason: str | None = None) -> None:
         self.outcome, self.reason = outcome, reason
@@ -122,7 +123,9 @@ class Session:
         """perceive → decide → robot; once done it does nothing and returns the last record."""
         if self.done:
             return self.history[-1] if self.history else None
-        features = self.faults.features(self.perceiver.perceive(self.state))
+        features = self.perceiver.perceive(self.state)
+        if not self._clean:  # FaultConfig.clean builds a pydantic model: not worth it every step
+            features = self.faults.features(features)
         lc = self.light_corrector
         decision = auto_light_decision(self, lc, features, None) if lc is not None and lc.active else None
         if decision is None:

@@ -5,6 +5,7 @@ Perception (oracle, classical or YOLO) fills :class:`Features`; the controller n
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -38,12 +39,14 @@ class Line2D:
 
 def line_through(p_from_px: np.ndarray, p_to_px: np.ndarray) -> Line2D | None:
     """The line from one point to another, directed toward ``p_to_px`` (None if they coincide)."""
-    a, b = np.asarray(p_from_px, dtype=float), np.asarray(p_to_px, dtype=float)
-    d = b - a
-    n = float(np.hypot(d[0], d[1]))
-    if not np.isfinite(n) or n < 1e-9:
+    b = np.asarray(p_to_px, dtype=float)
+    # Float arithmetic on the two coordinates (this runs for two lines every control step); np.hypot
+    # as before, so the direction is the very same float64 pair.
+    dx, dy = float(b[0]) - float(p_from_px[0]), float(b[1]) - float(p_from_px[1])
+    n = float(np.hypot(dx, dy))
+    if not math.isfinite(n) or n < 1e-9:
         return None
-    return Line2D(b, d / n)
+    return Line2D(b, np.array([dx / n, dy / n]))
 
 
 @dataclass(frozen=True)

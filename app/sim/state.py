@@ -45,16 +45,30 @@ class Pose:
     def moved(self, cmd: NeedleCommand) -> Pose:
         return Pose(self.r_mm + cmd.dr_mm, self.theta_h_deg + cmd.dh_deg, self.theta_v_deg + cmd.dv_deg)
 
-    def axis(self) -> np.ndarray:
-        """Unit insertion axis ``(3,)``; scalar maths and cached, as every step asks for it often."""
-        cached = self.__dict__.get("_axis")
+    def axis_xyz(self) -> tuple[float, float, float]:
+        """Unit insertion axis as floats; cached, as every step asks for it often."""
+        cached = self.__dict__.get("_axis_xyz")
         if cached is None:
             th, tv = math.radians(self.theta_h_deg), math.radians(self.theta_v_deg)
             cv = math.cos(tv)
-            cached = np.array([cv * math.cos(th), cv * math.sin(th), math.sin(tv)])
+            cached = (cv * math.cos(th), cv * math.sin(th), math.sin(tv))
+            object.__setattr__(self, "_axis_xyz", cached)
+        return cached
+
+    def axis(self) -> np.ndarray:
+        """Unit insertion axis ``(3,)`` (read-only, cached)."""
+        cached = self.__dict__.get("_axis")
+        if cached is None:
+            cached = np.array(self.axis_xyz())
             cached.flags.writeable = False
             object.__setattr__(self, "_axis", cached)
         return cached
+
+    def tip_xyz(self, rcm_mm: tuple[float, float, float]) -> tuple[float, float, float]:
+        """:meth:`tip_mm` in floats (the same operations, so the same values)."""
+        ax, ay, az = self.axis_xyz()
+        r = self.r_mm
+        return (rcm_mm[0] + r * ax, rcm_mm[1] + r * ay, rcm_mm[2] + r * az)
 
     def tip_mm(self, rcm_mm: np.ndarray) -> np.ndarray:
         return rcm_mm + self.r_mm * self.axis()

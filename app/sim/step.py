@@ -7,9 +7,8 @@ instrument's surface to the retina is stopped where it touches, and the contact 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
-
-import numpy as np
 
 from app.config import JointLimits
 from app.sim.state import NeedleCommand, Pose, SimState
@@ -23,14 +22,15 @@ class StepResult:
     clipped: str | None = None  # why the command was not applied in full
 
 
-def clearance_mm(pose: Pose, rcm_mm: np.ndarray, shaft_radius_mm: float, eye_radius_mm: float) -> float:
+def clearance_mm(pose: Pose, rcm_mm: Sequence[float], shaft_radius_mm: float, eye_radius_mm: float) -> float:
     """Gap between an instrument's surface and the retina.
 
     A shaft entering at a trocar on the sphere is a chord, and the distance to the sphere is
-    concave along a chord, so the tip is the shaft's closest point to the retina.
+    concave along a chord, so the tip is the shaft's closest point to the retina. ``rcm_mm``: the
+    trocar as three floats (a tuple is fastest: this runs a few times per step).
     """
-    tip = pose.tip_mm(rcm_mm)
-    return eye_radius_mm - math.sqrt(float(tip @ tip)) - shaft_radius_mm
+    x, y, z = pose.tip_xyz(rcm_mm)
+    return eye_radius_mm - math.sqrt(x * x + y * y + z * z) - shaft_radius_mm
 
 
 def _clip_to_limits(pose: Pose, limits: JointLimits) -> Pose:
@@ -44,7 +44,7 @@ def _clip_to_limits(pose: Pose, limits: JointLimits) -> Pose:
 def move_instrument(
     pose: Pose,
     cmd: NeedleCommand,
-    rcm_mm: np.ndarray,
+    rcm_mm: Sequence[float],
     limits: JointLimits,
     shaft_radius_mm: float,
     eye_radius_mm: float,
@@ -83,9 +83,11 @@ def step(state: SimState, command: NeedleCommand) -> StepResult:
     """Apply a needle command; the step counter advances even for a zero command."""
     sc, cfg = state.scene, state.config
     pose, applied, touched, reason = move_instrument(
-        state.needle, command, sc.needle_rcm_mm, cfg.needle.limits, sc.needle_radius_mm, sc.eye_radius_mm
+        state.needle, command, sc.needle_rcm_xyz, cfg.needle.limits, sc.needle_radius_mm, sc.eye_radius_mm
     )
-    new = replace(state, needle=pose, step_index=state.step_index + 1, contact=state.contact or touched)
+    # The constructor, not dataclasses.replace: this runs every step and replace is several times slower.
+    new = SimState(sc, pose, state.light, state.target_mm, state.target_type, state.step_index + 1,
+                   state.contact or touched)
     return StepResult(new, applied, touched, reason)
 
 
@@ -93,6 +95,6 @@ def move_light(state: SimState, command: NeedleCommand) -> StepResult:
     """Move the light probe about its trocar; it stops before touching the retina."""
     sc, cfg = state.scene, state.config
     pose, applied, _, reason = move_instrument(
-        state.light, command, sc.light_rcm_mm, cfg.light.limits, sc.light_radius_mm, sc.eye_radius_mm
+        state.light, command, sc.light_rcm_xyz, cfg.light.limits, sc.light_radius_mm, sc.eye_radius_mm
     )
     return StepResult(replace(state, light=pose), applied, False, reason)
