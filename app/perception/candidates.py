@@ -72,7 +72,7 @@ def follows(f: MaskFeature, prior: Line2D, cfg: ChoiceConfig) -> float | None:
 
 def choose_needle(cands: list[Candidate], trocar_px: np.ndarray | None, light_tip_px: np.ndarray | None,
                   prior: Line2D | None, image: np.ndarray | None,
-                  cfg: ChoiceConfig = ChoiceConfig()) -> MaskFeature | None:
+                  cfg: ChoiceConfig = ChoiceConfig()) -> Candidate | None:
     """The needle among needle-class blobs (largest first), or None when none is plausibly it.
 
     Through the trocar once it is estimated; then what continues the previous frame's needle;
@@ -83,8 +83,8 @@ def choose_needle(cands: list[Candidate], trocar_px: np.ndarray | None, light_ti
     if prior is not None:
         tracked = [(j, i) for i, c in enumerate(cands) if (j := follows(c.feature, prior, cfg)) is not None]
         if tracked:
-            return cands[min(tracked)[1]].feature
+            return cands[min(tracked)[1]]
     for c in cands:
         if not is_light_probe(c, light_tip_px, image, cfg):
-            return c.feature
+            return c
     return None

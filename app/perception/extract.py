@@ -21,6 +21,7 @@ from app.perception.mask_features import (
     blobs,
     feature_from_contour,
     feature_from_mask,
+    through_pivot,
 )
 from app.perception.segmentation import Segmentation
 from app.sim.observe import KeyPoint
@@ -64,7 +65,10 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
                                      cfg.needle_tip_window_px, cfg.needle_end_offset, prior_direction=prior_dir)
             if f is not None:
                 cands.append(Candidate(f, c))
-        needle = choose_needle(cands, trocar_px, light_tip_px, prior, image, cfg.choice)
+        chosen = choose_needle(cands, trocar_px, light_tip_px, prior, image, cfg.choice)
+        needle = None if chosen is None else chosen.feature
+        if chosen is not None and trocar_px is not None:
+            needle = through_pivot(chosen.contour, needle, trocar_px, cfg.needle_end_offset) or needle
     shadow = None
     if seg.confidence.get("needle_shadow", 0.0) >= cfg.min_confidence:
         # The shaft's shadow runs back toward the trocar (points on the eye wall are their own
@@ -86,6 +90,12 @@ def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], t
                                cfg: ExtractConfig = ExtractConfig(), prior: Line2D | None = None,
                                image: np.ndarray | None = None) -> Features:
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
+    return assemble(needle, shadow, kps, target_type, cfg)
+
+
+def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mapping[str, KeyPoint],
+             target_type: str, cfg: ExtractConfig = ExtractConfig()) -> Features:
+    """One frame's :class:`Features` from its needle and shadow and the operator-marked points."""
     shadow_tip = None if shadow is None else shadow.tip_px
     if shadow_tip is not None and needle is not None:
         shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px)

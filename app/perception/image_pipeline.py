@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.perception.extract import ExtractConfig, features_from_segmentation
+from app.perception.extract import ExtractConfig, assemble, extract_needle_and_shadow
 from app.perception.features import Features, Line2D
 from app.perception.segmentation import Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
@@ -69,6 +69,7 @@ class ImagePerception:
         self.timings_ms: dict[str, float] = {}
         self.last_frame: MicroscopeFrame | None = None
         self.last_masks: dict[str, np.ndarray] | None = None  # the segmenter's, for the dashboard
+        self.free_needle_line: Line2D | None = None  # this frame's, unsmoothed and unconstrained
 
     def reset(self) -> None:
         self.needle.reset()
@@ -80,8 +81,13 @@ class ImagePerception:
         t1 = time.perf_counter()
         seg = self.segmenter.segment(frame.image, frame.masks)
         t2 = time.perf_counter()
-        f = features_from_segmentation(seg, frame.keypoints, state.target_type, trocar_px, self.cfg, self.needle.last,
-                                       frame.image)
+        kps = frame.keypoints
+        needle, shadow = extract_needle_and_shadow(seg, trocar_px, self.cfg, kps["light_tip"].px, self.needle.last,
+                                                   frame.image)
+        # The trocar estimator must see the line as the mask gives it, not one already forced
+        # through its own estimate.
+        self.free_needle_line = None if needle is None else needle.free_line or needle.line
+        f = assemble(needle, shadow, kps, state.target_type, self.cfg)
         if self.smooth:
             n_tip, n_line = self.needle.update(f.needle_tip_px, f.needle_line)
             s_tip, s_line = self.shadow.update(f.needle_shadow_tip_px, f.needle_shadow_line)

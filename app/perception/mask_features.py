@@ -7,7 +7,7 @@ the box aligned with the line, i.e. the farthest contour point projected on the 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
@@ -36,6 +36,7 @@ class MaskFeature:
     length_px: float
     width_px: float
     confidence: float
+    free_line: Line2D | None = None  # before a constraint through the trocar (None: unconstrained)
 
 
 def blobs(mask: np.ndarray, max_blobs: int = 4, min_area_px: float = 0.0) -> list[np.ndarray]:
@@ -62,14 +63,14 @@ def _fit(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.array([x0, y0], dtype=float), np.array([vx, vy], dtype=float)
 
 
-def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray, window_px: float,
-             occluded: np.ndarray | None = None, bin_px: float = 4.0) -> tuple[np.ndarray, np.ndarray, float] | None:
-    """Refit the centre line through the mid-points between the two edges, near the tip.
+def _sections(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray, window_px: float,
+              occluded: np.ndarray | None = None, bin_px: float = 4.0) -> tuple[np.ndarray, ...] | None:
+    """Cross-sections of the blob over ``window_px`` behind ``tip``: their position along the
+    line ``s``, mid-point offset ``p`` and half-width, in the frame (tip, direction); None if < 4.
 
     ``occluded`` flags contour points that border an occluder (a shadow's edge along the needle
     that covers it): a cross-section whose edge is such a point has no true mid-point and is
-    skipped. Returns the new tip (the blob's end on that line), direction and the half-width just
-    behind the end cap; None if too few cross-sections.
+    skipped.
     """
     normal = np.array([-direction[1], direction[0]])
     rel = contour - tip
@@ -91,23 +92,70 @@ def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray, window
     ok = (counts >= 2) & (p_max - p_min > 1.0) & (free_max >= p_max - 0.5) & (free_min <= p_min + 0.5)
     if ok.sum() < 4:
         return None
-    s_mid = (np.add.reduceat(s, starts) / counts)[ok]
-    p_mid = 0.5 * (p_max + p_min)[ok]
-    half = 0.5 * (p_max - p_min)[ok]
-    s_arr, p_arr, half_arr = s_mid, p_mid, half
-    # The cap rounds the last stretch; keep the sections whose width is near the shaft's.
-    full = half_arr >= 0.8 * np.median(half_arr)
-    if full.sum() >= 4:
-        s_arr, p_arr = s_arr[full], p_arr[full]
-    slope, icpt = np.polyfit(s_arr, p_arr, 1)
+    return (np.add.reduceat(s, starts) / counts)[ok], 0.5 * (p_max + p_min)[ok], 0.5 * (p_max - p_min)[ok]
+
+
+def _shaft(s_mid: np.ndarray, half: np.ndarray) -> np.ndarray:
+    """The sections whose width is near the shaft's (the cap rounds the last stretch; a window
+    edge or an occluder cuts others short)."""
+    full = half >= 0.8 * np.median(half)
+    return full if full.sum() >= 4 else np.ones(half.shape, bool)
+
+
+def _half_width(s_mid: np.ndarray, half: np.ndarray) -> float:
+    """The shaft's half-width just behind the end cap."""
+    behind = half[s_mid < -2 * np.median(half)]
+    return float(np.median(behind)) if behind.size else float(np.median(half))
+
+
+def _midline(contour: np.ndarray, tip: np.ndarray, direction: np.ndarray, window_px: float,
+             occluded: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """Refit the centre line through the mid-points between the two edges, near the tip.
+
+    Returns the new tip (the blob's end on that line), direction and the half-width just behind
+    the end cap; None if too few cross-sections.
+    """
+    secs = _sections(contour, tip, direction, window_px, occluded)
+    if secs is None:
+        return None
+    s_mid, p_mid, half = secs
+    full = _shaft(s_mid, half)
+    slope, icpt = np.polyfit(s_mid[full], p_mid[full], 1)
+    normal = np.array([-direction[1], direction[0]])
     new_dir = direction + slope * normal
     new_dir /= np.linalg.norm(new_dir)
     origin = tip + icpt * normal
     # The tip: the farthest contour point along the refitted line (the end of the blob's box).
     t_end = float(((contour - origin) @ new_dir).max())
-    behind = half_arr[(np.asarray(s_mid) < -2 * np.median(half_arr))]
-    half_width = float(np.median(behind)) if behind.size else float(np.median(half_arr))
-    return origin + t_end * new_dir, new_dir, half_width
+    return origin + t_end * new_dir, new_dir, _half_width(s_mid, half)
+
+
+def through_pivot(contour: np.ndarray, f: MaskFeature, pivot_px: np.ndarray, end_offset: float = 0.0,
+                  ) -> MaskFeature | None:
+    """The blob's centre line constrained through ``pivot_px`` (the needle's trocar estimate).
+
+    Every needle axis passes through the trocar, so only its angle is unknown; fitted over the
+    whole visible shaft from that far point, it is far steadier than a free fit near the tip
+    (a coarse mask's staircase moves a free line by pixels between frames). None if the blob has
+    too few clean cross-sections.
+    """
+    pivot = np.asarray(pivot_px, float)
+    secs = _sections(contour, f.tip_px, f.line.direction, f.length_px + f.width_px)
+    if secs is None:
+        return None
+    s_mid, p_mid, half = secs
+    full = _shaft(s_mid, half)
+    normal = np.array([-f.line.direction[1], f.line.direction[0]])
+    mids = f.tip_px + s_mid[full, None] * f.line.direction + p_mid[full, None] * normal
+    rel = mids - pivot
+    base = float(np.arctan2(*f.line.direction[::-1]))
+    ang = (np.arctan2(rel[:, 1], rel[:, 0]) - base + np.pi) % (2 * np.pi) - np.pi
+    w = np.einsum("ij,ij->i", rel, rel)  # least squares on the offsets r·sin(θ) ≈ r·θ
+    theta = base + float(ang @ w / max(float(w.sum()), 1e-12))
+    u = np.array([np.cos(theta), np.sin(theta)])
+    hw = _half_width(s_mid, half)
+    tip = pivot + (float(((contour - pivot) @ u).max()) - end_offset * hw) * u
+    return replace(f, tip_px=tip, line=Line2D(tip, u), free_line=f.line)
 
 
 def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,

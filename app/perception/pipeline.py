@@ -44,6 +44,7 @@ class Perceiver:
             features = oracle_features(state)
         else:
             features = self.image.perceive(state, self.trocar.estimate_px)
-        if features.needle_line is not None:
-            self.trocar.add(features.needle_line)
+        line = features.needle_line if self.image is None else self.image.free_needle_line
+        if line is not None and features.needle_line is not None:
+            self.trocar.add(line)
         return replace(features, needle_trocar_px=self.trocar.estimate_px)

@@ -38,15 +38,9 @@ def test_classical_perceiver_sees_what_the_oracle_sees() -> None:
     assert np.allclose(f.target_px, g.target_px)  # operator-marked static points
 
 
-# The shipped YOLO weights (10 CPU epochs, mask mAP50-95 0.65 / 0.46) still let the needle touch the
-# retina on this seed: a known, open defect of issue 5. strict=True makes CI fail the day it passes,
-# so the mark cannot outlive the fix.
-KNOWN_YOLO_CONTACT = pytest.mark.xfail(
-    strict=True, reason="issue 5 open: under-trained YOLO weights let the tip touch the retina"
-)
-
-
-@pytest.mark.parametrize("perception", ["classical", pytest.param("yolo", marks=KNOWN_YOLO_CONTACT)])
+# yolo: one episode, the seed whose light probe the shipped weights call a needle (it used to touch
+# the retina: the probe's tip was steered as the needle's).
+@pytest.mark.parametrize("perception", ["classical", "yolo"])
 def test_closed_loop_on_images_never_touches_the_retina(perception: str) -> None:
     seeds = episode_seeds(0, 2 if perception == "classical" else 1)
     landed = 0
