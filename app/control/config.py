@@ -31,6 +31,10 @@ class ControllerConfig(BaseModel):
     image_px_per_mm: float = Field(
         53.5, gt=0, le=10000, description="eyels+: calibrated image scale near the fundus."
     )
+    eye_radius_mm: float = Field(12.0, gt=1, le=30, description="eyels+: the retina's radius (calibration).")
+    eye_centre_px: tuple[float, float] = Field(
+        (512.0, 512.0), description="eyels+: where the eye's vertical axis meets the image (calibration)."
+    )
     stuck_steps: int = Field(150, gt=0, le=100000, description="eyels+: steps without progress = stuck.")
     max_escapes: int = Field(3, ge=0, le=1000, description="eyels+: escapes tried before giving up.")
     collinear_sin: float = Field(

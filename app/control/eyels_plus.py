@@ -35,10 +35,12 @@ HIDDEN_BACKOFF_STEPS = 15
 MIN_SAMPLES = 3  # steps before a learned gain replaces the default
 RECOVER_AFTER_FRAMES = 40  # new frames without a repeat before a halved step doubles again
 ENABLING_APPROACH = 0.3  # shadow enabling keeps the tip this many σ_close short of the target
-LAND_CLEARANCE_MM = (0.06, 0.10)  # clearance bounds accepted at hand-off: [min, standoff + this]
+LAND_CLEARANCE_MM = (0.06, 0.15)  # clearance bounds accepted at hand-off: [min, standoff + this] (0.05–0.30)
 TIP_RLS_SAMPLES = 20.0  # about how many steps the tip-gain fit averages (forgetting 0.95)
 MAX_PROBE_MOVES = 40  # a probe goes on (once started) until its gain is trusted, or this many moves
 MOTION_EMA = 0.1
+BLIND_DESCENT_NEAR = 6.0  # shadow enabling runs alongside the heading turn within this many σ_close
+FLOAT_SHADOW_FRACTION = 0.7  # a floating hand-off wants tip and shadows this much closer (depth error)
 NOISY_PX = 0.5  # gap noise above which a probe uses full, repeated axial moves
 
 
@@ -70,6 +72,7 @@ class EyeLSPlusController(PaperController):
         self._decided = False  # whether the last command sent was this controller's own
         self.secant_height_mm: float | None = None  # a lower bound on the tip height (see _learn)
         self._hidden_steps = 0
+        self._inferred = 0  # frames the shadow has been inferred under the tip
         self.diff_px_per_deg = DEFAULT_DIFF_PX_PER_DEG
         self._best = math.inf
         self._since_best = 0
@@ -150,10 +153,10 @@ class EyeLSPlusController(PaperController):
             # lower bound where the gap is convex in height); a growing one leaves it as it was.
             last = self.secant_height_mm
             return None if last is None else last * min(1.0, m.d_n_ns_px / pm.d_n_ns_px)
-        cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
         # A noisy image may show a shrink that is too small: take it as large as the noise allows.
         shrink_px += Z_FRAME * math.sqrt(2.0) * self.tip_h.sigma_px
-        return max(m.d_n_ns_px - Z_FRAME * self.tip_h.sigma_px, 0.0) * cmd.dr_mm * math.sqrt(1.0 - cos_v * cos_v) / shrink_px
+        descent_mm = cmd.dr_mm * self.tip_h.rate[1]  # the least the insertion can have lowered the tip
+        return max(m.d_n_ns_px - Z_FRAME * self.tip_h.sigma_px, 0.0) * descent_mm / shrink_px
 
     def _bounds(self, m: Measures):
         return self.tip_h.carried() if m.d_n_ns_px is not None else None
@@ -165,8 +168,7 @@ class EyeLSPlusController(PaperController):
             return b.k_px_per_mm
         if self.gap_px_per_mm_ins is None:
             return None
-        cos_v = min(self.tip_px_per_mm / self.config.image_px_per_mm, 0.98)
-        return self.gap_px_per_mm_ins / math.sqrt(1.0 - cos_v * cos_v)
+        return self.gap_px_per_mm_ins / self.tip_h.rate[0]
 
     def height_mm(self, m: Measures) -> float | None:
         b = self._bounds(m)
@@ -189,9 +191,9 @@ class EyeLSPlusController(PaperController):
         """A gain measured by pure axial moves near the present gap, with a small enough error."""
         return m.d_n_ns_px is not None and self.tip_h.trusted
 
-    def safety_model(self) -> SafetyModel:
+    def safety_model(self, f: Features) -> SafetyModel:
         """What the retina guard may rely on: upper bounds only."""
-        return SafetyModel(self.tip_h.k_high(), self.tip_h.sin_v_high())
+        return SafetyModel(self.tip_h.k_high(), self.tip_h.descent_high(), self.tip_h.lever_high_mm(f))
 
     def near_prior_floor(self) -> bool:
         """The gap is near where the guard, without a measured gain, stops every descent."""
@@ -200,6 +202,16 @@ class EyeLSPlusController(PaperController):
             return False
         floor_px = PRIOR_K_PX_PER_MM * (self.config.needle_radius_mm + MARGIN_MM)
         return r.gap_px - Z_FRAME * self.tip_h.sigma_px <= 1.3 * floor_px
+
+    def inferred_overlap(self, f: Features, m: Measures) -> Measures:
+        """The paper's rule (a shadow that vanished beside the tip means tip and shadow met), for a
+        bounded time: after the back-offs it triggers, the shadow is simply not in view."""
+        out = super().inferred_overlap(f, m)
+        self._inferred = self._inferred + 1 if m.d_n_ns_px is None and out.d_n_ns_px is not None else 0
+        if self._inferred > HIDDEN_BACKOFF_STEPS:
+            self._last_d_n_ns_px = None
+            return m
+        return out
 
     # -- the decision ---------------------------------------------------------------------------
     def decide(self, f: Features) -> Decision:
@@ -278,7 +290,7 @@ class EyeLSPlusController(PaperController):
             c_px, n_px = f.needle_trocar_px, f.needle_tip_px
             radial_px = math.hypot(*(f.target_px - c_px)) - math.hypot(*(n_px - c_px)) - 0.7 * c.sigma_close_px
             dr = _clip(radial_px / self.tip_px_per_mm, c.step_r_mm)
-            over_lit = f.target_shadow_px is not None and m.d_n_t_px <= 2 * c.sigma_close_px
+            over_lit = f.target_shadow_px is not None and m.d_n_t_px <= BLIND_DESCENT_NEAR * c.sigma_close_px
             dv = -c.step_v_deg if over_lit else 0.0  # blind descent only near the target's lit area
             dr = dr if over_lit else 0.0
             return Decision("horizontal_alignment", None, NeedleCommand(dr, dh, dv), m.numbers(),
@@ -293,7 +305,9 @@ class EyeLSPlusController(PaperController):
             # coarse σ_app away from the target, the estimated height near it (coarse-to-fine)
             coarse = (h is None or m.d_n_t_px > c.sigma_close_px) and m.d_n_ns_px <= c.sigma_app_px
             h_low_now = self.height_low_mm(m)
-            unsafe = coarse or (h_low_now is not None and h_low_now < floor_mm)
+            # The running fit alone is only believed near the target (far off it is often wild).
+            believed = self.tip_h.carried() is not None or m.d_n_t_px <= c.sigma_close_px
+            unsafe = coarse or (believed and h_low_now is not None and h_low_now < floor_mm)
             landing = self.plus_landing(f, m, h)
             if landing is not None:
                 return landing
@@ -345,9 +359,8 @@ class EyeLSPlusController(PaperController):
         h_low = min(math.inf if h_low is None else h_low, self.secant_height_mm) if fit_only else h_low
         secant_capped = False
         if h_low is not None and dr > 0:  # never let one insertion take the tip below the stand-off band
-            cos_v = min(self.tip_px_per_mm / c.image_px_per_mm, 0.98)
             drop_ok = h_low - (c.needle_radius_mm + 0.5 * c.standoff_mm)
-            capped = min(dr, max(drop_ok, 0.0) / math.sqrt(1.0 - cos_v * cos_v))
+            capped = min(dr, max(drop_ok, 0.0) / self.tip_h.rate[2])
             secant_capped = fit_only and capped < 0.1 * dr
             dr = capped
         situation = "d" if aligned else ("c" if diff > 0 else "b")
@@ -359,7 +372,8 @@ class EyeLSPlusController(PaperController):
                "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
         over = m.d_n_t_px <= 4 * c.sigma_app_fine_px
         probing, self._probing_now = self._probing_now, False
-        wanted = (retinal and (secant_capped or (over and aligned))) or self.near_prior_floor()
+        near_target = m.d_n_t_px <= 2 * c.sigma_close_px  # far off it, a gain would not be used
+        wanted = (retinal and (secant_capped or (over and aligned))) or (near_target and self.near_prior_floor())
         if (wanted or (probing and self._probe_moves < MAX_PROBE_MOVES)) and not self.probe_fresh(m):
             # The height needs k, which only pure axial moves show: probe by backing off and back in.
             dr, dh, dv = self._probe_move(probing), 0.0, 0.0
@@ -384,9 +398,9 @@ class EyeLSPlusController(PaperController):
 
     def plus_landing(self, f: Features, m: Measures, h: float | None) -> Decision | None:
         c = self.config
-        if m.d_n_t_px > c.sigma_app_fine_px:
-            return None
         retinal = f.target_type == "retinal"
+        if m.d_n_t_px > (1.0 if retinal else FLOAT_SHADOW_FRACTION) * c.sigma_app_fine_px:
+            return None
         b = self.tip_h.bounds()
         if retinal:  # both bounds of the clearance inside the band, not just the estimate
             if b is None or not self.probe_fresh(m):
@@ -394,7 +408,7 @@ class EyeLSPlusController(PaperController):
             low, high = b.h_low_mm - c.needle_radius_mm, b.h_high_mm - c.needle_radius_mm
             if not (LAND_CLEARANCE_MM[0] <= low and high <= c.standoff_mm + LAND_CLEARANCE_MM[1]):
                 return None
-        elif m.d_ns_ts_px is None or m.d_ns_ts_px > c.sigma_app_fine_px:
+        elif m.d_ns_ts_px is None or m.d_ns_ts_px > FLOAT_SHADOW_FRACTION * c.sigma_app_fine_px:
             return None
         return Decision(
             "landed", "f" if retinal else "e", STOP, m.numbers(),

@@ -43,8 +43,9 @@ MAX_REACH_MM = 24.0  # the longest horizontal lever a ΔV rotation can have, bef
 class SafetyModel:
     """What a controller may tell the guard (all upper bounds, so that trusting them is safe)."""
 
-    k_high_px_per_mm: float | None  # gap px per mm of tip height, upper bound (None: not measured)
-    sin_v_high: float | None  # descent per mm of insertion, upper bound (None: unknown)
+    k_high_px_per_mm: float | None  # gap px per mm of clearance, upper bound (None: not measured)
+    descent_per_mm_high: float | None  # clearance lost per mm of insertion, upper bound (None: unknown)
+    lever_mm_high: float | None = None  # trocar-to-tip distance, upper bound (a ΔV rotation's lever)
 
 
 def _descending(cmd: NeedleCommand) -> tuple[float, float]:
@@ -73,9 +74,9 @@ class RetinaGuard:
         self._near_lost = 0  # frames since a shadow near the floor vanished (0: none)
         self.interventions = 0
 
-    def _k_high(self) -> tuple[float, SafetyModel | None]:
+    def _k_high(self, f: Features) -> tuple[float, SafetyModel | None]:
         model_of = getattr(self.inner, "safety_model", None)
-        model = model_of() if callable(model_of) else None
+        model = model_of(f) if callable(model_of) else None
         k = model.k_high_px_per_mm if model is not None else None
         return (k if k is not None and k > 0 else PRIOR_K_PX_PER_MM), model
 
@@ -91,7 +92,7 @@ class RetinaGuard:
         reading = read_gap(f)
         sigma_px = self.noise.update(reading) if reading is not None else self.noise.sigma_px
         dr_down, dv_down = _descending(d.command)
-        k_hi, model = self._k_high()
+        k_hi, model = self._k_high(f)
         floor_mm = c.needle_radius_mm + MARGIN_MM
         if reading is None:
             if self._near_lost:
@@ -116,14 +117,12 @@ class RetinaGuard:
                            explanation=(f"Retina guard: the tip may be only {h_low_mm:.2f} mm above the retina "
                                         f"(gap {reading.gap_px:.1f} px, noise {sigma_px:.1f} px): backing off "
                                         f"instead of '{d.explanation}'"))
-        if model is None or model.sin_v_high is None:
+        if model is None or model.descent_per_mm_high is None:
             return d
-        # Worst-case descent: the insertion along a needle at most this steep, the rotation about a
-        # lever no longer than the trocar-to-tip distance seen in the image (see module docstring).
-        lever_mm = MAX_REACH_MM
-        if f.needle_trocar_px is not None and f.needle_tip_px is not None:
-            lever_mm = 1.1 * math.hypot(*(f.needle_tip_px - f.needle_trocar_px)) / c.image_px_per_mm
-        drop_mm = (1.0 + STEP_OVERSHOOT) * (dr_down * model.sin_v_high + math.radians(dv_down) * lever_mm)
+        # Worst-case descent: the insertion at the steepest rate the controller allows for, the
+        # rotation about the longest lever (the whole displacement taken as toward the retina).
+        lever_mm = model.lever_mm_high if model.lever_mm_high is not None else MAX_REACH_MM
+        drop_mm = (1.0 + STEP_OVERSHOOT) * (dr_down * model.descent_per_mm_high + math.radians(dv_down) * lever_mm)
         room_mm = h_low_mm - floor_mm
         if drop_mm <= room_mm:
             return d

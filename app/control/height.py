@@ -1,9 +1,12 @@
 """The needle tip's height above the retina from image cues, with honest error bars.
 
-Near the retina the tip–shadow gap g (px) is about proportional to the tip height h: g ≈ k·h. k is
-not known in advance (it depends on where the light is), so it is measured: a pure axial move of
-ΔR mm lowers the tip by ΔR·sin θv and changes the gap by −q·ΔR, with q = k·sin θv; sin θv comes
-from how far the tip moves in the image per mm of insertion (s·cos θv, s the calibrated scale).
+Near the retina the tip–shadow gap g (px) is about proportional to the tip's clearance h (its
+distance to the retina, R − |tip|): g ≈ k·h. k is not known in advance (it depends on where the
+light is), so it is measured: a pure axial move of ΔR mm brings the tip δ·ΔR closer to the retina
+and changes the gap by −q·ΔR, so k = q/δ. δ is not just sin θv: the retina is a bowl, so moving
+along the axis also moves over a rising or falling retina. δ = −(axis · tip)/R, the axis from the
+needle's image direction and θv (s·cos θv is the tip's image motion per mm of insertion, s the
+calibrated scale), the tip from its image position over the calibrated eye centre.
 
 Nothing here rests on one noisy number:
 - q is a least-squares fit over several pure axial moves, each with its own error; its standard
@@ -94,13 +97,13 @@ class GainFit:
     def close(self) -> None:
         self.open = False
 
-    def fit(self, gap_px: float | None, noise_px: float) -> tuple[float, float, int] | None:
+    def fit(self, gap_px: float | None, noise_px: float, abs_tol_px: float) -> tuple[float, float, int] | None:
         """(q, its standard error, moves in the run), or None without a run near this gap."""
         pts = self.run
         if len(pts) < 2 or gap_px is None:
             return None
         lo, hi = min(g for _, g in pts), max(g for _, g in pts)
-        tol = 0.25 * abs(gap_px) + 2.0 + 2.0 * noise_px
+        tol = 0.25 * abs(gap_px) + abs_tol_px
         if not lo - tol <= gap_px <= hi + tol:
             return None
         n = len(pts)
@@ -118,6 +121,24 @@ class GainFit:
         return -slope, math.sqrt(var / sxx), self.moves
 
 
+def descent_rate(cos_v: float, tip_px: tuple[float, float], dir_px: tuple[float, float],
+                 centre_px: tuple[float, float], s_px_per_mm: float, radius_mm: float) -> float:
+    """δ: how much closer to the retina 1 mm of insertion takes the tip (image y is down)."""
+    x = (tip_px[0] - centre_px[0]) / s_px_per_mm
+    y = -(tip_px[1] - centre_px[1]) / s_px_per_mm
+    z = -math.sqrt(max(radius_mm * radius_mm - x * x - y * y, 0.25 * radius_mm * radius_mm))
+    sin_v = -math.sqrt(max(1.0 - cos_v * cos_v, 0.0))  # the needle points down
+    ax, ay, az = cos_v * dir_px[0], -cos_v * dir_px[1], sin_v
+    return (ax * x + ay * y + az * z) / radius_mm
+
+
+def rate_bounds(cos: tuple[float, float, float], tip_px: tuple[float, float], dir_px: tuple[float, float],
+                centre_px: tuple[float, float], s_px_per_mm: float, radius_mm: float) -> tuple[float, float, float]:
+    """(δ, a lower and an upper bound) over the range of cos θv; never below a small positive rate."""
+    rates = [max(descent_rate(c, tip_px, dir_px, centre_px, s_px_per_mm, radius_mm), 0.05) for c in cos]
+    return rates[0], min(rates), max(rates)
+
+
 def cos_bounds(tip_px_per_mm: float, image_px_per_mm: float, tip_rel_se: float) -> tuple[float, float, float]:
     """(cos θv, a lower and an upper bound) from the tip's image motion per mm of insertion."""
     c = min(max(tip_px_per_mm / image_px_per_mm, 0.15), 0.98)
@@ -125,12 +146,8 @@ def cos_bounds(tip_px_per_mm: float, image_px_per_mm: float, tip_rel_se: float) 
     return c, max(c * (1.0 - rel), 0.1), min(c * (1.0 + rel), 0.98)
 
 
-def _sin(c: float) -> float:
-    return math.sqrt(max(1.0 - c * c, 1e-6))
-
-
 def height_bounds(gap: GapFilter, noise_px: float, fit: tuple[float, float, int] | None,
-                  cos: tuple[float, float, float], motion_rel_sd: float = 0.0) -> HeightBounds | None:
+                  rate: tuple[float, float, float], motion_rel_sd: float = 0.0) -> HeightBounds | None:
     """h with its one-sided bounds, or None while there is no gain measurement or no gap.
 
     ``motion_rel_sd``: the robot's relative step error as the image shows it. A probe's moves may
@@ -141,11 +158,11 @@ def height_bounds(gap: GapFilter, noise_px: float, fit: tuple[float, float, int]
     q, se, moves = fit
     if q <= 0.5:
         return None
-    c, c_lo, c_hi = cos
+    d, d_lo, d_hi = rate
     robot = Z_GAIN * motion_rel_sd / math.sqrt(max(moves, 1))
-    k = q / _sin(c)
-    k_hi = (q + Z_GAIN * se) * (1.0 + robot) / _sin(c_hi)
-    k_lo = max(q - Z_GAIN * se, 0.25 * q) * max(1.0 - robot, 0.25) / _sin(c_lo)
+    k = q / d
+    k_hi = (q + Z_GAIN * se) * (1.0 + robot) / d_lo
+    k_lo = max(q - Z_GAIN * se, 0.25 * q) * max(1.0 - robot, 0.25) / d_hi
     sd = math.hypot(gap.sd_px, 0.0)
     g = gap.gap_px
     return HeightBounds(g / k, max(g - Z_GAP * sd, 0.0) / k_hi, (g + Z_GAP * sd) / k_lo, k, k_hi)

@@ -49,6 +49,7 @@ class PaperController:
         self.handoff_scale = 1.0  # σ_app of the iOCT hand-off, widened only in a persistent cycle
         self.insert_while_rotating = False
         self._visited: set[tuple[float, ...]] = set()
+        self._minimizing_sign = 0.0  # the heading error's sign while an angle correction runs (0: none)
 
     def _track_cycle(self, f: Features) -> None:
         # Only frames with the shadow count: without it the tip's depth is invisible, and a tip
@@ -100,10 +101,25 @@ class PaperController:
 
     def horizontal(self, m: Measures) -> Decision | None:
         c = self.config
+        angle_stage = m.trocar_based and m.d_n_t_px > c.sigma_close_px
+        if not angle_stage:
+            self._minimizing_sign = 0.0
         if not m.trocar_based:
             why = "No trocar estimate yet: a small horizontal turn along the tip-based heading."
-        elif m.d_n_t_px > c.sigma_close_px:
-            if abs(m.angle_deg) <= c.sigma_align_ang_deg:
+        elif angle_stage:
+            # Paper, Horizontal Alignment: the alignment is "achieved by minimizing the intersection
+            # angle ... within the angle threshold σ_align^ang". σ_align^ang says when the heading
+            # needs a correction; the correction then minimises the angle (until it is within half a
+            # Δ_H step or changes sign) rather than stopping at the edge of the band. Stopping there
+            # left every approach 3° off at the trocar, ~50 px beside a target 1000 px away, which
+            # only the distance-based stage (d_n→t ≤ σ_close) takes back: a tip held near the retina
+            # just outside σ_close never got there and cycled (seeds 2134656235, 1835401190).
+            sign_now = _sign(m.angle_deg)
+            if abs(m.angle_deg) > c.sigma_align_ang_deg and not self._minimizing_sign:
+                self._minimizing_sign = sign_now
+            done = abs(m.angle_deg) <= 0.5 * c.step_h_deg * self.step_scale or sign_now != self._minimizing_sign
+            if not self._minimizing_sign or done:
+                self._minimizing_sign = 0.0
                 return None
             why = f"Needle heads {m.angle_deg:+.1f}° off the target: rotating horizontally."
         else:

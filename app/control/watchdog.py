@@ -103,7 +103,11 @@ class Watchdog:
             return Decision(LOST, None, STOP, numbers, f"Perception lost ({why}): holding the needle still.")
         if self.retracted < cfg.retract_steps:
             self.retracted += 1
-            return Decision(LOST, None, NeedleCommand(-self.step_r_mm, 0.0, 0.0), numbers,
+            cmd = NeedleCommand(-self.step_r_mm, 0.0, 0.0)
+            told = getattr(self.inner, "notify_sent", None)
+            if callable(told):  # a move the controller did not decide: nothing for it to learn from
+                told(cmd)
+            return Decision(LOST, None, cmd, numbers,
                             f"Perception lost for {self.lost_frames} frames ({why}): retracting the needle.")
         return Decision(LOST, None, STOP, numbers,
                         f"Perception lost ({why}): needle retracted, stopping for the surgeon.", done=True)

@@ -53,10 +53,10 @@ def test_secant_bound_stays_below_the_true_height_on_the_regression_seeds(seed):
 def test_secant_bound_formula_and_when_it_does_not_apply():
     ctl = make_controller("eyels+").inner  # the controller itself, inside its retina guard
     c = ctl.config
-    cos_v = ctl.tip_px_per_mm / c.image_px_per_mm
+    rate_low = ctl.tip_h.rate[1]  # the least clearance 1 mm of insertion can take (see height.py)
     down = NeedleCommand(c.step_r_mm, 0.0, -0.1)
     h = ctl._secant_height(_m(12.0), _m(10.0), down)
-    assert math.isclose(h, 10.0 * c.step_r_mm * math.sqrt(1 - cos_v**2) / 2.0)
+    assert math.isclose(h, 10.0 * c.step_r_mm * rate_low / 2.0)
     up, back = NeedleCommand(c.step_r_mm, 0.0, 0.1), NeedleCommand(-c.step_r_mm, 0.0, 0.0)
     assert ctl._secant_height(_m(12.0), _m(10.0), up) is None  # rotating up, and nothing to carry
     assert ctl._secant_height(_m(None), _m(10.0), down) is None  # no shadow before
