@@ -1,4 +1,9 @@
-"""How well masks → features recover the ground truth: tip errors (px) and line angles (deg)."""
+"""How well masks → features recover the ground truth: tip errors (px) and line angles (deg).
+
+The needle-shadow tip can be lit and in view and still not be in the image: the needle shaft
+covers it (the paper's overlap case). Such frames are counted apart ("hidden"): there, saying
+"not visible" is the right answer, and a tip that is reported is an inference, not a measurement.
+"""
 
 from __future__ import annotations
 
@@ -12,28 +17,32 @@ from app.perception.oracle import oracle_features
 from app.perception.segmentation import Segmenter
 
 
+def _q(a: list[float], p: float) -> float:
+    return float(np.percentile(a, p)) if a else float("nan")
+
+
 @dataclass
 class StreamStats:
     """Errors of one feature stream (needle or shadow) over frames."""
 
-    tip_err_px: list[float] = field(default_factory=list)
+    tip_err_px: list[float] = field(default_factory=list)  # frames whose tip is in the image
     angle_err_deg: list[float] = field(default_factory=list)
     truth_visible: int = 0
     found_when_visible: int = 0
+    found_when_absent: int = 0
+    absent: int = 0  # no tip in view (or unlit, for the shadow)
+    hidden: int = 0  # in view and lit, but covered by the needle
     found_when_hidden: int = 0
-    frames: int = 0
+    hidden_err_px: list[float] = field(default_factory=list)
 
     def summary(self) -> dict[str, float]:
-        tips, angs = np.asarray(self.tip_err_px), np.asarray(self.angle_err_deg)
-
-        def q(a: np.ndarray, p: float) -> float:
-            return float(np.percentile(a, p)) if a.size else float("nan")
-
-        hidden = self.frames - self.truth_visible
-        return {"n": float(tips.size), "tip_median_px": q(tips, 50), "tip_p95_px": q(tips, 95),
-                "angle_median_deg": q(angs, 50), "angle_p95_deg": q(angs, 95),
+        return {"n": float(len(self.tip_err_px)), "tip_median_px": _q(self.tip_err_px, 50),
+                "tip_p95_px": _q(self.tip_err_px, 95), "angle_median_deg": _q(self.angle_err_deg, 50),
+                "angle_p95_deg": _q(self.angle_err_deg, 95),
                 "recall": self.found_when_visible / max(self.truth_visible, 1),
-                "false_rate": self.found_when_hidden / max(hidden, 1)}
+                "false_rate": self.found_when_absent / max(self.absent, 1),
+                "hidden": float(self.hidden), "hidden_said_so": (self.hidden - self.found_when_hidden) / max(self.hidden, 1),
+                "hidden_tip_median_px": _q(self.hidden_err_px, 50)}
 
 
 class FeatureEvaluator:
@@ -51,17 +60,24 @@ class FeatureEvaluator:
             if truth_mask.any():
                 union = np.count_nonzero(truth_mask | seg.masks[name])
                 ious.append(np.count_nonzero(truth_mask & seg.masks[name]) / union)
-        f = features_from_segmentation(seg, smp.frame.keypoints, smp.state.target_type, image=smp.frame.image)
+        kps = smp.frame.keypoints
+        f = features_from_segmentation(seg, kps, smp.state.target_type, image=smp.frame.image)
         truth = oracle_features(smp.state)
-        for name, tip, line, tip_t, line_t in (
-            ("needle", f.needle_tip_px, f.needle_line, truth.needle_tip_px, truth.needle_line),
+        for name, tip, line, tip_t, line_t, in_image in (
+            ("needle", f.needle_tip_px, f.needle_line, truth.needle_tip_px, truth.needle_line, True),
             ("needle_shadow", f.needle_shadow_tip_px, f.needle_shadow_line, truth.needle_shadow_tip_px,
-             truth.needle_shadow_line),
+             truth.needle_shadow_line, kps["needle_shadow_tip"].visible),
         ):
             st = self.stats[name]
-            st.frames += 1
             if tip_t is None:
-                st.found_when_hidden += tip is not None
+                st.absent += 1
+                st.found_when_absent += tip is not None
+                continue
+            if not in_image:
+                st.hidden += 1
+                if tip is not None:
+                    st.found_when_hidden += 1
+                    st.hidden_err_px.append(float(np.linalg.norm(tip - tip_t)))
                 continue
             st.truth_visible += 1
             if tip is None:
@@ -73,12 +89,17 @@ class FeatureEvaluator:
 
     def report(self) -> str:
         rows = [f"{'stream':<14} {'n':>4} {'tip med':>8} {'tip p95':>8} {'ang med':>8} {'ang p95':>8} "
-                f"{'recall':>7} {'false':>6} {'mask IoU':>8}"]
+                f"{'recall':>7} {'false':>6} {'mask IoU':>8} | {'hidden':>6} {'said so':>7} {'tip med':>8}"]
         for name, st in self.stats.items():
             s = st.summary()
             iou = float(np.median(self.mask_iou[name])) if self.mask_iou[name] else float("nan")
+            hidden = (f"{st.hidden:>6} {s['hidden_said_so']:7.3f} {s['hidden_tip_median_px']:8.2f}" if st.hidden
+                      else f"{0:>6} {'-':>7} {'-':>8}")
             rows.append(f"{name:<14} {int(s['n']):>4} {s['tip_median_px']:8.2f} {s['tip_p95_px']:8.2f} "
                         f"{s['angle_median_deg']:8.2f} {s['angle_p95_deg']:8.2f} {s['recall']:7.3f} "
-                        f"{s['false_rate']:6.3f} {iou:8.3f}")
-        return "\n".join(rows) + "\n(tip errors px at full resolution, angles deg; recall: found when the " \
-            "truth is visible; false: found when it is not; mask IoU median over frames with the class)"
+                        f"{s['false_rate']:6.3f} {iou:8.3f} | {hidden}")
+        return "\n".join(rows) + (
+            "\n(tip errors px at full resolution, angles deg, over frames whose tip is in the image; recall: found"
+            " when it is; false: found when there is no tip in view; mask IoU median over frames with the class;"
+            "\n hidden: shadow tips lit and in view but covered by the needle, where 'not visible' is right — said so:"
+            " the share reported so, tip med: error of those reported anyway)")
