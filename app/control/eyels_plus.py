@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import replace
 
 from app.control.base import STOP, Decision
@@ -67,6 +68,7 @@ class EyeLSPlusController(PaperController):
         self._probing_now = False  # the last decision was a probe move
         self._probe_moves = 0
         self._motion_n = 0
+        self._axial: deque[tuple[float, float]] = deque(maxlen=12)  # (ΔR, Δahead) of this run of axial moves
         self._motion_var = 0.0  # running mean square of the relative motion error (see _track_motion_error)
         self._probe_dir = -1.0  # a probe starts by backing off
         self._decided = False  # whether the last command sent was this controller's own
@@ -108,6 +110,8 @@ class EyeLSPlusController(PaperController):
         self.secant_height_mm = self._secant_height(pm, m, cmd)
         if cmd.dv_deg == 0.0 and cmd.dh_deg == 0.0:  # a pure axial move: how far off was it?
             self._track_motion_error(cmd.dr_mm, m.ahead_px - pm.ahead_px)
+        else:
+            self._axial.clear()
         self._tip.update(x_r, x_v, m.ahead_px - pm.ahead_px)
         if self._tip.n >= MIN_SAMPLES:  # s·cos θv lies between a steep and a level needle
             s_px = c.image_px_per_mm
@@ -124,14 +128,24 @@ class EyeLSPlusController(PaperController):
 
     def _track_motion_error(self, dr_mm: float, moved_px: float) -> None:
         """How far a pure axial move's image motion departs from the command, relative: the robot's
-        step error (and the image noise) as the image shows it; it widens every gain bound."""
-        predicted = -dr_mm * self.tip_px_per_mm  # the target comes nearer as the tip goes in
-        if self._tip.n < MIN_SAMPLES or abs(predicted) < 1.0:
+        step error as the image shows it; it widens every gain bound. The reference is the image
+        motion per mm of the other axial moves of the same run (same pose, same gain)."""
+        others = list(self._axial)
+        self._axial.append((dr_mm, moved_px))
+        if len(others) < 2:
+            return
+        gain = sum(d * mv for d, mv in others) / sum(d * d for d, _ in others)
+        predicted = dr_mm * gain
+        if abs(predicted) < 1.0:
             return
         rel = min(abs(moved_px - predicted) / abs(predicted), 1.0)
+        # The image noise moves the tip too (a difference of two frames, as noisy as the gap): only
+        # what is left beyond it is the robot's.
+        noise = self.tip_h.sigma_px / abs(predicted)
+        robot_sq = max(rel * rel - noise * noise, 0.0)
         self._motion_n += 1
         w = max(MOTION_EMA, 1.0 / self._motion_n)  # the first moves count fully
-        self._motion_var = (1.0 - w) * self._motion_var + w * rel * rel
+        self._motion_var = (1.0 - w) * self._motion_var + w * robot_sq
 
     @property
     def motion_rel_sd(self) -> float:
@@ -168,7 +182,9 @@ class EyeLSPlusController(PaperController):
             return b.k_px_per_mm
         if self.gap_px_per_mm_ins is None:
             return None
-        return self.gap_px_per_mm_ins / self.tip_h.rate[0]
+        # The running fit swings when ΔR and ΔV alternate; above the calibrated bound it only means
+        # a lower height (still a lower bound on it once clipped) and a jumping stand-off aim.
+        return min(self.gap_px_per_mm_ins / self.tip_h.rate[0], PRIOR_K_PX_PER_MM)
 
     def height_mm(self, m: Measures) -> float | None:
         b = self._bounds(m)
@@ -354,7 +370,9 @@ class EyeLSPlusController(PaperController):
             dr = 0.0
         # The running fit's h can be far too high (see _secant_height); a fresh probe's is not. Only a
         # retinal target brings the tip that near the retina, and only there is a probe at hand.
-        fit_only = retinal and self.secant_height_mm is not None and not self.probe_fresh(m)
+        # The secant's convexity argument holds near the retina only (ρ small); higher up it collapses.
+        fit_only = retinal and self.secant_height_mm is not None and not self.probe_fresh(m) \
+            and self.tip_h.near_retina
         h_low = self.height_low_mm(m)
         h_low = min(math.inf if h_low is None else h_low, self.secant_height_mm) if fit_only else h_low
         secant_capped = False
@@ -372,8 +390,10 @@ class EyeLSPlusController(PaperController):
                "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
         over = m.d_n_t_px <= 4 * c.sigma_app_fine_px
         probing, self._probing_now = self._probing_now, False
-        near_target = m.d_n_t_px <= 2 * c.sigma_close_px  # far off it, a gain would not be used
-        wanted = (retinal and (secant_capped or (over and aligned))) or (near_target and self.near_prior_floor())
+        # Far off the target, or high above the retina, a gain would not be used (or not mean much).
+        near_target = m.d_n_t_px <= 2 * c.sigma_close_px and self.tip_h.near_retina
+        # Over a retinal target only a gain can tell how high the tip is: always measure it there.
+        wanted = (retinal and over and aligned) or (near_target and ((retinal and secant_capped) or self.near_prior_floor()))
         if (wanted or (probing and self._probe_moves < MAX_PROBE_MOVES)) and not self.probe_fresh(m):
             # The height needs k, which only pure axial moves show: probe by backing off and back in.
             dr, dh, dv = self._probe_move(probing), 0.0, 0.0

@@ -34,6 +34,8 @@ PREDICT_MIN_SD_PX = 0.5
 # distance in the image, H the light's height) only falls as the tip descends, so k/LP measured
 # higher up bounds k lower down. Carried, it gets this margin for the model's own error.
 CARRY_MARGIN = 1.1
+MAX_RHO = 0.12  # "near the retina": gap/LP ≈ h/H this small, where g ∝ h holds well
+MEASURE_MAX_RHO = 0.3  # no gain is measured higher up than this
 CARRY_MAX_PX = 120.0  # ... within this distance (image) of where it was measured
 
 
@@ -88,7 +90,8 @@ class TipHeight:
         sigma = self.noise.update(r)
         moved = cmd is not None and not cmd.is_zero()
         fit_before = self._fit_px(self.gap.gap_px)
-        if moved and cmd.dv_deg == 0.0 and cmd.dh_deg == 0.0 and prev is not None and self._prev_lp_px:
+        axial = moved and cmd.dv_deg == 0.0 and cmd.dh_deg == 0.0 and prev is not None and self._prev_lp_px
+        if axial and max(prev.gap_px / self._prev_lp_px, r.gap_px / self._lp_px) <= MEASURE_MAX_RHO:
             self.gain.add_move(cmd.dr_mm, prev.gap_px / self._prev_lp_px, r.gap_px / self._lp_px)
         elif moved:
             self.gain.close()
@@ -116,6 +119,12 @@ class TipHeight:
         # ρ = h/(H − h) is slightly convex: its local slope overstates ρ/h by (1 + ρ).
         scale = lp / (1.0 + max(gap_px, 0.0) / lp)
         return fit[0] * scale, fit[1] * scale, fit[2]
+
+    @property
+    def near_retina(self) -> bool:
+        """Near enough for a gain measurement to mean something (ρ = gap/LP small)."""
+        r, lp = self.reading, self._lp_px
+        return r is not None and lp is not None and r.gap_px / lp <= MAX_RHO
 
     @property
     def fit(self) -> tuple[float, float, int] | None:
