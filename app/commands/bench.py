@@ -71,8 +71,9 @@ def run(args: argparse.Namespace) -> int:
         return 0
     faults = parse_faults(args.faults)
     load_start = _load()
+    cpu_s: dict[str, float] = {}
     records, wall = run_bench(args.n, args.seed, controllers, args.perception, args.workers, args.max_steps,
-                              progress=not args.no_progress, faults=faults, auto_light=args.auto_light)
+                              progress=not args.no_progress, faults=faults, auto_light=args.auto_light, cpu_s=cpu_s)
     load_end = _load()
     write_episodes(records, out / "episodes.jsonl")
     summaries = {c: summarize([r for r in records if r["controller"] == c], wall[c]) for c in controllers}
@@ -92,7 +93,8 @@ def run(args: argparse.Namespace) -> int:
               f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', float('nan')):.4f} mm, "
               f"retinal clearance {pt['retinal']['final_clearance_mm'].get('min', float('nan')):.3f}–"
               f"{pt['retinal']['final_clearance_mm'].get('max', float('nan')):.3f} mm, "
-              f"xy p95 {s['xy_error_mm'].get('p95_abs', float('nan')):.3f} mm, wall {s['wall_s']:.1f} s"
+              f"xy p95 {s['xy_error_mm'].get('p95_abs', float('nan')):.3f} mm, wall {s['wall_s']:.1f} s, "
+              f"cpu {cpu_s[c]:.1f} s = {1000 * cpu_s[c] / max(sum(r['steps'] for r in records if r['controller'] == c), 1):.3f} ms/step"
               + (f", faults {faults.label()}" if not faults.clean else "") + (", auto light" if args.auto_light else ""))
     print(f"load average {load_start} (start) → {load_end} (end); report: {out / 'report.md'}")
     return 0

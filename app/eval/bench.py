@@ -27,10 +27,13 @@ def episode_seeds(bench_seed: int, n: int) -> list[int]:
     return [int(s) for s in np.random.default_rng(bench_seed).integers(0, 2**31 - 1, n)]
 
 
-def _job(args: tuple) -> tuple[int, dict]:
+def _job(args: tuple) -> tuple[int, dict, float]:
+    """One episode in a worker: its index, its record and the CPU seconds it took (process time)."""
     index, seed, controller, perception, max_steps, faults, auto_light = args
-    return index, run_episode(seed, controller, perception, max_steps=max_steps, faults=faults,
-                              auto_light=auto_light).record
+    t0 = time.process_time()
+    record = run_episode(seed, controller, perception, max_steps=max_steps, faults=faults,
+                         auto_light=auto_light).record
+    return index, record, time.process_time() - t0
 
 
 def check_args(n: int, controllers: list[str], perception: str, workers: int) -> None:
@@ -55,8 +58,13 @@ def run_bench(
     progress: bool = True,
     faults: FaultConfig | None = None,
     auto_light: bool = False,
+    cpu_s: dict[str, float] | None = None,
 ) -> tuple[list[dict], dict[str, float]]:
-    """All episodes (controller-major, seed order) and the wall time per controller in seconds."""
+    """All episodes (controller-major, seed order) and the wall time per controller in seconds.
+
+    ``cpu_s``, when given, receives the episodes' summed CPU time per controller (seconds of process
+    time in the workers, so it does not grow with the load of other programs the way wall time does).
+    """
     check_args(n, controllers, perception, workers)
     if bench_seed < 0:
         raise UserError(f"--seed: {bench_seed} (allowed: a whole number >= 0)")
@@ -67,20 +75,23 @@ def run_bench(
     for controller in controllers:
         jobs = [(i, s, controller, perception, max_steps, faults, auto_light) for i, s in enumerate(seeds)]
         out: list[dict | None] = [None] * n
+        cpu = 0.0
         t0 = time.perf_counter()
         bar = tqdm(total=n, desc=f"bench {controller}", unit="ep", disable=not progress)
         if workers == 1:
             for job in jobs:
-                i, rec = _job(job)
-                out[i] = rec
+                i, rec, dt = _job(job)
+                out[i], cpu = rec, cpu + dt
                 bar.update()
         else:
             with ctx.Pool(workers) as pool:
-                for i, rec in pool.imap_unordered(_job, jobs, chunksize=8):
-                    out[i] = rec
+                for i, rec, dt in pool.imap_unordered(_job, jobs, chunksize=8):
+                    out[i], cpu = rec, cpu + dt
                     bar.update()
         bar.close()
         wall[controller] = time.perf_counter() - t0
+        if cpu_s is not None:
+            cpu_s[controller] = cpu
         records.extend(r for r in out if r is not None)
     return records, wall
 

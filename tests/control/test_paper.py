@@ -168,3 +168,29 @@ def test_steps_follow_the_config():
     assert decide(frame(d_n_t=200.0), cfg).command.dr_mm == 0.01
     assert decide(frame(d_n_t=80.0, esp_x=750.0), cfg).command.dv_deg == -0.05
     assert decide(frame(d_n_t=200.0, heading_deg=6.0), cfg).command.dh_deg == -0.05
+
+
+def test_an_angle_correction_minimises_the_angle_not_just_enters_the_band():
+    # Paper, Horizontal Alignment: "minimizing the intersection angle ... within σ_align^ang".
+    ctl = make_controller("paper")
+    assert ctl.decide(frame(d_n_t=200.0, heading_deg=4.0)).phase == "horizontal_alignment"  # out of the band
+    inside = ctl.decide(frame(d_n_t=200.0, heading_deg=2.0))  # in the band, but the correction goes on
+    assert inside.phase == "horizontal_alignment" and inside.command.dh_deg < 0
+    assert ctl.decide(frame(d_n_t=200.0, heading_deg=0.05)).phase != "horizontal_alignment"  # minimised
+    assert ctl.decide(frame(d_n_t=200.0, heading_deg=2.0)).phase != "horizontal_alignment"  # no new one
+
+
+def test_an_angle_correction_stops_where_the_angle_changes_sign():
+    ctl = make_controller("paper")
+    assert ctl.decide(frame(d_n_t=200.0, heading_deg=-4.0)).command.dh_deg > 0
+    assert ctl.decide(frame(d_n_t=200.0, heading_deg=0.15)).phase != "horizontal_alignment"  # passed 0
+
+
+@pytest.mark.parametrize("seed", [2134656235, 1835401190])
+def test_stuck_seeds_of_the_angle_band_edge_now_land(seed):
+    # Both approached 2.9° off at the trocar (~50 px beside the target), were held by the safety
+    # rule just outside σ_close and cycled for 3000 steps (eyels bench --n 1926 --seed 0).
+    from app.eval.episode import run_episode
+
+    rec = run_episode(seed, "paper", max_steps=1500).record
+    assert rec["outcome"] == "landed" and not rec["contact"] and rec["min_clearance_mm"] > 0.1
