@@ -24,11 +24,12 @@ from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
 from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
 from app.control.paper import PaperController
-from app.control.plus_estimates import PlusEstimates
+from app.control.plus_estimates import NOISY_PX, PlusEstimates
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
 ESCAPE_RETRACT_STEPS = 6
+NOISY_MOTION = 0.05  # relative robot step error above which the hand-off trusts the estimate
 SAFETY_MARGIN_MM = 0.05
 HIDDEN_BACKOFF_STEPS = 15
 RECOVER_AFTER_FRAMES = 40  # new frames without a repeat before a halved step doubles again
@@ -253,7 +254,12 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             if b is None or not self.probe_fresh(m):
                 return None
             low, high = b.h_low_mm - c.needle_radius_mm, b.h_high_mm - c.needle_radius_mm
-            if not (LAND_CLEARANCE_MM[0] <= low and high <= c.standoff_mm + LAND_CLEARANCE_MM[1]):
+            est = b.h_mm - c.needle_radius_mm
+            # Safety rests on the lower bound alone; the upper one keeps the hand-off within the band,
+            # which image noise or step error may widen past it: then the estimate must be well inside.
+            faulty = self.tip_h.sigma_px >= NOISY_PX or self.motion_rel_sd >= NOISY_MOTION
+            top = c.standoff_mm + LAND_CLEARANCE_MM[1]
+            if not (LAND_CLEARANCE_MM[0] <= low and (high <= top or (faulty and est <= top - 0.03))):
                 return None
         elif m.d_ns_ts_px is None or m.d_ns_ts_px > FLOAT_SHADOW_FRACTION * c.sigma_app_fine_px:
             return None

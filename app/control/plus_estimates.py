@@ -110,7 +110,7 @@ class PlusEstimates:
         # The image noise moves the tip too (a difference of two frames, as noisy as the gap): only
         # what is left beyond it is the robot's.
         noise = self.tip_h.sigma_px / abs(predicted)
-        robot_sq = max(rel * rel - noise * noise, 0.0)
+        robot_sq = max(rel * rel - noise * noise * (1.0 + 1.0 / len(others)), 0.0)  # the reference is noisy too
         self._motion_n += 1
         w = max(MOTION_EMA, 1.0 / self._motion_n)  # the first moves count fully
         self._motion_var = (1.0 - w) * self._motion_var + w * robot_sq
