@@ -104,7 +104,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
     def _escape_or_rules(self, f: Features, m: Measures) -> Decision:
         c = self.config
         progress = m.d_n_t_px + (abs(m.d_lp_esp_px - m.d_lp_ts_px) if m.d_lp_esp_px is not None else 0.0)
-        if progress < self._best - 0.5:
+        if progress < self._best - 0.5 - 3.0 * self.tip_h.sigma_px:  # image noise is not progress
             self._best, self._since_best = progress, 0
         else:
             self._since_best += 1
@@ -247,7 +247,10 @@ class EyeLSPlusController(PlusEstimates, PaperController):
     def plus_landing(self, f: Features, m: Measures, h: float | None) -> Decision | None:
         c = self.config
         retinal = f.target_type == "retinal"
-        if m.d_n_t_px > (1.0 if retinal else FLOAT_SHADOW_FRACTION) * c.sigma_app_fine_px:
+        # Tighter for a floating target in a clean image (depth error); in a noisy one a tighter
+        # window is only hit by chance.
+        fine_px = c.sigma_app_fine_px * (FLOAT_SHADOW_FRACTION if self.tip_h.sigma_px < NOISY_PX else 1.0)
+        if m.d_n_t_px > (c.sigma_app_fine_px if retinal else fine_px):
             return None
         b = self.tip_h.bounds()
         if retinal:  # both bounds of the clearance inside the band, not just the estimate
@@ -261,7 +264,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             top = c.standoff_mm + LAND_CLEARANCE_MM[1]
             if not (LAND_CLEARANCE_MM[0] <= low and (high <= top or (faulty and est <= top - 0.03))):
                 return None
-        elif m.d_ns_ts_px is None or m.d_ns_ts_px > FLOAT_SHADOW_FRACTION * c.sigma_app_fine_px:
+        elif m.d_ns_ts_px is None or m.d_ns_ts_px > fine_px:
             return None
         return Decision(
             "landed", "f" if retinal else "e", STOP, m.numbers(),
