@@ -3,7 +3,7 @@
 No weights, so it is also the fallback when no YOLO weights are present. The fundus is strongly
 red and the steel needle grey, so the needle is the large elongated blob of bright low-chroma
 pixels; the shadow is what is much darker than the local illumination (a grey closing of the
-image at 1/8 scale, which fills in anything thinner than ~120 px), inside the lit window.
+image at 1/8 scale, which fills in anything thinner than ~240 px), inside the lit window.
 Work is done at half resolution for speed and the masks are scaled back up.
 """
 
@@ -18,6 +18,7 @@ import numpy as np
 from app.perception.segmentation import Segmentation
 
 WORK_PX = 512  # processing width
+TINY_DIV = 4  # the illumination and the window are estimated at WORK_PX / TINY_DIV
 
 
 @dataclass(frozen=True)
@@ -74,32 +75,49 @@ class ClassicalSegmenter:
         grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, _kernel(7))
         needle, needle_conf = _best_component(grey, p.min_elongation, int(150 * scale**2))
 
-        # Local illumination: a grey closing at 1/8 scale with the needle painted out.
-        v = value.copy()
-        v[needle] = 0
-        tiny = cv2.resize(v, (WORK_PX // 4, round(h * scale) // 4), interpolation=cv2.INTER_AREA)
-        lit_tiny = cv2.morphologyEx(tiny, cv2.MORPH_CLOSE, _kernel(31))
-        lit_tiny = cv2.GaussianBlur(lit_tiny, (0, 0), 2.0)
-        lit = cv2.resize(lit_tiny, value.shape[::-1], interpolation=cv2.INTER_LINEAR)
-        window = self._window(value)
+        # Local illumination: a grey closing at 1/8 scale with the needle painted out (8-bit:
+        # cv2's uint8 morphology and resizing are several times faster than float32).
+        v8 = value.astype(np.uint8)
+        v8[needle] = 0
+        tiny_hw = (round(h * scale) // TINY_DIV, WORK_PX // TINY_DIV)
+        tiny = cv2.resize(v8, tiny_hw[::-1], interpolation=cv2.INTER_AREA)
+        lit_tiny = cv2.GaussianBlur(cv2.morphologyEx(tiny, cv2.MORPH_CLOSE, _kernel(31)), (0, 0), 2.0)
+        lit = cv2.resize(lit_tiny, value.shape[::-1], interpolation=cv2.INTER_LINEAR).astype(np.float32)
+        window = self._window(tiny, value.shape)
         dark = (value < p.max_shadow_ratio * lit) & (lit > p.min_lit_value) & window
         dark &= chroma >= p.min_shadow_chroma * value
         dark &= ~needle
         dark = cv2.morphologyEx(dark.astype(np.uint8), cv2.MORPH_OPEN, _kernel(5))
         dark = cv2.morphologyEx(dark, cv2.MORPH_CLOSE, _kernel(5))
         shadow, shadow_conf = _best_component(dark, 1.5, int(800 * scale**2))
-        up = {name: cv2.resize(m.astype(np.uint8), (w, h), interpolation=cv2.INTER_LINEAR) > 0
-              for name, m in (("needle", needle), ("needle_shadow", shadow))}
+        up = {"needle": _upscale(needle, (h, w)), "needle_shadow": _upscale(shadow, (h, w))}
         return Segmentation(up, {"needle": needle_conf, "needle_shadow": shadow_conf})
 
     @staticmethod
-    def _window(value: np.ndarray) -> np.ndarray:
-        """The microscope's round window: the convex hull of what is not black, a little eroded."""
-        bright = (cv2.GaussianBlur(value, (0, 0), 3.0) > 12).astype(np.uint8)
+    def _window(tiny: np.ndarray, shape_hw: tuple[int, int]) -> np.ndarray:
+        """The microscope's round window: the convex hull of what is not black, a little eroded
+        (found on the 1/8-scale image, where it costs little)."""
+        bright = (cv2.GaussianBlur(tiny, (0, 0), 1.5) > 12).astype(np.uint8)
         contours, _ = cv2.findContours(bright, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
         window = np.zeros_like(bright)
         if contours:
             hull = cv2.convexHull(np.concatenate(contours))
             cv2.fillConvexPoly(window, hull, 1)
-            window = cv2.erode(window, _kernel(9))
-        return window.astype(bool)
+        window = cv2.resize(window, shape_hw[::-1], interpolation=cv2.INTER_NEAREST)
+        return cv2.erode(window, _kernel(9)).astype(bool)
+
+
+def _upscale(mask: np.ndarray, shape_hw: tuple[int, int]) -> np.ndarray:
+    """A work-scale mask at full resolution, resampled only inside its bounding box."""
+    out = np.zeros(shape_hw, bool)
+    x, y, w, h = cv2.boundingRect(mask.astype(np.uint8))
+    if w == 0 or h == 0:
+        return out
+    f = shape_hw[1] / mask.shape[1]
+    x0, y0, x1, y1 = max(x - 1, 0), max(y - 1, 0), min(x + w + 1, mask.shape[1]), min(y + h + 1, mask.shape[0])
+    crop = mask[y0:y1, x0:x1].astype(np.uint8)
+    # Pixel centres: work pixel i covers full pixels [f·i, f·(i+1)), so the crop maps onto them exactly.
+    X0, Y0 = round(x0 * f), round(y0 * f)
+    X1, Y1 = min(round(x1 * f), shape_hw[1]), min(round(y1 * f), shape_hw[0])
+    out[Y0:Y1, X0:X1] = cv2.resize(crop, (X1 - X0, Y1 - Y0), interpolation=cv2.INTER_LINEAR) > 0
+    return out
