@@ -69,6 +69,17 @@ class Features:
     target_type: str = "retinal"  # known to the operator who placed the target
     confidence: dict[str, float] = field(default_factory=dict)
 
+    def with_trocar(self, trocar_px: np.ndarray | None) -> Features:
+        """This frame with the trocar estimate filled in.
+
+        The same as ``dataclasses.replace(self, needle_trocar_px=trocar_px)`` (there is no
+        ``__post_init__`` to rerun) at a fraction of its cost: the pipeline does it every step.
+        """
+        new = object.__new__(Features)
+        new.__dict__.update(self.__dict__)
+        new.__dict__["needle_trocar_px"] = trocar_px
+        return new
+
     @property
     def needle_visible(self) -> bool:
         return self.needle_tip_px is not None and self.needle_line is not None

@@ -6,8 +6,6 @@ receives it inside :class:`Features` like any other image measurement.
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from app.perception.features import Features
 from app.perception.oracle import oracle_features
 from app.perception.trocar import TrocarEstimator
@@ -47,4 +45,4 @@ class Perceiver:
         line = features.needle_line if self.image is None else self.image.free_needle_line
         if line is not None and features.needle_line is not None:
             self.trocar.add(line)
-        return replace(features, needle_trocar_px=self.trocar.estimate_px)
+        return features.with_trocar(self.trocar.estimate_px)

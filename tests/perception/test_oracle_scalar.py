@@ -52,3 +52,14 @@ def test_oracle_matches_the_batched_formulas_along_episodes():
             shadows += f.needle_shadow_tip_px is not None
             s.step()
     assert frames > 300 and shadows > 50  # both halves of the approach were compared
+
+
+def test_with_trocar_is_dataclasses_replace():
+    from dataclasses import fields, replace
+
+    f = oracle_features(Session(scenario_for(3), "paper").state)
+    trocar = np.array([1109.6, 167.0])
+    a, b = f.with_trocar(trocar), replace(f, needle_trocar_px=trocar)
+    assert type(a) is type(b) and a.needle_trocar_px is trocar and f.needle_trocar_px is None
+    for field in fields(f):
+        assert getattr(a, field.name) is getattr(b, field.name)
