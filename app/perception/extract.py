@@ -40,6 +40,7 @@ class ExtractConfig:
     touch_px: int = 3  # shadow contour points this close to the needle are its occlusion edge
     needle_end_offset: float = 0.95  # half-widths from the needle blob's end back to its axis tip
     shadow_end_offset: float = 0.8  # the same for the shadow (measured on oracle masks)
+    shadow_cap_fit: bool = True  # the shadow tip: the centre of the ellipse through its end cap
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
     max_blobs: int = 4  # needle-class blobs considered (the light probe may be one of them)
@@ -81,7 +82,7 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
             occluder = near_mask(mask, seg.masks["needle_shadow"], cfg.touch_px)
         shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
                                    seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
-                                   cfg.shadow_end_offset, occluder, cfg.shadow_window_widths)
+                                   cfg.shadow_end_offset, occluder, cfg.shadow_window_widths, cfg.shadow_cap_fit)
     return needle, shadow
 
 

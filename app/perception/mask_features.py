@@ -15,6 +15,8 @@ import numpy as np
 from app.perception.features import Line2D
 
 OCCLUDED_END = 0.8  # share of a blob's end bordering an occluder at which the end is wholly a cut
+CAP_DEPTH = 0.8  # half-widths behind the end taken as the end cap (tuned on oracle masks: 0.6-1.0)
+CAP_GATE = 0.75  # a cap centre farther than this (half-widths) from the offset estimate is a bad fit
 
 
 @dataclass(frozen=True)
@@ -158,17 +160,41 @@ def through_pivot(contour: np.ndarray, f: MaskFeature, pivot_px: np.ndarray, end
     return replace(f, tip_px=tip, line=Line2D(tip, u), free_line=f.line)
 
 
+def _cap_centre(contour: np.ndarray, occluded: np.ndarray | None, end_px: np.ndarray, direction: np.ndarray,
+                half_width: float, guess_px: np.ndarray) -> np.ndarray:
+    """The centre of the ellipse through the blob's free end cap, or ``guess_px`` if it is not sane.
+
+    A shadow's end is the cast of the tip's round cap: near enough an ellipse around the tip's
+    shadow, whatever the wedge or curve of the shaft's shadow behind it. Its front (the points
+    within CAP_DEPTH half-widths of the end, not bordering an occluder) pins that centre down
+    where a fixed offset back from the end cannot (the ellipse is stretched along the light).
+    """
+    front = (contour - end_px) @ direction >= -CAP_DEPTH * half_width
+    if occluded is not None:
+        front &= ~occluded
+    pts = contour[front].astype(np.float32)
+    if len(pts) < 6:
+        return guess_px
+    (cx, cy), axes, _ = cv2.fitEllipse(pts)
+    centre = np.array([cx, cy], dtype=float)
+    lo, hi = 0.5 * min(axes), 0.5 * max(axes)
+    sane = (np.linalg.norm(centre - guess_px) < CAP_GATE * half_width and 0.6 * half_width < lo < 1.6 * half_width
+            and hi < 3.0 * half_width)
+    return centre if sane else guess_px
+
+
 def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
                       limits: ShapeLimits = ShapeLimits(), mask_confidence: float = 1.0,
                       tip_window_px: float | None = None, end_offset: float = 0.0,
                       occluder: np.ndarray | None = None,
-                      window_widths: tuple[float, float] | None = None) -> MaskFeature | None:
+                      window_widths: tuple[float, float] | None = None, cap_fit: bool = False,
+                      ) -> MaskFeature | None:
     """:func:`feature_from_contour` of the largest blob of ``mask`` (None if there is none)."""
     contour = largest_blob(mask)
     if contour is None:
         return None
     return feature_from_contour(contour, mask.shape, back_hint_px, limits, mask_confidence, tip_window_px,
-                                end_offset, occluder, window_widths)
+                                end_offset, occluder, window_widths, cap_fit=cap_fit)
 
 
 def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hint_px: np.ndarray | None = None,
@@ -176,7 +202,7 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
                          tip_window_px: float | None = None, end_offset: float = 0.0,
                          occluder: np.ndarray | None = None,
                          window_widths: tuple[float, float] | None = None,
-                         prior_direction: np.ndarray | None = None) -> MaskFeature | None:
+                         prior_direction: np.ndarray | None = None, cap_fit: bool = False) -> MaskFeature | None:
     """The line and tip of one blob's contour (N, 2), or None if it is implausible.
 
     The line is refitted through the blob's mid-points over ``tip_window_px`` behind the tip (a
@@ -233,12 +259,14 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
         if for_dir is not None:
             refined = (refined[0], for_dir[1], refined[2])
     if refined is not None:
-        tip, direction, half_width = refined
-        end = (contour - tip) @ direction >= -half_width
+        end_px, direction, half_width = refined
+        end = (contour - end_px) @ direction >= -half_width
         # An end cut by an occluder is not the rounded cap: the tip lies under the occluder, at
         # least as far as the cut, so it is not pulled back (the safe side for a shadow tip).
         cut = 0.0 if occluded is None else float(occluded[end].mean())
-        tip = tip - end_offset * half_width * float(np.clip(1.0 - cut / OCCLUDED_END, 0.0, 1.0)) * direction
+        tip = end_px - end_offset * half_width * float(np.clip(1.0 - cut / OCCLUDED_END, 0.0, 1.0)) * direction
+        if cap_fit:
+            tip = _cap_centre(contour, occluded, end_px, direction, half_width, tip)
         width = 2.0 * half_width
     # Confidence: the segmenter's, lowered for stubby blobs (a bar is much longer than wide).
     shape = float(np.clip((length / max(area / max(length, 1e-9), 1e-9) - limits.min_elongation) / 4.0, 0.0, 1.0))
