@@ -35,6 +35,9 @@ class ControllerConfig(BaseModel):
     eye_centre_px: tuple[float, float] = Field(
         (512.0, 512.0), description="eyels+: where the eye's vertical axis meets the image (calibration)."
     )
+    camera_height_mm: float = Field(
+        50.0, gt=0, le=1000, description="eyels+: the microscope's optical centre above the eye centre (calibration)."
+    )
     stuck_steps: int = Field(150, gt=0, le=100000, description="eyels+: steps without progress = stuck.")
     max_escapes: int = Field(3, ge=0, le=1000, description="eyels+: escapes tried before giving up.")
     collinear_sin: float = Field(

@@ -35,8 +35,9 @@ HIDDEN_BACKOFF_STEPS = 15
 RECOVER_AFTER_FRAMES = 40  # new frames without a repeat before a halved step doubles again
 ENABLING_APPROACH = 0.3  # shadow enabling keeps the tip this many σ_close short of the target
 LAND_CLEARANCE_MM = (0.06, 0.15)  # clearance bounds accepted at hand-off: [min, standoff + this] (0.05–0.30)
+INCONCLUSIVE_MOVES = 4  # a probe whose gap does not shrink with insertion after this many moves stops
 MAX_PROBE_MOVES = 40  # a probe goes on (once started) until its gain is trusted, or this many moves
-BLIND_DESCENT_NEAR = 6.0  # shadow enabling runs alongside the heading turn within this many σ_close
+BLIND_DESCENT_NEAR = 2.0  # shadow enabling runs alongside the heading turn within this many σ_close (blind descent far away once met the retina: seed 220808120)
 FLOAT_SHADOW_FRACTION = 0.7  # a floating hand-off wants tip and shadows this much closer (depth error)
 
 
@@ -55,6 +56,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         self.reset_estimates()
         self._hidden_steps = 0
         self._inferred = 0  # frames the shadow has been inferred under the tip
+        self._probe_given_up_gap: float | None = None  # where the last inconclusive probe stopped
         self._best = math.inf
         self._since_best = 0
         self.escapes = 0
@@ -77,12 +79,13 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         m = self.inferred_overlap(f, measure(f))
         self._learn(m, f)
-        self._track_cycle(f)
+        if not self._probing_now:  # a probe goes back and forth on purpose: not a limit cycle
+            self._track_cycle(f)
         if self.step_scale < 1.0 and len(self._visited) > RECOVER_AFTER_FRAMES:  # the cycle is over
             self.step_scale = min(1.0, 2 * self.step_scale)
             self._visited.clear()
         d = self._escape_or_rules(f, m)
-        if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != "stuck":
+        if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != "stuck" and not self._probing_now:
             d = replace(d, command=d.command.scaled(self.step_scale))
         k = self.gap_px_per_mm_height(m)
         extra = {"step_scale": self.step_scale, "tip_px_per_mm": self.tip_px_per_mm,
@@ -135,7 +138,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             near = abs(m.angle_deg) <= 3 * c.sigma_align_ang_deg  # no blind insertion far off heading
             dr = _clip(max(to_close, 0.0), c.step_r_mm) if near else 0.0
             # Shadow enabling alongside, once the tip is over the target's lit neighbourhood.
-            blind_ok = near and m.d_n_ns_px is None and m.d_n_t_px <= 1.5 * c.sigma_close_px
+            blind_ok = near and m.d_n_ns_px is None and m.d_n_t_px <= BLIND_DESCENT_NEAR * c.sigma_close_px
             dv = -c.step_v_deg if blind_ok and f.target_shadow_px is not None else 0.0
             return Decision("horizontal_alignment", None, NeedleCommand(dr, dh, dv), m.numbers(),
                             "No trocar estimate yet: turning a little to locate it while approaching.")
@@ -182,7 +185,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
                 return self.light_correction(m, OVERLAP_WHY["hidden"])
             # Insertion descends far faster than rotation: bring the tip closer before the shadow.
             to_near = (m.ahead_px - ENABLING_APPROACH * c.sigma_close_px) / self.tip_px_per_mm
-            if m.d_n_t_px > 1.5 * c.sigma_close_px:  # not over the target's lit area yet: no blind descent
+            if m.d_n_t_px > BLIND_DESCENT_NEAR * c.sigma_close_px:  # not over the target's lit area yet: no blind descent
                 return Decision("horizontal_alignment", None,
                                 NeedleCommand(_clip(to_near, c.step_r_mm), dh, 0.0), m.numbers(),
                                 "Approaching the target before bringing the shadow out.")
@@ -235,8 +238,19 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         # Far off the target, or high above the retina, a gain would not be used (or not mean much).
         near_target = m.d_n_t_px <= 2 * c.sigma_close_px and self.tip_h.near_retina
         # Over a retinal target only a gain can tell how high the tip is: always measure it there.
-        wanted = (retinal and over and aligned) or (near_target and ((retinal and secant_capped) or self.near_prior_floor()))
-        if (wanted or (probing and self._probe_moves < MAX_PROBE_MOVES)) and not self.probe_fresh(m):
+        # Near the guard's floor without a gain, the guard stops every descent: measure one.
+        near_floor = m.d_n_t_px <= 2 * c.sigma_close_px and self.near_prior_floor()
+        wanted = (retinal and over and aligned) or near_floor or (near_target and retinal and secant_capped)
+        fit = self.tip_h.fit
+        if probing and (self._probe_moves >= MAX_PROBE_MOVES or (
+                self._probe_moves >= INCONCLUSIVE_MOVES and (fit is None or fit[0] <= 0.5))):
+            self._probe_given_up_gap = m.d_n_ns_px  # the gap does not follow the height here
+            probing = False
+        given_up = self._probe_given_up_gap
+        if given_up is not None and m.d_n_ns_px is not None and abs(m.d_n_ns_px - given_up) > 0.25 * given_up + 2.0:
+            given_up = self._probe_given_up_gap = None  # moved on: a new probe may tell more
+        wanted = wanted and given_up is None
+        if (wanted or probing) and not self.probe_fresh(m):
             # The height needs k, which only pure axial moves show: probe by backing off and back in.
             dr, dh, dv = self._probe_move(probing), 0.0, 0.0
             self._probing_now = True

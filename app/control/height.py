@@ -29,6 +29,7 @@ MIN_PROBE_SAMPLES = 2  # one move cannot show the robot's step error; two can
 TRUSTED_REL_SE = 0.12  # q is trusted once its standard error is this small relative to itself
 COS_REL_MARGIN = 0.04  # perspective and the fit's lag in s·cos θv
 MAX_SAMPLES = 30
+MODEL_REL = 0.12  # what a noise-free fit still misses (g ∝ h and the descent rate are models): ~10 % seen
 
 
 @dataclass(frozen=True)
@@ -121,21 +122,35 @@ class GainFit:
         return -slope, math.sqrt(var / sxx), self.moves
 
 
-def descent_rate(cos_v: float, tip_px: tuple[float, float], dir_px: tuple[float, float],
-                 centre_px: tuple[float, float], s_px_per_mm: float, radius_mm: float) -> float:
-    """δ: how much closer to the retina 1 mm of insertion takes the tip (image y is down)."""
+def descent_rate(motion_ratio: float, tip_px: tuple[float, float], dir_px: tuple[float, float],
+                 centre_px: tuple[float, float], s_px_per_mm: float, radius_mm: float,
+                 camera_height_mm: float = 50.0) -> float:
+    """δ: how much closer to the retina 1 mm of insertion takes the tip (image y is down).
+
+    ``motion_ratio`` is the tip's image motion per mm of insertion over the scale s. The camera
+    sees a descending tip move toward the image centre too (perspective), so the image shows
+    w = a_xy + p_xy·a_z/Z (a the axis, p the tip, Z its depth from the camera), not a_xy: the axis
+    is solved back from w (a few fixed-point steps on a_z = −√(1 − |a_xy|²)).
+    """
     x = (tip_px[0] - centre_px[0]) / s_px_per_mm
     y = -(tip_px[1] - centre_px[1]) / s_px_per_mm
     z = -math.sqrt(max(radius_mm * radius_mm - x * x - y * y, 0.25 * radius_mm * radius_mm))
-    sin_v = -math.sqrt(max(1.0 - cos_v * cos_v, 0.0))  # the needle points down
-    ax, ay, az = cos_v * dir_px[0], -cos_v * dir_px[1], sin_v
+    depth = camera_height_mm - z
+    wx, wy = motion_ratio * dir_px[0], -motion_ratio * dir_px[1]
+    az = -math.sqrt(max(1.0 - min(motion_ratio, 0.98) ** 2, 0.0))  # the needle points down
+    for _ in range(4):
+        ax, ay = wx - x * az / depth, wy - y * az / depth
+        az = -math.sqrt(max(1.0 - min(ax * ax + ay * ay, 0.98**2), 0.0))
+    ax, ay = wx - x * az / depth, wy - y * az / depth
     return (ax * x + ay * y + az * z) / radius_mm
 
 
 def rate_bounds(cos: tuple[float, float, float], tip_px: tuple[float, float], dir_px: tuple[float, float],
-                centre_px: tuple[float, float], s_px_per_mm: float, radius_mm: float) -> tuple[float, float, float]:
-    """(δ, a lower and an upper bound) over the range of cos θv; never below a small positive rate."""
-    rates = [max(descent_rate(c, tip_px, dir_px, centre_px, s_px_per_mm, radius_mm), 0.05) for c in cos]
+                centre_px: tuple[float, float], s_px_per_mm: float, radius_mm: float,
+                camera_height_mm: float = 50.0) -> tuple[float, float, float]:
+    """(δ, a lower and an upper bound) over the range of the motion ratio; never below a small rate."""
+    rates = [max(descent_rate(c, tip_px, dir_px, centre_px, s_px_per_mm, radius_mm, camera_height_mm), 0.05)
+             for c in cos]
     return rates[0], min(rates), max(rates)
 
 
@@ -161,8 +176,8 @@ def height_bounds(gap: GapFilter, noise_px: float, fit: tuple[float, float, int]
     d, d_lo, d_hi = rate
     robot = Z_GAIN * motion_rel_sd / math.sqrt(max(moves, 1))
     k = q / d
-    k_hi = (q + Z_GAIN * se) * (1.0 + robot) / d_lo
-    k_lo = max(q - Z_GAIN * se, 0.25 * q) * max(1.0 - robot, 0.25) / d_hi
+    k_hi = (q + Z_GAIN * se) * (1.0 + robot) * (1.0 + MODEL_REL) / d_lo
+    k_lo = max(q - Z_GAIN * se, 0.25 * q) * max(1.0 - robot, 0.25) / ((1.0 + MODEL_REL) * d_hi)
     sd = math.hypot(gap.sd_px, 0.0)
     g = gap.gap_px
     return HeightBounds(g / k, max(g - Z_GAP * sd, 0.0) / k_hi, (g + Z_GAP * sd) / k_lo, k, k_hi)

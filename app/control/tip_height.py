@@ -35,7 +35,7 @@ PREDICT_MIN_SD_PX = 0.5
 # higher up bounds k lower down. Carried, it gets this margin for the model's own error.
 CARRY_MARGIN = 1.1
 MAX_RHO = 0.12  # "near the retina": gap/LP ≈ h/H this small, where g ∝ h holds well
-MEASURE_MAX_RHO = 0.3  # no gain is measured higher up than this
+MEASURE_MAX_RHO = 0.6  # no gain is measured higher up than this
 CARRY_MAX_PX = 120.0  # ... within this distance (image) of where it was measured
 
 
@@ -82,7 +82,7 @@ class TipHeight:
         if self._tip_px is not None and f.needle_line is not None:
             d = f.needle_line.direction
             self.rate = rate_bounds(self.cos, self._tip_px, (float(d[0]), float(d[1])), c.eye_centre_px,
-                                    c.image_px_per_mm, c.eye_radius_mm)
+                                    c.image_px_per_mm, c.eye_radius_mm, c.camera_height_mm)
         if r is None:
             self.gap.reset()  # a shadow that comes back may be anywhere
             self._fit = None
