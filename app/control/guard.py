@@ -114,9 +114,10 @@ class RetinaGuard:
             cmd = NeedleCommand(-0.5 * c.step_r_mm, 0.0, 0.5 * c.step_v_deg)
             return replace(d, phase="safety", situation="safety", command=cmd,
                            numbers={**d.numbers, **numbers},
-                           explanation=(f"Retina guard: the tip may be only {h_low_mm:.2f} mm above the retina "
-                                        f"(gap {reading.gap_px:.1f} px, noise {sigma_px:.1f} px): backing off "
-                                        f"instead of '{d.explanation}'"))
+                           explanation=(f"Retina guard: the needle may be only {h_low_mm - c.needle_radius_mm:.2f} mm "
+                                        f"clear of the retina (tip–shadow gap {reading.gap_px:.1f} px, image noise "
+                                        f"{sigma_px:.1f} px, at most {k_hi:.0f} px per mm): backing off instead of "
+                                        f"'{d.explanation}'"))
         if model is None or model.descent_per_mm_high is None:
             return d
         # Worst-case descent: the insertion at the steepest rate the controller allows for, the
