@@ -211,6 +211,9 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             dr = _clip(ahead_mm, c.step_r_mm)
         elif m.d_n_t_px > c.sigma_close_px and diff > 0:  # above the target: approaching is safe
             dr = _clip(to_close, c.step_r_mm)
+        elif diff > 0:  # above it and close: go on no faster than the rotation down ends
+            rot_steps = diff / self.diff_px_per_deg / c.step_v_deg
+            dr = max(_clip(ahead_mm / (rot_steps + 1.0), c.step_r_mm), 0.0)
         else:  # below it, the trajectory meets the retina first: rotate up before going on
             dr = 0.0
         # The running fit's h can be far too high (see _secant_height); a fresh probe's is not. Only a
@@ -228,8 +231,10 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             dr = capped
         situation = "d" if aligned else ("c" if diff > 0 else "b")
         phase = "insertion" if aligned else "shadow_alignment"
-        if not heading_ok:  # still turning: no insertion past σ_close yet, none at all far off
-            dr = min(dr, max(_clip(to_close, c.step_r_mm), 0.0)) if near else 0.0
+        if not heading_ok:  # still turning: none at all far off; near, no faster than the turn ends
+            turn_steps = abs(m.angle_deg) / c.step_h_deg
+            in_step = _clip(ahead_mm / (turn_steps + 1.0), c.step_r_mm)  # arrive as the heading is right
+            dr = min(dr, max(_clip(to_close, c.step_r_mm), in_step, 0.0)) if near else 0.0
         why = {"d": "Shadow trajectory on the target shadow: inserting, correcting as it goes.",
                "c": "Trajectory passes above the target: rotating down (proportional step).",
                "b": "Trajectory passes below the target: rotating up (proportional step)."}[situation]
