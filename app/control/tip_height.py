@@ -35,7 +35,7 @@ PREDICT_MIN_SD_PX = 0.5
 # higher up bounds k lower down. Carried, it gets this margin for the model's own error.
 CARRY_MARGIN = 1.1
 MAX_RHO = 0.12  # "near the retina": gap/LP ≈ h/H this small, where g ∝ h holds well
-MEASURE_MAX_RHO = 0.6  # no gain is measured higher up than this
+MEASURE_MAX_RHO = 1.0  # no gain is measured higher up than this (the tip halfway to the light)
 CARRY_MAX_PX = 120.0  # ... within this distance (image) of where it was measured
 
 
