@@ -91,7 +91,7 @@ class ClassicalSegmenter:
         dark = cv2.morphologyEx(dark, cv2.MORPH_CLOSE, _kernel(5))
         shadow, shadow_conf = _best_component(dark, 1.5, int(800 * scale**2))
         up = {"needle": _upscale(needle, (h, w)), "needle_shadow": _upscale(shadow, (h, w))}
-        return Segmentation(up, {"needle": needle_conf, "needle_shadow": shadow_conf})
+        return Segmentation(up, {"needle": needle_conf, "needle_shadow": shadow_conf}, mask_step_px=1.0 / scale)
 
     @staticmethod
     def _window(tiny: np.ndarray, shape_hw: tuple[int, int]) -> np.ndarray:

@@ -40,7 +40,11 @@ class ExtractConfig:
     touch_px: int = 3  # shadow contour points this close to the needle are its occlusion edge
     needle_end_offset: float = 0.95  # half-widths from the needle blob's end back to its axis tip
     shadow_end_offset: float = 0.8  # the same for the shadow (measured on oracle masks)
-    shadow_cap_fit: bool = True  # the shadow tip: the centre of the ellipse through its end cap
+    # The shadow tip: the centre of the ellipse through its end cap, on full-resolution masks only
+    # (a coarse mask's staircase makes that fit worse than the offset rule: measured on YOLO's).
+    shadow_cap_fit: bool = True
+    # Where the cap is looked for: a shadow end less occluded than this must show it to be the tip.
+    cut_end_share: float = 0.3
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
     max_blobs: int = 4  # needle-class blobs considered (the light probe may be one of them)
@@ -82,7 +86,8 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
             occluder = near_mask(mask, seg.masks["needle_shadow"], cfg.touch_px)
         shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
                                    seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
-                                   cfg.shadow_end_offset, occluder, cfg.shadow_window_widths, cfg.shadow_cap_fit)
+                                   cfg.shadow_end_offset, occluder, cfg.shadow_window_widths,
+                                   cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0)
     return needle, shadow
 
 
@@ -98,6 +103,8 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
              target_type: str, cfg: ExtractConfig = ExtractConfig()) -> Features:
     """One frame's :class:`Features` from its needle and shadow and the operator-marked points."""
     shadow_tip = None if shadow is None else shadow.tip_px
+    if shadow is not None and shadow.cap_seen is False and shadow.end_occluded < cfg.cut_end_share:
+        shadow_tip = None  # an end in plain view that is no round cap: cut by the light's cone, not the tip
     if shadow_tip is not None and needle is not None:
         shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px)
     if shadow_tip is None:

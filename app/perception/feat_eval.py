@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from app.perception.extract import features_from_segmentation, line_angle_deg
+from app.perception.extract import ExtractConfig, features_from_segmentation, line_angle_deg
 from app.perception.heldout import HeldOut
 from app.perception.oracle import oracle_features
 from app.perception.segmentation import Segmenter
@@ -48,8 +48,9 @@ class StreamStats:
 class FeatureEvaluator:
     """Accumulates, frame by frame, the errors of ``segmenter``'s features against the oracle's."""
 
-    def __init__(self, segmenter: Segmenter) -> None:
+    def __init__(self, segmenter: Segmenter, cfg: ExtractConfig | None = None) -> None:
         self.segmenter = segmenter
+        self.cfg = cfg or ExtractConfig()  # the closed loop's settings unless told otherwise
         self.stats = {"needle": StreamStats(), "needle_shadow": StreamStats()}
         self.mask_iou: dict[str, list[float]] = {"needle": [], "needle_shadow": []}
 
@@ -61,7 +62,7 @@ class FeatureEvaluator:
                 union = np.count_nonzero(truth_mask | seg.masks[name])
                 ious.append(np.count_nonzero(truth_mask & seg.masks[name]) / union)
         kps = smp.frame.keypoints
-        f = features_from_segmentation(seg, kps, smp.state.target_type, image=smp.frame.image)
+        f = features_from_segmentation(seg, kps, smp.state.target_type, cfg=self.cfg, image=smp.frame.image)
         truth = oracle_features(smp.state)
         for name, tip, line, tip_t, line_t, in_image in (
             ("needle", f.needle_tip_px, f.needle_line, truth.needle_tip_px, truth.needle_line, True),

@@ -39,6 +39,8 @@ class MaskFeature:
     width_px: float
     confidence: float
     free_line: Line2D | None = None  # before a constraint through the trocar (None: unconstrained)
+    cap_seen: bool | None = None  # the end is a round cap (None: not looked for)
+    end_occluded: float = 0.0  # share of the end's outline bordering an occluder
 
 
 def blobs(mask: np.ndarray, max_blobs: int = 4, min_area_px: float = 0.0) -> list[np.ndarray]:
@@ -161,8 +163,8 @@ def through_pivot(contour: np.ndarray, f: MaskFeature, pivot_px: np.ndarray, end
 
 
 def _cap_centre(contour: np.ndarray, occluded: np.ndarray | None, end_px: np.ndarray, direction: np.ndarray,
-                half_width: float, guess_px: np.ndarray) -> np.ndarray:
-    """The centre of the ellipse through the blob's free end cap, or ``guess_px`` if it is not sane.
+                half_width: float, guess_px: np.ndarray) -> np.ndarray | None:
+    """The centre of the ellipse through the blob's free end cap, or None if it is not sane.
 
     A shadow's end is the cast of the tip's round cap: near enough an ellipse around the tip's
     shadow, whatever the wedge or curve of the shaft's shadow behind it. Its front (the points
@@ -174,13 +176,13 @@ def _cap_centre(contour: np.ndarray, occluded: np.ndarray | None, end_px: np.nda
         front &= ~occluded
     pts = contour[front].astype(np.float32)
     if len(pts) < 6:
-        return guess_px
+        return None
     (cx, cy), axes, _ = cv2.fitEllipse(pts)
     centre = np.array([cx, cy], dtype=float)
     lo, hi = 0.5 * min(axes), 0.5 * max(axes)
-    sane = (np.linalg.norm(centre - guess_px) < CAP_GATE * half_width and 0.6 * half_width < lo < 1.6 * half_width
+    sane = (np.linalg.norm(centre - guess_px) < CAP_GATE * half_width and 0.4 * half_width < lo < 1.6 * half_width
             and hi < 3.0 * half_width)
-    return centre if sane else guess_px
+    return centre if sane else None
 
 
 def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
@@ -258,16 +260,20 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
         refined = for_tip or refined
         if for_dir is not None:
             refined = (refined[0], for_dir[1], refined[2])
-    if refined is not None:
-        end_px, direction, half_width = refined
-        end = (contour - end_px) @ direction >= -half_width
-        # An end cut by an occluder is not the rounded cap: the tip lies under the occluder, at
-        # least as far as the cut, so it is not pulled back (the safe side for a shadow tip).
-        cut = 0.0 if occluded is None else float(occluded[end].mean())
-        tip = end_px - end_offset * half_width * float(np.clip(1.0 - cut / OCCLUDED_END, 0.0, 1.0)) * direction
-        if cap_fit:
-            tip = _cap_centre(contour, occluded, end_px, direction, half_width, tip)
-        width = 2.0 * half_width
+    # Without clean cross-sections (an occluder along one edge) the whole-blob line and mean
+    # width stand in: the end cap may still be in plain view.
+    end_px, direction, half_width = refined if refined is not None else (tip, direction, 0.5 * width)
+    end = (contour - end_px) @ direction >= -half_width
+    # An end cut by an occluder is not the rounded cap: the tip lies under the occluder, at
+    # least as far as the cut, so it is not pulled back (the safe side for a shadow tip).
+    cut = 0.0 if occluded is None else float(occluded[end].mean())
+    tip = end_px - end_offset * half_width * float(np.clip(1.0 - cut / OCCLUDED_END, 0.0, 1.0)) * direction
+    cap = _cap_centre(contour, occluded, end_px, direction, half_width, tip) if cap_fit else None
+    width = 2.0 * half_width
     # Confidence: the segmenter's, lowered for stubby blobs (a bar is much longer than wide).
     shape = float(np.clip((length / max(area / max(length, 1e-9), 1e-9) - limits.min_elongation) / 4.0, 0.0, 1.0))
-    return MaskFeature(tip, Line2D(tip, direction), back, length, width, mask_confidence * (0.5 + 0.5 * shape))
+    conf = mask_confidence * (0.5 + 0.5 * shape)
+    if cap is not None:
+        tip = cap
+    return MaskFeature(tip, Line2D(tip, direction), back, length, width, conf,
+                       cap_seen=None if not cap_fit else cap is not None, end_occluded=cut)

@@ -28,6 +28,9 @@ class Segmentation:
 
     masks: dict[str, np.ndarray]
     confidence: dict[str, float]
+    # Image px per mask px where the masks were made (1: at full resolution); None: unknown. Shape
+    # details such as a shadow's round end cap are only read from masks at full resolution.
+    mask_step_px: float | None = None
 
     @staticmethod
     def empty(shape_hw: tuple[int, int]) -> Segmentation:
@@ -51,7 +54,7 @@ class OracleSegmenter:
         if truth is None:
             raise ValueError("the oracle segmenter needs the frame's ground-truth masks")
         masks = {c: np.asarray(truth[c], bool) for c in SEG_CLASSES}
-        return Segmentation(masks, {c: 1.0 if masks[c].any() else 0.0 for c in SEG_CLASSES})
+        return Segmentation(masks, {c: 1.0 if masks[c].any() else 0.0 for c in SEG_CLASSES}, mask_step_px=1.0)
 
 
 def make_segmenter(kind: str, weights: str | Path | None = None) -> Segmenter:
