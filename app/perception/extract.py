@@ -45,6 +45,8 @@ class ExtractConfig:
     shadow_cap_fit: bool = True
     # Where the cap is looked for: a shadow end less occluded than this must show it to be the tip.
     cut_end_share: float = 0.3
+    shadow_pull_per_step: float = 2.0  # coarse masks: shadow tip pulled toward the needle tip, per mask step
+    unknown_mask_step_px: float = 4.0  # a segmenter that does not say (YOLO here predicts at 256 of 1024 px)
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
     max_blobs: int = 4  # needle-class blobs considered (the light probe may be one of them)
@@ -96,17 +98,29 @@ def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], t
                                cfg: ExtractConfig = ExtractConfig(), prior: Line2D | None = None,
                                image: np.ndarray | None = None) -> Features:
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
-    return assemble(needle, shadow, kps, target_type, cfg)
+    return assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg))
+
+
+def shadow_pull_px(seg: Segmentation, cfg: ExtractConfig = ExtractConfig()) -> float:
+    """How far to move a coarse mask's shadow tip toward the needle tip, px (0 at full resolution).
+
+    Coarse masks swell and their shadow tips lie too far beyond the needle tip (measured with the
+    shipped YOLO weights: d(n, ns) 17.5 px seen where it was 6.7 px, as the tip touched the retina).
+    A tip nearer its shadow than seen is the safe error: the safety rule fires early, not late.
+    """
+    step = seg.mask_step_px if seg.mask_step_px is not None else cfg.unknown_mask_step_px
+    return 0.0 if step <= 1.0 else cfg.shadow_pull_per_step * step
 
 
 def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mapping[str, KeyPoint],
-             target_type: str, cfg: ExtractConfig = ExtractConfig()) -> Features:
-    """One frame's :class:`Features` from its needle and shadow and the operator-marked points."""
+             target_type: str, cfg: ExtractConfig = ExtractConfig(), pull_px: float = 0.0) -> Features:
+    """One frame's :class:`Features` from its needle and shadow and the operator-marked points;
+    ``pull_px``: see :func:`shadow_pull_px`."""
     shadow_tip = None if shadow is None else shadow.tip_px
     if shadow is not None and shadow.cap_seen is False and shadow.end_occluded < cfg.cut_end_share:
         shadow_tip = None  # an end in plain view that is no round cap: cut by the light's cone, not the tip
     if shadow_tip is not None and needle is not None:
-        shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px)
+        shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px, pull_px)
     if shadow_tip is None:
         shadow = None
     ts = kps["target_shadow"]
@@ -125,7 +139,7 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
 
 
 def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip_px: np.ndarray,
-                 max_offset_px: float) -> np.ndarray | None:
+                 max_offset_px: float, pull_px: float = 0.0) -> np.ndarray | None:
     """The shadow tip moved onto the image ray light tip → needle tip, where it must lie.
 
     The shadow of the tip is on the 3D ray from the light through the tip, and a ray stays a ray
@@ -141,7 +155,7 @@ def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip
     along = float(rel @ u)
     if abs(float(rel[0] * u[1] - rel[1] * u[0])) > max_offset_px:
         return None
-    return needle_tip_px + max(along, 0.0) * u  # beyond the tip, never on the light's side
+    return needle_tip_px + max(along - pull_px, 0.0) * u  # beyond the tip, never on the light's side
 
 
 line_angle_deg = angle_deg  # the name feat-eval and the tests use

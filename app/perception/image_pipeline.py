@@ -14,7 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from app.perception.extract import ExtractConfig, assemble, extract_needle_and_shadow
+from app.perception.extract import (
+    ExtractConfig,
+    assemble,
+    extract_needle_and_shadow,
+    shadow_pull_px,
+)
 from app.perception.features import Features, Line2D
 from app.perception.segmentation import Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
@@ -87,7 +92,7 @@ class ImagePerception:
         # The trocar estimator must see the line as the mask gives it, not one already forced
         # through its own estimate.
         self.free_needle_line = None if needle is None else needle.free_line or needle.line
-        f = assemble(needle, shadow, kps, state.target_type, self.cfg)
+        f = assemble(needle, shadow, kps, state.target_type, self.cfg, shadow_pull_px(seg, self.cfg))
         if self.smooth:
             n_tip, n_line = self.needle.update(f.needle_tip_px, f.needle_line)
             s_tip, s_line = self.shadow.update(f.needle_shadow_tip_px, f.needle_shadow_line)
