@@ -59,6 +59,22 @@ class Controller(Protocol):
 CONTROLLERS = ("paper", "eyels+")
 
 
+class ControllerWrapper:
+    """A controller around another, with its interface (``name``, ``reset``, ``decide``).
+
+    Reads of attributes it lacks reach the inner controller (the dashboard and tests read its state);
+    writes stay on the wrapper, so set inner state through ``.inner``."""
+
+    def __init__(self, inner: Controller) -> None:
+        self.inner = inner
+        self.name = inner.name
+
+    def __getattr__(self, item: str):
+        if item == "inner":  # not yet set (e.g. while unpickling): no recursion
+            raise AttributeError(item)
+        return getattr(self.inner, item)
+
+
 def make_controller(name: str, config: ControllerConfig | None = None) -> Controller:
     """A fresh controller by name ("paper" | "eyels+"); ValueError naming the allowed ones.
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from app.control.base import Controller, Decision
+from app.control.base import Controller, ControllerWrapper, Decision
 from app.control.config import ControllerConfig
 from app.control.gap import GapNoise, read_gap
 from app.perception.features import Features
@@ -53,20 +53,14 @@ def _descending(cmd: NeedleCommand) -> tuple[float, float]:
     return max(cmd.dr_mm, 0.0), max(-cmd.dv_deg, 0.0)
 
 
-class RetinaGuard:
-    """Wraps a controller with the same interface (``name``, ``reset``, ``decide``)."""
+class RetinaGuard(ControllerWrapper):
+    """Has the last word on every command of the controller it wraps."""
 
     def __init__(self, inner: Controller, config: ControllerConfig | None = None) -> None:
-        self.inner = inner
-        self.name = inner.name
+        super().__init__(inner)
         self.config = config or ControllerConfig()
         self.noise = GapNoise()
         self.reset()
-
-    def __getattr__(self, item: str):  # the dashboard and tests read the inner controller's state
-        if item == "inner":
-            raise AttributeError(item)
-        return getattr(self.inner, item)
 
     def reset(self) -> None:
         self.inner.reset()

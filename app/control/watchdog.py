@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.control.base import STOP, Controller, Decision, make_controller
+from app.control.base import STOP, Controller, ControllerWrapper, Decision, make_controller
 from app.control.config import ControllerConfig
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
@@ -59,20 +59,14 @@ def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray,
     return None
 
 
-class Watchdog:
-    """Wraps a controller with the same interface (``name``, ``reset``, ``decide``)."""
+class Watchdog(ControllerWrapper):
+    """Holds, then retracts, when perception loses the needle or its shadow."""
 
     def __init__(self, inner: Controller, step_r_mm: float, config: WatchdogConfig | None = None) -> None:
-        self.inner = inner
-        self.name = inner.name
+        super().__init__(inner)
         self.step_r_mm = step_r_mm
         self.config = config or WatchdogConfig()
         self.reset()
-
-    def __getattr__(self, item: str):  # the dashboard and tests read the inner controller's state
-        if item == "inner":
-            raise AttributeError(item)
-        return getattr(self.inner, item)
 
     def reset(self) -> None:
         self.inner.reset()
