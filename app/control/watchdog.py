@@ -17,6 +17,7 @@ import numpy as np
 
 from app.control.base import STOP, Controller, ControllerWrapper, Decision, make_controller
 from app.control.config import ControllerConfig
+from app.control.gap import read_gap
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -44,8 +45,7 @@ def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray,
     length = float(np.hypot(*ray))
     if length > 1e-6:
         u = ray / length
-        off = ns - lp
-        if abs(off[0] * u[1] - off[1] * u[0]) > cfg.shadow_line_tol_px:
+        if read_gap(f).across_px > cfg.shadow_line_tol_px:
             return "the needle shadow is off the light ray through the tip"
         if float(np.dot(ns - n, u)) < -cfg.shadow_line_tol_px:
             return "the needle shadow is on the light's side of the tip"
