@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from app.perception.glare import GlareParams, ProbeEnd, glow_centre, probe_cut, probe_end
+from app.perception.occluded import JoinParams, extend_under_probe, join_across_probe
 from app.perception.segmentation import Segmentation
 
 WORK_PX = 512  # processing width
@@ -57,8 +59,38 @@ def _best_component(mask: np.ndarray, min_elongation: float, min_area: int) -> t
 class ClassicalSegmenter:
     name = "classical"
 
-    def __init__(self, params: ClassicalParams = ClassicalParams()) -> None:
-        self.p = params
+    def __init__(self, params: ClassicalParams = ClassicalParams(), glare: GlareParams | None = None,
+                 join: JoinParams | None = None) -> None:
+        self.p, self.glare, self.join = params, glare or GlareParams(), join or JoinParams()
+        self.probe: ProbeEnd | None = None  # the last frame's, in work px (for inspection)
+
+    def _needle(self, r: np.ndarray, g: np.ndarray, b: np.ndarray, value: np.ndarray, chroma: np.ndarray,
+                min_area_px: int) -> tuple[np.ndarray, float]:
+        """The needle at work scale: the grey bar, less the light probe's glowing end, joined
+        across the probe where the probe's shaft crosses it."""
+        p = self.p
+        low_chroma = chroma < p.max_needle_chroma * value
+        grey = low_chroma & (value > p.min_needle_value)
+        # Steel is neutral to bluish; the pale target and its mark are yellowish (blue-poor).
+        grey &= b.astype(np.float32) >= p.min_needle_blue * cv2.max(r, g).astype(np.float32)
+        grey = cv2.morphologyEx(grey.astype(np.uint8), cv2.MORPH_OPEN, _kernel(3))
+        grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, _kernel(7))
+        # The probe is unlit: dark grey, below the lit needle, except where its own glow lifts it.
+        unlit = low_chroma & (value >= self.glare.probe_min_value) & (value <= self.glare.probe_max_value)
+        centre = glow_centre(cv2.min(cv2.min(r, g), b), self.glare)
+        self.probe = None if centre is None else probe_end(centre, unlit, self.glare)
+        covered = unlit
+        if self.probe is not None:
+            cut = probe_cut(grey.shape, self.probe, self.glare) > 0
+            grey[cut] = 0
+            covered = covered | cut
+        needle, conf = _best_component(grey, p.min_elongation, min_area_px)
+        if needle.any():
+            bar = join_across_probe(needle.astype(np.uint8), grey, covered, self.join)
+            if self.probe is not None:
+                bar = extend_under_probe(bar, cut, value)
+            needle = bar > 0
+        return needle, conf
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         p = self.p
@@ -68,12 +100,7 @@ class ClassicalSegmenter:
         r, g, b = cv2.split(small)  # channel-wise cv2 max/min: numpy's axis=2 reduce is slow
         value = cv2.max(cv2.max(r, g), b).astype(np.float32)
         chroma = value - cv2.min(cv2.min(r, g), b).astype(np.float32)
-        grey = (chroma < p.max_needle_chroma * value) & (value > p.min_needle_value)
-        # Steel is neutral to bluish; the pale target and its mark are yellowish (blue-poor).
-        grey &= b.astype(np.float32) >= p.min_needle_blue * cv2.max(r, g).astype(np.float32)
-        grey = cv2.morphologyEx(grey.astype(np.uint8), cv2.MORPH_OPEN, _kernel(3))
-        grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, _kernel(7))
-        needle, needle_conf = _best_component(grey, p.min_elongation, int(150 * scale**2))
+        needle, needle_conf = self._needle(r, g, b, value, chroma, int(150 * scale**2))
 
         # Local illumination: a grey closing at 1/8 scale with the needle painted out (8-bit:
         # cv2's uint8 morphology and resizing are several times faster than float32).
