@@ -88,7 +88,7 @@ class ClassicalSegmenter:
         if needle.any():
             bar = join_across_probe(needle.astype(np.uint8), grey, covered, self.join)
             if self.probe is not None:
-                bar = extend_under_probe(bar, cut, value)
+                bar = extend_under_probe(bar, cut, value, self.probe.tip_px)
             needle = bar > 0
         return needle, conf
 

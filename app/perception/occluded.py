@@ -81,23 +81,30 @@ def join_across_probe(main: np.ndarray, grey: np.ndarray, covered: np.ndarray,
     return out
 
 
-def lumen_seen(main: np.ndarray, value: np.ndarray, o: np.ndarray, d: np.ndarray, s_end: float, half_w: float,
-               dark_share: float = 0.45, min_px: int = 6) -> bool:
-    """Whether the bar shows its bevel near the end at ``o + s_end·d``: the open lumen, a dark
-    hole inside the steel within ~1.5 diameters of the tip (the renderer's and a cannula's)."""
+def beyond_lumen_px(main: np.ndarray, value: np.ndarray, o: np.ndarray, d: np.ndarray, s_end: float,
+                    half_w: float, dark_share: float = 0.45, min_px: int = 6) -> float | None:
+    """How far the bar reaches past its bevel's open lumen toward the end at ``o + s_end·d``
+    (px), or None when no lumen shows. The lumen is a dark hole in the steel ~1 diameter behind
+    the tip: seen whole, with the rim and the round end beyond it, the tip is in view; cut off
+    at the end, the tip lies beyond, hidden."""
     pts = cv2.findNonZero(main).reshape(-1, 2)
     rel = pts - o
     s = rel @ d
     n = np.array([-d[1], d[0]])
     behind = (s_end - s) if s_end >= s.mean() else (s - s_end)  # from the end back into the bar
-    zone = pts[(behind >= 0) & (behind <= 3.5 * half_w) & (np.abs(rel @ n) < 0.6 * half_w)]
-    if len(zone) < 10:
-        return False
+    in_zone = (behind >= 0) & (behind <= 3.5 * half_w) & (np.abs(rel @ n) < 0.6 * half_w)
+    if np.count_nonzero(in_zone) < 10:
+        return None
+    zone, zb = pts[in_zone], behind[in_zone]
     v = value[zone[:, 1], zone[:, 0]]
-    return int(np.count_nonzero(v < dark_share * np.median(v))) >= min_px
+    dark = v < dark_share * np.median(v)
+    if np.count_nonzero(dark) < min_px:
+        return None
+    return float(np.percentile(zb[dark], 5))
 
 
-def extend_under_probe(main: np.ndarray, cut: np.ndarray, value: np.ndarray, end_offset: float = 0.95,
+def extend_under_probe(main: np.ndarray, cut: np.ndarray, value: np.ndarray, light_px: np.ndarray,
+                       end_offset: float = 0.95, lumen_lead: float = 0.55, beyond_light: float = 0.3,
                        max_px: float = 120.0) -> np.ndarray:
     """``main`` (a uint8 bar mask) carried into the probe's end where it runs under it and does
     not come out: the tip is then somewhere beneath the probe, and the middle of the hidden span
@@ -132,10 +139,21 @@ def extend_under_probe(main: np.ndarray, cut: np.ndarray, value: np.ndarray, end
     if run <= 0.0:
         return main
     e = o + s_end * d
-    if lumen_seen(main, value, o, d, s_end, half_w):
-        return main  # the open end is in view: the tip is here, not beneath the probe
-    reach = min(0.5 * run + end_offset * half_w, run)
+    rim = beyond_lumen_px(main, value, o, d, s_end, half_w)
+    if rim is not None:
+        # The bevel shows: the tip is ~0.76 radii past the lumen's far edge (less the
+        # foreshortening), so the cut has hidden what of that is not in view.
+        tip = max(lumen_lead * half_w - rim, -end_offset * half_w)
+    else:
+        # Hidden: under the glowing end if the bar runs there (the needle works beneath the
+        # light), else the middle of the hidden span.
+        along = float((np.asarray(light_px) - e) @ out)
+        tip = along + beyond_light * half_w if 0.0 < along <= run else 0.5 * run
+    end = tip + end_offset * half_w  # where the bar's round end must be for that tip
+    if end <= 0.0:
+        return main
     result = main.copy()
-    cv2.line(result, tuple(int(round(x)) for x in e), tuple(int(round(x)) for x in e + reach * out), 1,
+    a, b = e - half_w * out, e + (end - half_w) * out  # a thick line's round end adds a half-width
+    cv2.line(result, tuple(int(round(x)) for x in a), tuple(int(round(x)) for x in b), 1,
              max(int(round(2 * half_w)), 1))
     return result
