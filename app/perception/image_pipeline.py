@@ -17,6 +17,7 @@ import numpy as np
 from app.perception.extract import (
     ExtractConfig,
     assemble,
+    config_for,
     extract_needle_and_shadow,
     shadow_pull_px,
 )
@@ -87,12 +88,13 @@ class ImagePerception:
         seg = self.segmenter.segment(frame.image, frame.masks)
         t2 = time.perf_counter()
         kps = frame.keypoints
-        needle, shadow = extract_needle_and_shadow(seg, trocar_px, self.cfg, kps["light_tip"].px, self.needle.last,
+        cfg = config_for(seg, self.cfg)
+        needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, self.needle.last,
                                                    frame.image)
         # The trocar estimator must see the line as the mask gives it, not one already forced
         # through its own estimate.
         self.free_needle_line = None if needle is None else needle.free_line or needle.line
-        f = assemble(needle, shadow, kps, state.target_type, self.cfg, shadow_pull_px(seg, self.cfg))
+        f = assemble(needle, shadow, kps, state.target_type, cfg, shadow_pull_px(seg, cfg))
         if self.smooth:
             n_tip, n_line = self.needle.update(f.needle_tip_px, f.needle_line)
             s_tip, s_line = self.shadow.update(f.needle_shadow_tip_px, f.needle_shadow_line)

@@ -31,6 +31,9 @@ class Segmentation:
     # Image px per mask px where the masks were made (1: at full resolution); None: unknown. Shape
     # details such as a shadow's round end cap are only read from masks at full resolution.
     mask_step_px: float | None = None
+    # Edges redrawn on the image's pixels from coarser masks (app.perception.refine): an end cap's
+    # shape is measured, but one that is not round does not prove the shadow cut by the light cone.
+    refined: bool = False
 
     @staticmethod
     def empty(shape_hw: tuple[int, int]) -> Segmentation:

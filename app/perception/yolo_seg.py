@@ -8,6 +8,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from app.perception.refine import refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
 from app.perception.yolo_env import set_cpu_threads, ultralytics
 from app.sim.dataset import downscale
@@ -25,7 +26,7 @@ class YoloSegmenter:
     name = "yolo"
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
-                 threads: int = 1) -> None:
+                 threads: int = 1, refine_edges: bool = True) -> None:
         ul = ultralytics()
         set_cpu_threads(threads)
         self.weights = Path(weights)
@@ -33,6 +34,7 @@ class YoloSegmenter:
         train_args = getattr(self.model, "ckpt", {}).get("train_args", {}) if self.model.ckpt else {}
         self.imgsz = int(imgsz or train_args.get("imgsz", 320))
         self.conf = conf
+        self.refine_edges = refine_edges
         self.device = _device()
         names = self.model.names
         self._class_of = {int(i): str(n) for i, n in names.items()}
@@ -60,4 +62,6 @@ class YoloSegmenter:
             if name in out.masks and masks[i].shape == (h, w):
                 out.masks[name] |= masks[i]
                 out.confidence[name] = max(out.confidence[name], float(conf[i]))
-        return out
+        # The masks come from prototypes at 1/4 of the model's input (~13 px cells here): their
+        # edges are redrawn on the image's pixels (app.perception.refine).
+        return refine(out, image) if self.refine_edges else out

@@ -1,0 +1,114 @@
+"""Coarse segmentation masks redrawn on the image's own pixels, at full resolution.
+
+YOLO's masks are built from prototypes at 1/4 of its 320-px input: one mask cell is ~13 px of
+the 1024-px frame, which is the size of the tip-to-shadow gap in the last millimetre above the
+retina (a coarse mask there reads ~22 px where the truth is 7 px). The model is good at *which*
+pixels are needle or shadow near enough; the image says exactly *where* their edges are. So in a
+band around each coarse mask the pixels are split in two by a threshold fitted to that band: the
+needle is what is grey (steel) rather than red (fundus), the shadow what is dark.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from app.perception.segmentation import Segmentation
+
+BLUE_SHARE = 0.88  # blue / max(red, green) at or above which a pixel may be steel
+BLACK = 14  # 8-bit value below which a pixel is beyond the microscope's window (the masks end there)
+
+
+@dataclass(frozen=True)
+class RefineConfig:
+    band_px: int = 8  # how far (full-resolution px) an edge may lie outside the coarse mask
+    core_px: int = 6  # and inside it: deeper than this, the coarse mask is kept as it is
+    min_band_pixels: int = 200  # fewer than this: too little to fit a threshold, keep the mask
+    min_split: float = 25.0  # 8-bit: the two classes' medians must differ this much to trust the split
+
+
+def _crop(mask: np.ndarray, pad: int) -> tuple[slice, slice] | None:
+    x, y, w, h = cv2.boundingRect(mask.astype(np.uint8))
+    if w == 0 or h == 0:
+        return None
+    H, W = mask.shape
+    return slice(max(y - pad, 0), min(y + h + pad, H)), slice(max(x - pad, 0), min(x + w + pad, W))
+
+
+def _kernel(radius_px: int) -> np.ndarray:
+    return cv2.getStructuringElement(cv2.MORPH_RECT, (2 * radius_px + 1, 2 * radius_px + 1))
+
+
+def _split(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.ndarray | None:
+    """Pixels of ``band`` whose uint8 ``score`` is above the band's Otsu threshold; None if the
+    band does not hold two clearly different classes."""
+    values = score[band]
+    if values.size < cfg.min_band_pixels:
+        return None
+    thr, _ = cv2.threshold(values.reshape(-1, 1), 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
+    hi, lo = values[values > thr], values[values <= thr]
+    if hi.size == 0 or lo.size == 0:
+        return None
+    hi_mid, lo_mid = float(np.median(hi)), float(np.median(lo))
+    if hi_mid - lo_mid < cfg.min_split:
+        return None
+    # The edge of a blurred boundary is where it is half-way between its two sides (the middle of
+    # a shadow's penumbra); Otsu's threshold leans toward the wider class.
+    return band & (score > 0.5 * (hi_mid + lo_mid))
+
+
+def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, exclude: np.ndarray | None = None
+            ) -> np.ndarray:
+    """``coarse`` with its edge band re-decided on ``score`` (high = this class), in its crop."""
+    core = cv2.erode(coarse.astype(np.uint8), _kernel(cfg.core_px)).astype(bool)
+    band = cv2.dilate(coarse.astype(np.uint8), _kernel(cfg.band_px)).astype(bool) & ~core
+    if exclude is not None:
+        band &= ~exclude
+    edge = _split(score, band, cfg)
+    if edge is None:
+        return coarse
+    out = core | edge
+    # Keep what touches the coarse mask: a band pixel alone beyond it (a vessel, the window's
+    # rim) is not this class.
+    n, labels = cv2.connectedComponents(out.astype(np.uint8), connectivity=8)
+    keep = np.unique(labels[coarse & out])
+    return np.isin(labels, keep[keep > 0])
+
+
+def _greyness(rgb: np.ndarray) -> np.ndarray:
+    """uint8: 255 for neutral steel, low for the red fundus and for anything yellowish (the pale
+    target and its mark are blue-poor, steel is neutral to bluish)."""
+    r, g, b = cv2.split(rgb)
+    hi = cv2.max(r, g)
+    value, low = cv2.max(hi, b), cv2.min(cv2.min(r, g), b)
+    grey = 255.0 - cv2.divide(cv2.subtract(value, low), value, scale=255.0, dtype=cv2.CV_32F)
+    grey[b.astype(np.float32) < BLUE_SHARE * hi] = 0.0
+    return grey.astype(np.uint8)
+
+
+def _black(rgb: np.ndarray) -> np.ndarray:
+    return rgb.max(axis=2) < BLACK
+
+
+def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfig()) -> Segmentation:
+    """``seg`` with needle and shadow masks redrawn on ``image``'s pixels (full resolution)."""
+    masks = dict(seg.masks)
+    pad = cfg.band_px + 1
+    needle = masks["needle"]
+    box = _crop(needle, pad)
+    if box is not None:
+        crop = image[box]
+        out = np.zeros_like(needle)
+        out[box] = _redraw(needle[box], _greyness(crop), cfg, exclude=_black(crop))
+        masks["needle"] = out
+    shadow = masks["needle_shadow"]
+    box = _crop(shadow, pad)
+    if box is not None:
+        crop = image[box]
+        darkness = 255 - crop.max(axis=2)
+        out = np.zeros_like(shadow)
+        out[box] = _redraw(shadow[box], darkness, cfg, exclude=masks["needle"][box] | _black(crop))
+        masks["needle_shadow"] = out
+    return Segmentation(masks, dict(seg.confidence), mask_step_px=1.0, refined=True)

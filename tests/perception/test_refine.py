@@ -1,0 +1,79 @@
+"""Coarse masks redrawn on the image's pixels: edges back at full resolution, tips where they are."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from app.perception.extract import features_from_segmentation
+from app.perception.oracle import oracle_features
+from app.perception.refine import refine
+from app.perception.segmentation import SEG_CLASSES, Segmentation
+from app.sim.approach import sample_approach_state
+from app.sim.render import Renderer
+from app.sim.sampling import sample_scenario
+from app.sim.state import reset
+
+CELL_PX = 12.8  # YOLO's prototype cell in a 1024-px frame (1/4 of a 320-px input)
+
+
+def _coarse(mask: np.ndarray) -> np.ndarray:
+    """What a mask built on prototypes at 1/4 of a 320-px input looks like: 80 x 80, bilinear up."""
+    h, w = mask.shape
+    small = cv2.resize(mask.astype(np.float32), (round(w / CELL_PX), round(h / CELL_PX)), interpolation=cv2.INTER_AREA)
+    return cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR) > 0.5
+
+
+@pytest.fixture(scope="module")
+def frames():
+    """Renders from the approach phases where the gap is a few cells: the needle near its shadow."""
+    rng = np.random.default_rng(11)
+    out = []
+    for k in range(6):
+        state, _ = sample_approach_state(reset(sample_scenario(515000 + k)), rng, phase="close")
+        out.append((state, Renderer().render(state)))
+    return out
+
+
+def _tip_errors(frames, redraw: bool) -> tuple[list[float], list[float]]:
+    needle, shadow = [], []
+    for state, fr in frames:
+        seg = Segmentation({c: _coarse(fr.masks[c]) for c in SEG_CLASSES}, {c: 0.9 for c in SEG_CLASSES})
+        if redraw:
+            seg = refine(seg, fr.image)
+            assert seg.mask_step_px == 1.0 and seg.refined
+        f = features_from_segmentation(seg, fr.keypoints, state.target_type, image=fr.image)
+        t = oracle_features(state)
+        needle.append(float(np.linalg.norm(f.needle_tip_px - t.needle_tip_px)))
+        if f.needle_shadow_tip_px is not None and t.needle_shadow_tip_px is not None:
+            shadow.append(float(np.linalg.norm(f.needle_shadow_tip_px - t.needle_shadow_tip_px)))
+    return needle, shadow
+
+
+def test_tips_from_refined_masks_are_where_the_coarse_cells_cannot_say(frames) -> None:
+    coarse_n, coarse_s = _tip_errors(frames, redraw=False)
+    fine_n, fine_s = _tip_errors(frames, redraw=True)
+    assert len(fine_s) >= len(frames) - 1  # no shadow lost by redrawing its edges
+    assert np.median(fine_n) < 1.0 and np.median(fine_n) < np.median(coarse_n), (fine_n, coarse_n)
+    assert np.median(fine_s) < 2.5 and np.median(fine_s) < np.median(coarse_s), (fine_s, coarse_s)
+
+
+def test_refined_masks_stay_inside_the_window(frames) -> None:
+    for _, fr in frames:
+        seg = Segmentation({c: _coarse(fr.masks[c]) for c in SEG_CLASSES}, {c: 0.9 for c in SEG_CLASSES})
+        fine = refine(seg, fr.image)
+        black = fr.image.max(axis=2) < 14
+        for c in SEG_CLASSES:
+            added = fine.masks[c] & ~seg.masks[c]
+            assert not (added & black).any()  # nothing drawn beyond the microscope's window
+
+
+def test_nothing_to_refine_and_flat_bands_change_nothing() -> None:
+    img = np.full((200, 200, 3), 120, np.uint8)  # one grey: no two classes to split
+    m = np.zeros((200, 200), bool)
+    m[80:120, 20:180] = True
+    seg = Segmentation({"needle": m, "needle_shadow": np.zeros_like(m)}, {"needle": 0.9, "needle_shadow": 0.0})
+    out = refine(seg, img)
+    assert np.array_equal(out.masks["needle"], m)
+    assert not out.masks["needle_shadow"].any()
