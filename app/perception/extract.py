@@ -24,6 +24,7 @@ from app.perception.mask_features import (
     through_pivot,
 )
 from app.perception.segmentation import Segmentation
+from app.perception.shadow_end import light_beyond_end
 from app.sim.observe import KeyPoint
 
 
@@ -49,6 +50,7 @@ class ExtractConfig:
     unknown_mask_step_px: float = 4.0  # a segmenter that does not say (YOLO here predicts at 256 of 1024 px)
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
+    check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip
     max_blobs: int = 4  # needle-class blobs considered (the light probe may be one of them)
     choice: ChoiceConfig = ChoiceConfig()  # which of them is the needle
 
@@ -90,6 +92,9 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
                                    seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
                                    cfg.shadow_end_offset, occluder, cfg.shadow_window_widths,
                                    cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0)
+        if shadow is not None and image is not None and cfg.check_light_beyond:
+            occupied = mask | seg.masks["needle_shadow"]
+            shadow = shadow if light_beyond_end(image, shadow, occupied) else None
     return needle, shadow
 
 
