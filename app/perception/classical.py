@@ -32,14 +32,17 @@ class ClassicalParams:
     min_lit_value: float = 22.0  # the local illumination must be at least this to see a shadow
     min_shadow_chroma: float = 0.4  # a shadow is darkened red fundus; the light probe is dark grey
     min_elongation: float = 2.0
+    min_shadow_half_width_px: float = 12.0  # full-resolution px (the needle's own is ~22)
 
 
 def _kernel(px: int) -> np.ndarray:
     return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (px, px))
 
 
-def _best_component(mask: np.ndarray, min_elongation: float, min_area: int) -> tuple[np.ndarray, float]:
-    """The largest elongated blob (a bar), filled, with a 0..1 shape confidence.
+def _best_component(mask: np.ndarray, min_elongation: float, min_area: int,
+                    min_half_width_px: float = 0.0) -> tuple[np.ndarray, float]:
+    """The largest elongated blob (a bar), filled, with a 0..1 shape confidence; with
+    ``min_half_width_px``, only a blob at least that thick somewhere (its inscribed radius).
 
     Outer contours rather than connected-component labelling: several times faster here.
     """
@@ -50,10 +53,21 @@ def _best_component(mask: np.ndarray, min_elongation: float, min_area: int) -> t
             break
         (_, _), (w, h), _ = cv2.minAreaRect(c)
         elong = max(w, h) / max(min(w, h), 1.0)
-        if elong >= min_elongation:
-            cv2.drawContours(out, [c], -1, 1, cv2.FILLED)
-            return out.astype(bool), float(np.clip(0.5 + 0.1 * elong, 0.0, 0.95))
+        if elong < min_elongation:
+            continue
+        cv2.drawContours(out, [c], -1, 1, cv2.FILLED)
+        if min_half_width_px > 0.0 and _inscribed_radius(out, c) < min_half_width_px:
+            out[:] = 0
+            continue
+        return out.astype(bool), float(np.clip(0.5 + 0.1 * elong, 0.0, 0.95))
     return out.astype(bool), 0.0
+
+
+def _inscribed_radius(filled: np.ndarray, contour: np.ndarray) -> float:
+    """The largest disc inside a filled blob (px), from the distance transform in its box."""
+    x, y, w, h = cv2.boundingRect(contour)
+    roi = np.pad(filled[y: y + h, x: x + w], 1)
+    return float(cv2.distanceTransform(roi, cv2.DIST_L2, 3).max())
 
 
 class ClassicalSegmenter:
@@ -116,7 +130,8 @@ class ClassicalSegmenter:
         dark &= ~needle
         dark = cv2.morphologyEx(dark.astype(np.uint8), cv2.MORPH_OPEN, _kernel(5))
         dark = cv2.morphologyEx(dark, cv2.MORPH_CLOSE, _kernel(5))
-        shadow, shadow_conf = _best_component(dark, 1.5, int(800 * scale**2))
+        # A shadow is at least as wide as the needle; the window's dark rim is a thin crescent.
+        shadow, shadow_conf = _best_component(dark, 1.5, int(800 * scale**2), p.min_shadow_half_width_px * scale)
         up = {"needle": _upscale(needle, (h, w)), "needle_shadow": _upscale(shadow, (h, w))}
         return Segmentation(up, {"needle": needle_conf, "needle_shadow": shadow_conf}, mask_step_px=1.0 / scale)
 
