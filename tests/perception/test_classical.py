@@ -86,3 +86,26 @@ def test_no_glow_no_cut() -> None:
     assert SEG.probe is None
     ys, xs = np.nonzero(seg.masks["needle"])
     assert xs.min() < 215 and xs.max() > 785  # the whole bar, uncut
+
+
+def _lit_fundus() -> np.ndarray:
+    """A lit red fundus in a round window on black, 1024²."""
+    img = np.zeros((1024, 1024, 3), np.uint8)
+    yy, xx = np.mgrid[:1024, :1024]
+    img[(xx - 512) ** 2 + (yy - 512) ** 2 < 480**2] = (170, 60, 30)
+    return img
+
+
+def test_a_thin_dark_crescent_is_not_a_shadow_but_a_wide_dark_bar_is() -> None:
+    img = _lit_fundus()
+    yy, xx = np.mgrid[:1024, :1024]
+    r = np.hypot(xx - 512, yy - 512)
+    crescent = (r > 392) & (r < 402) & (xx > 700)  # a thin dark arc, like the window's vignetted rim
+    img[crescent] = (img[crescent] * 0.15).astype(np.uint8)
+    seg = SEG.segment(img)
+    assert not seg.masks["needle_shadow"][crescent].any()
+    bar = (np.abs(yy - 500) < 25) & (xx > 300) & (xx < 700)  # a shadow as wide as a needle's
+    img[bar] = (img[bar] * 0.15).astype(np.uint8)
+    seg = SEG.segment(img)
+    m = seg.masks["needle_shadow"]
+    assert m.any() and np.count_nonzero(m & bar) > 0.8 * np.count_nonzero(bar)
