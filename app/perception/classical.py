@@ -63,6 +63,12 @@ def _best_component(mask: np.ndarray, min_elongation: float, min_area: int,
     return out.astype(bool), 0.0
 
 
+def _any_near(mask: np.ndarray, centre_px: np.ndarray, reach_px: float) -> bool:
+    """Whether ``mask`` has a pixel in the square of half-side ``reach_px`` around a point."""
+    x, y, r = int(centre_px[0]), int(centre_px[1]), int(reach_px)
+    return bool(mask[max(y - r, 0): y + r + 1, max(x - r, 0): x + r + 1].any())
+
+
 def _inscribed_radius(filled: np.ndarray, contour: np.ndarray) -> float:
     """The largest disc inside a filled blob (px), from the distance transform in its box."""
     x, y, w, h = cv2.boundingRect(contour)
@@ -92,7 +98,9 @@ class ClassicalSegmenter:
         # The probe is unlit: dark grey, below the lit needle, except where its own glow lifts it.
         unlit = low_chroma & (value >= self.glare.probe_min_value) & (value <= self.glare.probe_max_value)
         centre = glow_centre(cv2.min(cv2.min(r, g), b), self.glare)
-        self.probe = None if centre is None else probe_end(centre, unlit, self.glare)
+        self.probe = None
+        if centre is not None and _any_near(grey, centre, self.glare.cut_length_px + 2 * self.glare.max_half_width_px):
+            self.probe = probe_end(centre, unlit, self.glare)  # only where its end can touch the needle
         covered = unlit
         if self.probe is not None:
             cut = probe_cut(grey.shape, self.probe, self.glare) > 0

@@ -97,14 +97,15 @@ def probe_end(tip_px: np.ndarray, probe_like: np.ndarray, p: GlareParams = Glare
     axis = dirs[k]
     normal = np.array([-axis[1], axis[0]])
     t = np.arange(-p.max_half_width_px * 1.5, p.max_half_width_px * 1.5 + 1.0)
+    s_px = rho[::3]
+    q = tip_px + s_px[:, None, None] * axis + t[None, :, None] * normal  # (sections, offsets, 2)
+    qu, qv = np.rint(q[..., 0]).astype(int), np.rint(q[..., 1]).astype(int)
+    ok = (qu >= 0) & (qu < w) & (qv >= 0) & (qv < h)
+    on = np.zeros(ok.shape, bool)
+    on[ok] = probe_like[qv[ok], qu[ok]]
     mids, spans = [], []
-    for s in rho[::3]:
-        q = tip_px + s * axis + t[:, None] * normal
-        qu, qv = np.rint(q[:, 0]).astype(int), np.rint(q[:, 1]).astype(int)
-        ok = (qu >= 0) & (qu < w) & (qv >= 0) & (qv < h)
-        on = np.zeros(t.shape, bool)
-        on[ok] = probe_like[qv[ok], qu[ok]]
-        run = _run_through_centre(on)
+    for s, row in zip(s_px, on, strict=True):
+        run = _run_through_centre(row)
         if run is not None:
             mids.append(tip_px + s * axis + 0.5 * (t[run[0]] + t[run[1]]) * normal)
             spans.append(t[run[1]] - t[run[0]] + 1.0)
