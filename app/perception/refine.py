@@ -16,9 +16,9 @@ import cv2
 import numpy as np
 
 from app.perception.segmentation import Segmentation
+from app.perception.window import window_mask
 
 BLUE_SHARE = 0.88  # blue / max(red, green) at or above which a pixel may be steel
-BLACK = 14  # 8-bit value below which a pixel is beyond the microscope's window (the masks end there)
 
 
 @dataclass(frozen=True)
@@ -59,11 +59,13 @@ def _split(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.ndarray
     return band & (score > 0.5 * (hi_mid + lo_mid))
 
 
-def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, exclude: np.ndarray | None = None
-            ) -> np.ndarray:
-    """``coarse`` with its edge band re-decided on ``score`` (high = this class), in its crop."""
+def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: np.ndarray,
+            exclude: np.ndarray | None = None) -> np.ndarray:
+    """``coarse`` with its edge band re-decided on ``score`` (high = this class), in its crop;
+    nothing ``outside`` the window, nothing ``exclude``d added."""
+    coarse = coarse & ~outside  # a coarse cell reaching past the window's rim
     core = cv2.erode(coarse.astype(np.uint8), _kernel(cfg.core_px)).astype(bool)
-    band = cv2.dilate(coarse.astype(np.uint8), _kernel(cfg.band_px)).astype(bool) & ~core
+    band = cv2.dilate(coarse.astype(np.uint8), _kernel(cfg.band_px)).astype(bool) & ~core & ~outside
     if exclude is not None:
         band &= ~exclude
     edge = _split(score, band, cfg)
@@ -88,20 +90,19 @@ def _greyness(rgb: np.ndarray) -> np.ndarray:
     return grey.astype(np.uint8)
 
 
-def _black(rgb: np.ndarray) -> np.ndarray:
-    return rgb.max(axis=2) < BLACK
-
-
 def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfig()) -> Segmentation:
     """``seg`` with needle and shadow masks redrawn on ``image``'s pixels (full resolution)."""
     masks = dict(seg.masks)
+    if not any(m.any() for m in masks.values()):
+        return seg
+    outside = ~window_mask(image)  # the masks end at the window's rim
     pad = cfg.band_px + 1
     needle = masks["needle"]
     box = _crop(needle, pad)
     if box is not None:
         crop = image[box]
         out = np.zeros_like(needle)
-        out[box] = _redraw(needle[box], _greyness(crop), cfg, exclude=_black(crop))
+        out[box] = _redraw(needle[box], _greyness(crop), cfg, outside[box])
         masks["needle"] = out
     shadow = masks["needle_shadow"]
     box = _crop(shadow, pad)
@@ -109,6 +110,6 @@ def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfi
         crop = image[box]
         darkness = 255 - crop.max(axis=2)
         out = np.zeros_like(shadow)
-        out[box] = _redraw(shadow[box], darkness, cfg, exclude=masks["needle"][box] | _black(crop))
+        out[box] = _redraw(shadow[box], darkness, cfg, outside[box], exclude=masks["needle"][box])
         masks["needle_shadow"] = out
     return Segmentation(masks, dict(seg.confidence), mask_step_px=1.0, refined=True)

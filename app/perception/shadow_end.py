@@ -53,3 +53,4 @@ def light_beyond_end(image: np.ndarray, shadow: MaskFeature, occupied: np.ndarra
     if inside is None or beyond is None or lit is None or lit - inside < 10.0:
         return True
     return beyond >= inside + CUT_SHARE * (lit - inside)
+
