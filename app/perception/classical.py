@@ -28,6 +28,7 @@ class ClassicalParams:
     max_needle_chroma: float = 0.35  # (max - min) / max of a grey pixel
     min_needle_value: float = 30.0  # 8-bit; the dark light probe stays below
     min_needle_blue: float = 0.88  # blue / max(red, green) of steel
+    min_needle_blue_green: float = 0.96  # blue / green of steel
     max_shadow_ratio: float = 0.45  # shadowed / local illumination
     min_lit_value: float = 22.0  # the local illumination must be at least this to see a shadow
     min_shadow_chroma: float = 0.4  # a shadow is darkened red fundus; the light probe is dark grey
@@ -90,9 +91,12 @@ class ClassicalSegmenter:
         across the probe where the probe's shaft crosses it."""
         p = self.p
         low_chroma = chroma < p.max_needle_chroma * value
-        grey = low_chroma & (value > p.min_needle_value)
-        # Steel is neutral to bluish; the pale target and its mark are yellowish (blue-poor).
-        grey &= b.astype(np.float32) >= p.min_needle_blue * cv2.max(r, g).astype(np.float32)
+        bright = low_chroma & (value > p.min_needle_value)
+        # Steel is neutral to bluish; the pale target and its mark are yellowish (blue-poor), and
+        # steel is bluer than green (b/g ≥ ~1.02) where a pale mark next to the tip is not (≲ 0.95).
+        b32 = b.astype(np.float32)
+        steel = (b32 >= p.min_needle_blue * cv2.max(r, g).astype(np.float32)) & (b32 >= p.min_needle_blue_green * g)
+        grey = bright & steel
         grey = cv2.morphologyEx(grey.astype(np.uint8), cv2.MORPH_OPEN, _kernel(3))
         grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, _kernel(7))
         # The probe is unlit: dark grey, below the lit needle, except where its own glow lifts it.
@@ -101,7 +105,8 @@ class ClassicalSegmenter:
         self.probe = None
         if centre is not None and _any_near(grey, centre, self.glare.cut_length_px + 2 * self.glare.max_half_width_px):
             self.probe = probe_end(centre, unlit, self.glare)  # only where its end can touch the needle
-        covered = unlit
+        # What may hide part of the needle: the unlit probe, and a pale target floating in front.
+        covered = unlit | (bright & ~steel)
         if self.probe is not None:
             cut = probe_cut(grey.shape, self.probe, self.glare) > 0
             grey[cut] = 0

@@ -109,3 +109,11 @@ def test_a_thin_dark_crescent_is_not_a_shadow_but_a_wide_dark_bar_is() -> None:
     seg = SEG.segment(img)
     m = seg.masks["needle_shadow"]
     assert m.any() and np.count_nonzero(m & bar) > 0.8 * np.count_nonzero(bar)
+
+
+def test_needle_seen_on_both_sides_of_a_floating_target() -> None:
+    # A pale floating target in front of the needle near its tip: not steel (too little blue),
+    # so not part of the needle, but what hides it; the tip beyond is the needle's.
+    state, frame = _heldout(2580710574)
+    assert state.target_type == "floating"
+    assert _tip_error_px(state, frame) < 8.0
