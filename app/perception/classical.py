@@ -4,6 +4,9 @@ No weights, so it is also the fallback when no YOLO weights are present. The fun
 red and the steel needle grey, so the needle is the large elongated blob of bright low-chroma
 pixels; the shadow is what is much darker than the local illumination (a grey closing of the
 image at 1/8 scale, which fills in anything thinner than ~240 px), inside the lit window.
+The light probe's glowing end and the stub of shaft it lights are grey too: they are found and
+cut (app.perception.glare), and a needle the probe (or a pale floating target) crosses is joined
+across it or carried under it to its tip (app.perception.occluded).
 Work is done at half resolution for speed and the masks are scaled back up.
 """
 
