@@ -50,7 +50,8 @@ def test_kinematics_broadcasts():
     assert np.allclose(np.linalg.norm(tips - RCM, axis=-1), r)
 
 
-inside_points = st.tuples(coords, coords, st.floats(-10.0, 5.0))
+# Corners of that box (5, 5, -10) lie outside the 12 mm sphere: keep the points inside it.
+inside_points = st.tuples(coords, coords, st.floats(-10.0, 5.0)).filter(lambda p: math.hypot(*p) < R - 1e-6)
 
 
 @given(inside_points, inside_points)
