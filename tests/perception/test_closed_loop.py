@@ -38,9 +38,9 @@ def test_classical_perceiver_sees_what_the_oracle_sees() -> None:
     assert np.allclose(f.target_px, g.target_px)  # operator-marked static points
 
 
-# yolo: the two seeds whose episodes touched the retina with the shipped weights: 1826701614 (the
-# light probe's tip was steered as the needle's) and 579362555 (coarse masks put the shadow tip
-# too far beyond the needle tip; perception now pulls it back, the safe side).
+# yolo: the two seeds whose episodes once touched the retina: 1826701614 (the light probe's tip was
+# steered as the needle's; it then landed 1.59 mm off until the masks were refined on the image's
+# pixels) and 579362555 (coarse masks put the shadow tip too far beyond the needle tip).
 YOLO_SEEDS = [episode_seeds(0, 1)[0], episode_seeds(0, 4)[3]]
 
 
@@ -61,14 +61,5 @@ def test_closed_loop_on_images_never_touches_the_retina(perception: str) -> None
         assert not s.state.contact, f"seed {seed}: retina contact with {perception} perception"
         if s.outcome == "landed" and oracle.outcome == "landed":
             landed += 1
-            if perception == "classical":  # yolo: see the xfail below
-                assert _landed_close(s, oracle)
+            assert _landed_close(s, oracle), f"seed {seed}: landed too far from the target with {perception}"
     assert landed >= 1
-
-
-@pytest.mark.xfail(strict=True, reason="issue 5 open: with the shipped YOLO weights the pulled-back shadow tip "
-                   "lands this episode 1.59 mm from the target (oracle 0.72 mm, bound 1.28 mm)")
-def test_yolo_lands_as_close_as_the_oracle() -> None:
-    seed = YOLO_SEEDS[0]
-    s, oracle = _run(seed, "yolo"), _run(seed, "oracle")
-    assert s.outcome == "landed" and _landed_close(s, oracle)
