@@ -30,18 +30,26 @@ def _axis(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.array([x0, y0], float), np.array([vx, vy], float)
 
 
+def _bar_frame(main: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float] | None:
+    """A bar mask's axis: origin, direction, normal, each pixel's position along it, and the
+    half-width (95th percentile across it); None for fewer than 10 pixels."""
+    pts = cv2.findNonZero(main)
+    if pts is None or len(pts) < 10:
+        return None
+    pts = pts.reshape(-1, 2).astype(float)
+    o, d = _axis(pts)
+    n = np.array([-d[1], d[0]])
+    return o, d, n, (pts - o) @ d, float(np.percentile(np.abs((pts - o) @ n), 95))
+
+
 def join_across_probe(main: np.ndarray, grey: np.ndarray, covered: np.ndarray,
                       p: JoinParams = JoinParams()) -> np.ndarray:
     """``main`` (a uint8 bar mask) with the parts of ``grey`` that continue it across a gap
     that ``covered`` (bool: where the probe hides what lies behind) explains, bridged."""
-    pts = cv2.findNonZero(main)
-    if pts is None or len(pts) < 10:
+    frame = _bar_frame(main)
+    if frame is None:
         return main
-    pts = pts.reshape(-1, 2).astype(float)
-    o, d = _axis(pts)
-    n = np.array([-d[1], d[0]])
-    s = (pts - o) @ d
-    half_w = float(np.percentile(np.abs((pts - o) @ n), 95))
+    o, d, n, s, half_w = frame
     lo, hi = float(s.min()), float(s.max())
     rest = cv2.subtract(grey, main)
     contours, _ = cv2.findContours(rest, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
@@ -111,14 +119,10 @@ def extend_under_probe(main: np.ndarray, cut: np.ndarray, value: np.ndarray, lig
     along the bar is the guess with the least worst error. The bar is drawn to that point plus
     ``end_offset`` half-widths (the round end a visible tip would show, which mask → feature
     steps back from)."""
-    pts = cv2.findNonZero(main)
-    if pts is None or len(pts) < 10:
+    frame = _bar_frame(main)
+    if frame is None:
         return main
-    pts = pts.reshape(-1, 2).astype(float)
-    o, d = _axis(pts)
-    n = np.array([-d[1], d[0]])
-    s = (pts - o) @ d
-    half_w = float(np.percentile(np.abs((pts - o) @ n), 95))
+    o, d, n, s, half_w = frame
     h, w = main.shape
     steps = np.arange(1.0, max_px)
 
