@@ -42,8 +42,8 @@ def _kernel(radius_px: int) -> np.ndarray:
 
 
 def _split(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.ndarray | None:
-    """Pixels of ``band`` whose uint8 ``score`` is above the band's Otsu threshold; None if the
-    band does not hold two clearly different classes."""
+    """Pixels of ``band`` whose uint8 ``score`` is above half-way between the medians of the two
+    classes Otsu splits the band into; None if they are not clearly different."""
     values = score[band]
     if values.size < cfg.min_band_pixels:
         return None
