@@ -15,10 +15,7 @@ Rules, in order, each stated in the decision's explanation:
 2. the worst-case descent of the command (the robot may overshoot by ``STEP_OVERSHOOT``) would cross
    the floor: its descending part is shrunk to what fits (only when the controller tells the
    needle's elevation; without it rule 1 alone applies, so "paper" is never slowed);
-3. the shadow vanished while the tip was near the floor: no descent until it is seen again;
-4. the shadow was lost (anywhere): the worst-case descent since has used up the room the last
-   reading left above the floor: no descent until it is seen again (a shadow the image stopped
-   showing let "paper" creep 540 steps down to the retina with classical perception, seed 161576974).
+3. the shadow vanished while the tip was near the floor: no descent until it is seen again.
 A non-descending command (retreat, rotation up, a stop, the landing) always passes unchanged.
 """
 
@@ -69,8 +66,6 @@ class RetinaGuard(ControllerWrapper):
         self.inner.reset()
         self.noise.reset()
         self._near_lost = 0  # frames since a shadow near the floor vanished (0: none)
-        self._blind_room_mm: float | None = None  # room above the floor at the last shadow reading
-        self.blind_drop_mm = 0.0  # worst-case descent commanded since then
         self.interventions = 0
 
     def _k_high(self, f: Features) -> tuple[float, SafetyModel | None]:
@@ -98,19 +93,11 @@ class RetinaGuard(ControllerWrapper):
                 self._near_lost += 1
                 if self._near_lost > LOST_MEMORY_FRAMES:
                     self._near_lost = 0
-            if not (dr_down or dv_down):
-                return d
-            self.blind_drop_mm += self._worst_drop_mm(dr_down, dv_down, model)
-            if self._near_lost:
+            if self._near_lost and (dr_down or dv_down):
                 return self._block(d, 0.0, "the needle shadow vanished next to the tip near the retina", {})
-            if self._blind_room_mm is not None and self.blind_drop_mm > self._blind_room_mm:
-                return self._block(d, 0.0, f"no needle shadow since the tip was last seen {self._blind_room_mm:.2f} mm "
-                                           "above the floor, and descents since could have used that up",
-                                   {"guard_blind_drop_mm": self.blind_drop_mm})
             return d
         gap_low_px = reading.gap_px - Z_FRAME * sigma_px
         h_low_mm = gap_low_px / k_hi
-        self._blind_room_mm, self.blind_drop_mm = max(h_low_mm - floor_mm, 0.0), 0.0
         self._near_lost = 1 if h_low_mm <= NEAR_FLOORS * floor_mm else 0
         if not (dr_down or dv_down):
             return d
@@ -129,20 +116,14 @@ class RetinaGuard(ControllerWrapper):
             return d
         # Worst-case descent: the insertion at the steepest rate the controller allows for, the
         # rotation about the longest lever (the whole displacement taken as toward the retina).
-        drop_mm = self._worst_drop_mm(dr_down, dv_down, model)
+        lever_mm = model.lever_mm_high if model.lever_mm_high is not None else MAX_REACH_MM
+        drop_mm = (1.0 + STEP_OVERSHOOT) * (dr_down * model.descent_per_mm_high + math.radians(dv_down) * lever_mm)
         room_mm = h_low_mm - floor_mm
         if drop_mm <= room_mm:
             return d
         return self._block(d, max(room_mm, 0.0) / drop_mm,
                            f"a full step could drop the tip {drop_mm:.2f} mm with only {room_mm:.2f} mm to spare",
                            {**numbers, "guard_drop_mm": drop_mm})
-
-    @staticmethod
-    def _worst_drop_mm(dr_down: float, dv_down: float, model: SafetyModel | None) -> float:
-        """The most a command's descending part can lower the needle (robot overshoot included)."""
-        descent = model.descent_per_mm_high if model is not None and model.descent_per_mm_high is not None else 1.0
-        lever_mm = model.lever_mm_high if model is not None and model.lever_mm_high is not None else MAX_REACH_MM
-        return (1.0 + STEP_OVERSHOOT) * (dr_down * descent + math.radians(dv_down) * lever_mm)
 
     def _block(self, d: Decision, fraction: float, why: str, numbers: dict[str, float]) -> Decision:
         """Shrink the descending part of the command to ``fraction`` (0: none); the rest passes."""

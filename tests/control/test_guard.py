@@ -111,22 +111,6 @@ def test_worst_case_step_is_shrunk_to_what_fits():
     assert "shrinking the descent" in d.explanation
 
 
-def test_descents_after_the_shadow_is_lost_stop_where_the_last_reading_ran_out():
-    fresh = guarded(INSERT)
-    assert all(fresh.decide(frame(None)).command.dr_mm > 0 for _ in range(200))  # never seen: shadow enabling
-    g = guarded(INSERT)
-    g.decide(frame(20 * FLOOR_PX))  # last seen ~20 floors up (the prior gain): room for some descent
-    room_mm = 20 * (CFG.needle_radius_mm + MARGIN_MM) - (CFG.needle_radius_mm + MARGIN_MM)
-    worst_mm = 1.5 * (0.167 + np.radians(0.2) * 24.0)  # insertion at 1 mm/mm, rotation about 24 mm, +50 %
-    passed = 0
-    while (d := g.decide(frame(None))).command.dr_mm > 0:
-        passed += 1
-    assert passed == int(room_mm // worst_mm)
-    assert d.command.dv_deg == 0.0 and "no needle shadow since" in d.explanation
-    assert g.decide(frame(None)).command.dr_mm == 0.0  # still held
-    assert g.decide(frame(20 * FLOOR_PX)).command.dr_mm > 0  # seen again: free
-
-
 def test_both_controllers_come_guarded():
     for name in ("paper", "eyels+"):
         ctl = make_controller(name)
