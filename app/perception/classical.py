@@ -21,6 +21,7 @@ import numpy as np
 from app.perception.glare import GlareParams, ProbeEnd, glow_centre, probe_cut, probe_end
 from app.perception.occluded import JoinParams, extend_under_probe, join_across_probe
 from app.perception.segmentation import Segmentation
+from app.perception.window import bright_hull
 
 WORK_PX = 512  # processing width
 TINY_DIV = 4  # the illumination and the window are estimated at WORK_PX / TINY_DIV
@@ -155,11 +156,9 @@ class ClassicalSegmenter:
     def _window(tiny: np.ndarray, shape_hw: tuple[int, int]) -> np.ndarray:
         """The microscope's round window: the convex hull of what is not black, a little eroded
         (found on the 1/8-scale image, where it costs little)."""
-        bright = (cv2.GaussianBlur(tiny, (0, 0), 1.5) > 12).astype(np.uint8)
-        contours, _ = cv2.findContours(bright, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-        window = np.zeros_like(bright)
-        if contours:
-            hull = cv2.convexHull(np.concatenate(contours))
+        window = np.zeros(tiny.shape, np.uint8)
+        hull = bright_hull(tiny, blur_sigma_px=1.5)
+        if hull is not None:
             cv2.fillConvexPoly(window, hull, 1)
         window = cv2.resize(window, shape_hw[::-1], interpolation=cv2.INTER_NEAREST)
         return cv2.erode(window, _kernel(9)).astype(bool)

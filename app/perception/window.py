@@ -14,6 +14,16 @@ SMALL_PX = 256  # width of the copy the window is found on
 BLACK = 12  # 8-bit value (averaged over a small-copy pixel) below which a pixel shows nothing
 
 
+def bright_hull(small_value: np.ndarray, blur_sigma_px: float = 0.0) -> np.ndarray | None:
+    """The window on a small brightness image: the convex hull (int points, its px) of what is
+    brighter than ``BLACK``, after an optional blur; None if nothing is."""
+    if blur_sigma_px > 0.0:
+        small_value = cv2.GaussianBlur(small_value, (0, 0), blur_sigma_px)
+    contours, _ = cv2.findContours((small_value > BLACK).astype(np.uint8), cv2.RETR_EXTERNAL,
+                                   cv2.CHAIN_APPROX_SIMPLE)
+    return cv2.convexHull(np.concatenate(contours)) if contours else None
+
+
 def window_mask(image: np.ndarray, erode_px: int = 0) -> np.ndarray:
     """(H, W) bool: inside the window, ``erode_px`` in from its rim (all True if nothing is black)."""
     h, w = image.shape[:2]
@@ -21,12 +31,11 @@ def window_mask(image: np.ndarray, erode_px: int = 0) -> np.ndarray:
     small = cv2.resize(image, small_hw[::-1], interpolation=cv2.INTER_AREA)  # then the channel max: cheap
     if small.ndim == 3:
         small = small.max(axis=2)
-    bright = (small > BLACK).astype(np.uint8)  # INTER_AREA has averaged the sensor noise away
-    contours, _ = cv2.findContours(bright, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-    if not contours:
+    found = bright_hull(small)  # no blur: INTER_AREA has averaged the sensor noise away
+    if found is None:
         return np.zeros((h, w), bool)
     f = w / SMALL_PX
-    hull = (cv2.convexHull(np.concatenate(contours)).astype(np.float64) + 0.5) * f - 0.5  # pixel centres
+    hull = (found.astype(np.float64) + 0.5) * f - 0.5  # pixel centres
     out = np.zeros((h, w), np.uint8)
     cv2.fillConvexPoly(out, np.round(hull).astype(np.int32), 1)
     if erode_px > 0:
