@@ -47,7 +47,7 @@ class ExtractConfig:
     # Where the cap is looked for: a shadow end less occluded than this must show it to be the tip.
     cut_end_share: float = 0.3
     shadow_pull_per_step: float = 2.0  # coarse masks: shadow tip pulled toward the needle tip, per mask step
-    unknown_mask_step_px: float = 4.0  # a segmenter that does not say (YOLO here predicts at 256 of 1024 px)
+    unknown_mask_step_px: float = 4.0  # a segmenter that does not say (YOLO's masks unrefined: 320 of 1024 px)
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
     check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip

@@ -74,7 +74,7 @@ def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: n
     out = core | edge
     # Keep what touches the coarse mask: a band pixel alone beyond it (a vessel, the window's
     # rim) is not this class.
-    n, labels = cv2.connectedComponents(out.astype(np.uint8), connectivity=8)
+    _, labels = cv2.connectedComponents(out.astype(np.uint8), connectivity=8)
     keep = np.unique(labels[coarse & out])
     return np.isin(labels, keep[keep > 0])
 
