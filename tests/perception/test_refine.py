@@ -25,6 +25,10 @@ def _coarse(mask: np.ndarray) -> np.ndarray:
     return cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR) > 0.5
 
 
+def _coarse_seg(fr) -> Segmentation:
+    return Segmentation({c: _coarse(fr.masks[c]) for c in SEG_CLASSES}, {c: 0.9 for c in SEG_CLASSES})
+
+
 @pytest.fixture(scope="module")
 def frames():
     """Renders from the approach phases where the gap is a few cells: the needle near its shadow."""
@@ -39,7 +43,7 @@ def frames():
 def _tip_errors(frames, redraw: bool) -> tuple[list[float], list[float]]:
     needle, shadow = [], []
     for state, fr in frames:
-        seg = Segmentation({c: _coarse(fr.masks[c]) for c in SEG_CLASSES}, {c: 0.9 for c in SEG_CLASSES})
+        seg = _coarse_seg(fr)
         if redraw:
             seg = refine(seg, fr.image)
             assert seg.mask_step_px == 1.0 and seg.refined
@@ -61,7 +65,7 @@ def test_tips_from_refined_masks_are_where_the_coarse_cells_cannot_say(frames) -
 
 def test_refined_masks_stay_inside_the_window(frames) -> None:
     for _, fr in frames:
-        seg = Segmentation({c: _coarse(fr.masks[c]) for c in SEG_CLASSES}, {c: 0.9 for c in SEG_CLASSES})
+        seg = _coarse_seg(fr)
         fine = refine(seg, fr.image)
         labelled = np.zeros(fr.image.shape[:2], np.uint8)
         for m in fr.masks.values():
