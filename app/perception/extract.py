@@ -98,13 +98,22 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
     return needle, shadow
 
 
+def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
+                   trocar_px: np.ndarray | None = None, cfg: ExtractConfig = ExtractConfig(),
+                   prior: Line2D | None = None, image: np.ndarray | None = None,
+                   ) -> tuple[MaskFeature | None, Features]:
+    """One frame's :class:`Features`, and the needle they were taken from (its unconstrained
+    line is what the trocar estimator needs)."""
+    cfg = config_for(seg, cfg)
+    needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
+    return needle, assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg))
+
+
 def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
                                trocar_px: np.ndarray | None = None,
                                cfg: ExtractConfig = ExtractConfig(), prior: Line2D | None = None,
                                image: np.ndarray | None = None) -> Features:
-    cfg = config_for(seg, cfg)
-    needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
-    return assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg))
+    return frame_features(seg, kps, target_type, trocar_px, cfg, prior, image)[1]
 
 
 def config_for(seg: Segmentation, cfg: ExtractConfig = ExtractConfig()) -> ExtractConfig:

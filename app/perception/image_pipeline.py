@@ -14,13 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.perception.extract import (
-    ExtractConfig,
-    assemble,
-    config_for,
-    extract_needle_and_shadow,
-    shadow_pull_px,
-)
+from app.perception.extract import ExtractConfig, frame_features
 from app.perception.features import Features, Line2D
 from app.perception.segmentation import Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
@@ -87,14 +81,11 @@ class ImagePerception:
         t1 = time.perf_counter()
         seg = self.segmenter.segment(frame.image, frame.masks)
         t2 = time.perf_counter()
-        kps = frame.keypoints
-        cfg = config_for(seg, self.cfg)
-        needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, self.needle.last,
-                                                   frame.image)
+        needle, f = frame_features(seg, frame.keypoints, state.target_type, trocar_px, self.cfg, self.needle.last,
+                                   frame.image)
         # The trocar estimator must see the line as the mask gives it, not one already forced
         # through its own estimate.
         self.free_needle_line = None if needle is None else needle.free_line or needle.line
-        f = assemble(needle, shadow, kps, state.target_type, cfg, shadow_pull_px(seg, cfg))
         if self.smooth:
             n_tip, n_line = self.needle.update(f.needle_tip_px, f.needle_line)
             s_tip, s_line = self.shadow.update(f.needle_shadow_tip_px, f.needle_shadow_line)
