@@ -9,6 +9,7 @@ import warnings
 from app.perception.feat_eval import FeatureEvaluator
 from app.perception.heldout import default_training_sets, heldout_frames, manifest_seeds
 from app.perception.segmentation import SEGMENTERS, make_segmenter
+from app.sim.approach import PHASES
 
 
 def add_heldout_args(p: argparse.ArgumentParser) -> None:
@@ -16,6 +17,7 @@ def add_heldout_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=9001, help="held-out set seed (default 9001)")
     p.add_argument("--fundus", metavar="PATH", help="fundus photograph for every held-out image")
     p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-p.pt)")
+    p.add_argument("--phase", choices=PHASES, help="place every needle for this approach phase (default: all, mixed)")
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -28,7 +30,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
 def heldout_from_args(args: argparse.Namespace):
     """Held-out frames whose scenario seeds never occur in any dataset under datasets/."""
     exclude = manifest_seeds(default_training_sets())
-    return heldout_frames(args.n, args.seed, args.fundus, exclude)
+    return heldout_frames(args.n, args.seed, args.fundus, exclude, phase=args.phase)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -40,7 +42,8 @@ def run(args: argparse.Namespace) -> int:
     ev = FeatureEvaluator(seg)
     for smp in frames:
         ev.add(smp)
-    print(f"feat-eval: segmenter {seg.name}, {args.n} held-out renders (seed {args.seed}"
-          f"{', fundus ' + args.fundus if args.fundus else ''}) in {time.perf_counter() - t0:.0f} s")
+    where = "".join(f", {k} {v}" for k, v in (("fundus", args.fundus), ("phase", args.phase)) if v)
+    print(f"feat-eval: segmenter {seg.name}, {args.n} held-out renders (seed {args.seed}{where})"
+          f" in {time.perf_counter() - t0:.0f} s")
     print(ev.report())
     return 0

@@ -12,9 +12,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.perception.extract import ExtractConfig, features_from_segmentation, line_angle_deg
+from app.perception.features import Features
 from app.perception.heldout import HeldOut
 from app.perception.oracle import oracle_features
 from app.perception.segmentation import Segmenter
+
+NEAR_GAP_PX = 40.0  # a true tip–shadow gap this small: the last ~1.5 mm, where the retina guard acts
 
 
 def _q(a: list[float], p: float) -> float:
@@ -53,6 +56,8 @@ class FeatureEvaluator:
         self.cfg = cfg or ExtractConfig()  # the closed loop's settings unless told otherwise
         self.stats = {"needle": StreamStats(), "needle_shadow": StreamStats()}
         self.mask_iou: dict[str, list[float]] = {"needle": [], "needle_shadow": []}
+        self.gap_excess_px: list[float] = []  # measured − true tip–shadow gap, true gap ≤ NEAR_GAP_PX
+        self.hidden_gap_excess_px: list[float] = []  # ... with the shadow tip under the needle
 
     def add(self, smp: HeldOut) -> None:
         seg = self.segmenter.segment(smp.frame.image, smp.frame.masks)
@@ -64,6 +69,7 @@ class FeatureEvaluator:
         kps = smp.frame.keypoints
         f = features_from_segmentation(seg, kps, smp.state.target_type, cfg=self.cfg, image=smp.frame.image)
         truth = oracle_features(smp.state)
+        self._add_gap(f, truth, kps["needle_shadow_tip"].visible)
         for name, tip, line, tip_t, line_t, in_image in (
             ("needle", f.needle_tip_px, f.needle_line, truth.needle_tip_px, truth.needle_line, True),
             ("needle_shadow", f.needle_shadow_tip_px, f.needle_shadow_line, truth.needle_shadow_tip_px,
@@ -88,6 +94,22 @@ class FeatureEvaluator:
             if line_t is not None and line is not None:
                 st.angle_err_deg.append(line_angle_deg(line, line_t))
 
+    def _add_gap(self, f: Features, truth: Features, shadow_in_image: bool) -> None:
+        """How much longer than the truth the gap reads near the retina: what the retina guard must
+        allow for. Shadow tips hidden under the needle are kept apart: a tip reported there is inferred."""
+        tips = (f.needle_tip_px, f.needle_shadow_tip_px, truth.needle_tip_px, truth.needle_shadow_tip_px)
+        if any(t is None for t in tips):
+            return
+        true_px = float(np.linalg.norm(tips[2] - tips[3]))
+        if true_px <= NEAR_GAP_PX:
+            excess = float(np.linalg.norm(tips[0] - tips[1])) - true_px
+            (self.gap_excess_px if shadow_in_image else self.hidden_gap_excess_px).append(excess)
+
+    @staticmethod
+    def gap_summary(a: list[float]) -> dict[str, float]:
+        return {"n": float(len(a)), "median_px": _q(a, 50), "p95_px": _q(a, 95), "p99_px": _q(a, 99),
+                "max_px": max(a) if a else float("nan")}
+
     def report(self) -> str:
         rows = [f"{'stream':<14} {'n':>4} {'tip med':>8} {'tip p95':>8} {'ang med':>8} {'ang p95':>8} "
                 f"{'recall':>7} {'false':>6} {'mask IoU':>8} | {'hidden':>6} {'said so':>7} {'tip med':>8}"]
@@ -99,6 +121,11 @@ class FeatureEvaluator:
             rows.append(f"{name:<14} {int(s['n']):>4} {s['tip_median_px']:8.2f} {s['tip_p95_px']:8.2f} "
                         f"{s['angle_median_deg']:8.2f} {s['angle_p95_deg']:8.2f} {s['recall']:7.3f} "
                         f"{s['false_rate']:6.3f} {iou:8.3f} | {hidden}")
+        for what, a in (("in view", self.gap_excess_px), ("hidden", self.hidden_gap_excess_px)):
+            g = self.gap_summary(a)
+            rows.append(f"gap excess, shadow tip {what} (measured − true, true gap ≤ {NEAR_GAP_PX:.0f} px): "
+                        f"n {int(g['n'])}, median {g['median_px']:.2f}, p95 {g['p95_px']:.2f}, "
+                        f"p99 {g['p99_px']:.2f}, max {g['max_px']:.2f} px")
         return "\n".join(rows) + (
             "\n(tip errors px at full resolution, angles deg, over frames whose tip is in the image; recall: found"
             " when it is; false: found when there is no tip in view; mask IoU median over frames with the class;"

@@ -12,7 +12,7 @@ import numpy as np
 
 from app.config import LightConfig, ScenarioConfig
 from app.errors import UserError
-from app.sim.approach import sample_approach_state
+from app.sim.approach import PHASES, sample_approach_state
 from app.sim.dataset import scenario_seed
 from app.sim.render import MicroscopeFrame, Randomization, Renderer
 from app.sim.sampling import sample_scenario
@@ -43,10 +43,14 @@ def default_training_sets() -> list[Path]:
 
 
 def heldout_frames(n: int, seed: int, fundus_path: str | None = None,
-                   exclude_seeds: set[int] | None = None, randomize: bool = True) -> Iterator[HeldOut]:
-    """``n`` randomised renders at full resolution, skipping any scenario seed in ``exclude_seeds``."""
+                   exclude_seeds: set[int] | None = None, randomize: bool = True,
+                   phase: str | None = None) -> Iterator[HeldOut]:
+    """``n`` randomised renders at full resolution, skipping any scenario seed in ``exclude_seeds``;
+    every needle placed for ``phase`` (one of :data:`~app.sim.approach.PHASES`) when given."""
     if n < 1:
         raise UserError(f"--n: {n} (allowed: at least 1)")
+    if phase is not None and phase not in PHASES:
+        raise UserError(f"--phase: {phase!r} (allowed: {', '.join(PHASES)})")
     if fundus_path is not None and not Path(fundus_path).is_file():
         raise UserError(f"--fundus: {fundus_path} is not a file (give a PNG/JPEG fundus photograph)")
     exclude = exclude_seeds or set()
@@ -59,7 +63,7 @@ def heldout_frames(n: int, seed: int, fundus_path: str | None = None,
             continue
         rng = np.random.default_rng([s, 1])
         base = ScenarioConfig(light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
-        state, phase = sample_approach_state(reset(sample_scenario(s, base)), rng)
+        state, drawn = sample_approach_state(reset(sample_scenario(s, base)), rng, phase)
         frame = renderer.render(state, rng, fundus_path=fundus_path)
         made += 1
-        yield HeldOut(s, phase, state, frame)
+        yield HeldOut(s, drawn, state, frame)

@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
+from app.errors import UserError
+from app.perception.classical import ClassicalSegmenter
 from app.perception.feat_eval import FeatureEvaluator
 from app.perception.heldout import heldout_frames
 from app.perception.segmentation import OracleSegmenter, Segmentation
@@ -32,3 +35,24 @@ def test_tips_and_lines_from_oracle_masks() -> None:
     st = fine.stats["needle_shadow"]
     assert st.hidden > 0 and st.truth_visible + st.hidden + st.absent == 120
     assert np.isfinite(shadow["tip_p95_px"])
+
+
+def test_gap_excess_near_the_retina_is_measured_and_covered() -> None:
+    # The retina guard takes a segmenter's declared gap excess off the gap; it must cover what the
+    # segmenter really does near the retina (most of the time: the figure is a p95).
+    frames = list(heldout_frames(150, 4243, phase="near_shadow"))
+    assert sum(smp.phase == "near_shadow" for smp in frames) >= 140
+    oracle, classical = FeatureEvaluator(OracleSegmenter()), FeatureEvaluator(ClassicalSegmenter())
+    for smp in frames:
+        oracle.add(smp)
+        classical.add(smp)
+    truth = oracle.gap_summary(oracle.gap_excess_px)
+    assert truth["n"] >= 30 and abs(truth["median_px"]) < 1.5
+    seen = classical.gap_summary(classical.gap_excess_px)
+    assert seen["n"] >= 30 and np.percentile(classical.gap_excess_px, 90) <= ClassicalSegmenter.gap_excess_px
+    assert OracleSegmenter.gap_excess_px == 0.0
+
+
+def test_unknown_phase_is_refused() -> None:
+    with pytest.raises(UserError, match="--phase"):
+        next(heldout_frames(1, 0, phase="sideways"))
