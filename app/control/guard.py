@@ -4,10 +4,13 @@ Its one job: never let a motion through that could bring the needle to the retin
 same image features as the controller and keeps its own, deliberately simple, evidence:
 
 - the tip–shadow gap of this frame minus ``Z_FRAME`` times the image noise it measures itself
-  (:mod:`app.control.gap`), with no filtering that could lag behind a descending tip;
+  (:mod:`app.control.gap`), with no filtering that could lag behind a descending tip, and, with a
+  measured gain, minus the perception's calibrated excess (``Features.gap_excess_px``): a bias that
+  no frame-to-frame noise shows;
 - a gap-per-height gain ``k``: the controller's upper confidence bound when it has measured one
-  (``safety_model()``), else a fixed, calibrated upper bound (``PRIOR_K_PX_PER_MM``, the steepest
-  light ray the trocar geometry allows), which makes its floor (~14 px) the paper's σ_app rule.
+  (``safety_model()``) from a perception whose gap is nearly unbiased, else a fixed, calibrated
+  upper bound (``PRIOR_K_PX_PER_MM``, the steepest light ray the trocar geometry allows), which
+  makes its floor (~14 px) the paper's σ_app rule.
 
 Rules, in order, each stated in the decision's explanation:
 1. the conservative height is at the floor (needle radius + margin): a descending command becomes
@@ -30,7 +33,11 @@ from app.control.gap import GapNoise, read_gap
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
-PRIOR_K_PX_PER_MM = 40.0  # gap px per mm of tip height: above what the light geometry can give
+# Gap px per mm of tip height, above what the light geometry can give: the light is placed at an
+# incidence tan ≤ 0.45 (app.sim.sampling), ~24 px/mm. At the floor (0.35 mm) the difference leaves
+# ~5 px for a gap that image perception reads too long (Features.gap_excess_px).
+PRIOR_K_PX_PER_MM = 40.0
+MAX_EXCESS_FOR_GAIN_PX = 1.0  # a perception's gap excess (px) above which no measured gain is used
 MARGIN_MM = 0.03  # kept between the needle's surface and the retina by the guard alone
 Z_FRAME = 3.0  # noise standard deviations taken off one frame's gap
 STEP_OVERSHOOT = 0.5  # the robot may move this much more than commanded
@@ -53,6 +60,10 @@ def _descending(cmd: NeedleCommand) -> tuple[float, float]:
     return max(cmd.dr_mm, 0.0), max(-cmd.dv_deg, 0.0)
 
 
+def _excess_words(excess_px: float) -> str:
+    return f", up to {excess_px:.1f} px too long as perceived" if excess_px > 0 else ""
+
+
 class RetinaGuard(ControllerWrapper):
     """Has the last word on every command of the controller it wraps."""
 
@@ -68,11 +79,19 @@ class RetinaGuard(ControllerWrapper):
         self._near_lost = 0  # frames since a shadow near the floor vanished (0: none)
         self.interventions = 0
 
-    def _k_high(self, f: Features) -> tuple[float, SafetyModel | None]:
+    def _k_high(self, f: Features) -> tuple[float, SafetyModel | None, bool]:
+        """The gain bound, the controller's safety model, and whether the measured gain is used.
+
+        A gain is measured from how the gap changes over a few small moves (a few px). A gap that
+        may read several px long, and longer the shorter it is, bends that slope: with the YOLO
+        masks eyels+ measured 8 px/mm where the truth was 20, and touched the retina. So a measured
+        gain is used only from a perception whose gap excess is within ``MAX_EXCESS_FOR_GAIN_PX``.
+        """
         model_of = getattr(self.inner, "safety_model", None)
         model = model_of(f) if callable(model_of) else None
         k = model.k_high_px_per_mm if model is not None else None
-        return (k if k is not None and k > 0 else PRIOR_K_PX_PER_MM), model
+        measured = k is not None and k > 0 and f.gap_excess_px <= MAX_EXCESS_FOR_GAIN_PX
+        return (k if measured else PRIOR_K_PX_PER_MM), model, measured
 
     def decide(self, f: Features) -> Decision:
         d = self._check(f, self.inner.decide(f))
@@ -86,7 +105,7 @@ class RetinaGuard(ControllerWrapper):
         reading = read_gap(f)
         sigma_px = self.noise.update(reading) if reading is not None else self.noise.sigma_px
         dr_down, dv_down = _descending(d.command)
-        k_hi, model = self._k_high(f)
+        k_hi, model, measured = self._k_high(f)
         floor_mm = c.needle_radius_mm + MARGIN_MM
         if reading is None:
             if self._near_lost:
@@ -96,13 +115,18 @@ class RetinaGuard(ControllerWrapper):
             if self._near_lost and (dr_down or dv_down):
                 return self._block(d, 0.0, "the needle shadow vanished next to the tip near the retina", {})
             return d
-        gap_low_px = reading.gap_px - Z_FRAME * sigma_px
+        # A measured gain is the gain and its error bars, with no slack for a gap that reads long:
+        # the perception's calibrated excess comes off the gap. The prior has that slack built in
+        # (see PRIOR_K_PX_PER_MM), so the paper's σ_app rule stands as it is.
+        excess_px = f.gap_excess_px if measured else 0.0
+        gap_low_px = reading.gap_px - Z_FRAME * sigma_px - excess_px
         h_low_mm = gap_low_px / k_hi
         self._near_lost = 1 if h_low_mm <= NEAR_FLOORS * floor_mm else 0
         if not (dr_down or dv_down):
             return d
         numbers = {"guard_gap_low_px": gap_low_px, "guard_sigma_px": sigma_px, "guard_k_high_px_per_mm": k_hi,
-                   "guard_h_low_mm": h_low_mm}
+                   "guard_h_low_mm": h_low_mm, "guard_gap_excess_px": excess_px,
+                   "guard_measured_gain": float(measured)}
         if h_low_mm <= floor_mm:
             self.interventions += 1
             cmd = NeedleCommand(-0.5 * c.step_r_mm, 0.0, 0.5 * c.step_v_deg)
@@ -110,7 +134,8 @@ class RetinaGuard(ControllerWrapper):
                            numbers={**d.numbers, **numbers},
                            explanation=(f"Retina guard: the needle may be only {h_low_mm - c.needle_radius_mm:.2f} mm "
                                         f"clear of the retina (tip–shadow gap {reading.gap_px:.1f} px, image noise "
-                                        f"{sigma_px:.1f} px, at most {k_hi:.0f} px per mm): backing off instead of "
+                                        f"{sigma_px:.1f} px{_excess_words(excess_px)}, at most {k_hi:.0f} px per mm): "
+                                        f"backing off instead of "
                                         f"'{d.explanation}'"))
         if model is None or model.descent_per_mm_high is None:
             return d

@@ -83,6 +83,9 @@ def _inscribed_radius(filled: np.ndarray, contour: np.ndarray) -> float:
 
 class ClassicalSegmenter:
     name = "classical"
+    # p95 of the near-retina gap excess with the shadow tip in view: 2.81 px (n 349;
+    # `eyels feat-eval --n 1000 --seed 9003 --phase near_shadow --segmenter classical`).
+    gap_excess_px = 3.0
 
     def __init__(self, params: ClassicalParams = ClassicalParams(), glare: GlareParams | None = None,
                  join: JoinParams | None = None) -> None:

@@ -68,6 +68,10 @@ class Features:
     needle_trocar_px: np.ndarray | None = None
     target_type: str = "retinal"  # known to the operator who placed the target
     confidence: dict[str, float] = field(default_factory=dict)
+    # How much longer than the truth this perception may read the tip–shadow gap near the retina
+    # (px): a calibrated bound from its segmenter (0 for ground truth), which the retina guard
+    # takes off the gap. Frame-to-frame noise is measured online; this bias is not visible there.
+    gap_excess_px: float = 0.0
 
     def with_trocar(self, trocar_px: np.ndarray | None) -> Features:
         """This frame with the trocar estimate filled in.
@@ -106,4 +110,5 @@ class Features:
             "needle_trocar_px": pt(self.needle_trocar_px),
             "target_type": self.target_type,
             "confidence": {k: round(v, 4) for k, v in self.confidence.items()},
+            "gap_excess_px": self.gap_excess_px,
         }

@@ -93,6 +93,7 @@ class ImagePerception:
                         needle_shadow_tip_px=s_tip, needle_shadow_line=s_line)
         else:
             self.needle.last = f.needle_line
+        f = replace(f, gap_excess_px=self.segmenter.gap_excess_px)
         t3 = time.perf_counter()
         self.last_frame = frame
         self.last_masks = seg.masks

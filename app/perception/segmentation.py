@@ -42,6 +42,9 @@ class Segmentation:
 
 class Segmenter(Protocol):
     name: str
+    # How much longer than the truth the tip–shadow gap from its masks may read near the retina
+    # (px, calibrated: ``eyels feat-eval --phase near_shadow``); see Features.gap_excess_px.
+    gap_excess_px: float
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         """``image``: (H, W, 3) uint8 RGB. ``truth``: ground-truth masks (read by the oracle only)."""
@@ -52,6 +55,7 @@ class OracleSegmenter:
     """The renderer's own masks: an upper bound for the mask → feature step."""
 
     name = "oracle"
+    gap_excess_px = 0.0
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         if truth is None:

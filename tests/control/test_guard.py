@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -109,6 +111,27 @@ def test_worst_case_step_is_shrunk_to_what_fits():
     assert 0 < d.command.dr_mm < 0.167
     assert d.command.dr_mm * 0.9 * 1.5 == pytest.approx(room, rel=1e-6)
     assert "shrinking the descent" in d.explanation
+
+
+def test_a_gap_that_may_read_long_is_shortened_or_voids_the_measured_gain():
+    model = SafetyModel(k_high_px_per_mm=20.0, descent_per_mm_high=0.9, lever_mm_high=15.0)
+    cmd = NeedleCommand(0.167, 0.0, 0.0)
+    # 9 px at a measured 20 px/mm: 0.1 mm of room. A gap that may read 0.8 px long leaves less.
+    exact = guarded(cmd, model).decide(frame(9.0))
+    slight = guarded(cmd, model).decide(replace(frame(9.0), gap_excess_px=0.8))
+    assert 0 < slight.command.dr_mm < exact.command.dr_mm
+    assert slight.numbers["guard_gap_excess_px"] == 0.8 and slight.numbers["guard_measured_gain"] == 1.0
+    # 20 px passes by the measured gain (1 mm). From a perception whose gap may read 6 px long, the
+    # measured gain is not used: the prior's 0.5 mm leaves room for a part of the step only.
+    assert guarded(cmd, model).decide(frame(20.0)).command == cmd
+    d = guarded(cmd, model).decide(replace(frame(20.0), gap_excess_px=6.0))
+    assert 0 < d.command.dr_mm < cmd.dr_mm
+    assert d.numbers["guard_measured_gain"] == 0.0 and d.numbers["guard_k_high_px_per_mm"] == PRIOR_K_PX_PER_MM
+    # At the floor the backing-off explanation names the excess it allowed for.
+    low = guarded(INSERT, model).decide(replace(frame(7.5), gap_excess_px=0.8))
+    assert low.phase == "safety" and "too long as perceived" in low.explanation
+    # The paper's σ_app rule (the prior) is not moved by it: the slack is built into the prior.
+    assert guarded(INSERT).decide(replace(frame(1.2 * FLOOR_PX), gap_excess_px=6.0)).phase == "insertion"
 
 
 def test_both_controllers_come_guarded():
