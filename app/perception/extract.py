@@ -91,11 +91,21 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
         shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
                                    seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
                                    cfg.shadow_end_offset, occluder, cfg.shadow_window_widths,
-                                   cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0)
+                                   cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0,
+                                   tip_ray=light_ray(needle, light_tip_px))
         if shadow is not None and image is not None and cfg.check_light_beyond:
             occupied = mask | seg.masks["needle_shadow"]
             shadow = shadow if light_beyond_end(image, shadow, occupied) else None
     return needle, shadow
+
+
+def light_ray(needle: MaskFeature | None, light_tip_px: np.ndarray | None) -> tuple[np.ndarray, np.ndarray] | None:
+    """The half-line the needle tip's shadow lies on: from the tip, away from the light tip."""
+    if needle is None or light_tip_px is None:
+        return None
+    d = needle.tip_px - np.asarray(light_tip_px, float)
+    n = float(np.hypot(*d))
+    return None if n < 1.0 else (needle.tip_px, d / n)
 
 
 def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,

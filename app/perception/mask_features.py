@@ -7,6 +7,7 @@ the box aligned with the line, i.e. the farthest contour point projected on the 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import cv2
@@ -190,13 +191,21 @@ def feature_from_mask(mask: np.ndarray, back_hint_px: np.ndarray | None = None,
                       tip_window_px: float | None = None, end_offset: float = 0.0,
                       occluder: np.ndarray | None = None,
                       window_widths: tuple[float, float] | None = None, cap_fit: bool = False,
-                      ) -> MaskFeature | None:
+                      tip_ray: tuple[np.ndarray, np.ndarray] | None = None) -> MaskFeature | None:
     """:func:`feature_from_contour` of the largest blob of ``mask`` (None if there is none)."""
     contour = largest_blob(mask)
     if contour is None:
         return None
     return feature_from_contour(contour, mask.shape, back_hint_px, limits, mask_confidence, tip_window_px,
-                                end_offset, occluder, window_widths, cap_fit=cap_fit)
+                                end_offset, occluder, window_widths, cap_fit=cap_fit, tip_ray=tip_ray)
+
+
+def ray_distance_px(p_px: np.ndarray, ray: tuple[np.ndarray, np.ndarray]) -> float:
+    """Distance from a point to a half-line (origin, unit direction)."""
+    origin, u = ray
+    d = np.asarray(p_px, float) - origin
+    along = float(d @ u)
+    return float(np.hypot(*d)) if along <= 0.0 else abs(float(d[0] * u[1] - d[1] * u[0]))
 
 
 def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hint_px: np.ndarray | None = None,
@@ -204,7 +213,8 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
                          tip_window_px: float | None = None, end_offset: float = 0.0,
                          occluder: np.ndarray | None = None,
                          window_widths: tuple[float, float] | None = None,
-                         prior_direction: np.ndarray | None = None, cap_fit: bool = False) -> MaskFeature | None:
+                         prior_direction: np.ndarray | None = None, cap_fit: bool = False,
+                         tip_ray: tuple[np.ndarray, np.ndarray] | None = None) -> MaskFeature | None:
     """The line and tip of one blob's contour (N, 2), or None if it is implausible.
 
     The line is refitted through the blob's mid-points over ``tip_window_px`` behind the tip (a
@@ -217,7 +227,10 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
     for its shadow, whose shaft shadow also runs toward the trocar). Without it, the blob is
     oriented like ``prior_direction`` (the previous frame's, where there is one: a needle does not
     turn round between frames); failing both, the end farther from the image centre is the back:
-    the needle enters the view at the limbus rim.
+    the needle enters the view at the limbus rim. ``tip_ray`` (origin, unit direction) goes first:
+    the half-line the tip lies on (a needle shadow's: light tip → needle tip, beyond it), which
+    picks the end nearer it when the two ends' distances differ by more than the blob's width. A
+    wide shadow cut by the window's edge may reach nearer the trocar than its own tip does.
     """
     if len(contour) < 5:
         return None
@@ -232,7 +245,10 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
     if length < limits.min_length_px or length / max(width, 1e-9) < limits.min_elongation:
         return None
     end_a, end_b = c + t_min * d, c + t_max * d
-    if back_hint_px is None and prior_direction is not None:
+    off_a, off_b = (math.inf, math.inf) if tip_ray is None else (ray_distance_px(e, tip_ray) for e in (end_a, end_b))
+    if abs(off_a - off_b) > width:  # (inf − inf is nan: no ray, no decision)
+        back_is_a = off_a > off_b
+    elif back_hint_px is None and prior_direction is not None:
         back_is_a = float(d @ np.asarray(prior_direction, float)) >= 0.0  # a → b runs the prior's way
     elif back_hint_px is None:
         centre = np.array([shape_hw[1], shape_hw[0]], dtype=float) / 2.0

@@ -60,6 +60,24 @@ def test_tip_is_the_end_away_from_the_hint() -> None:
     assert np.linalg.norm(feature_from_mask(bar_mask(rim, inner, 30.0)).tip_px - inner) < 2
 
 
+def test_tip_is_the_end_on_the_light_ray_before_the_hint() -> None:
+    # Seed 161576974 (classical), step 1300: the needle's shadow, cut by the window's edge, runs away
+    # from the trocar estimate, so the end nearer the trocar was its tip: the cut end was taken for
+    # it and rejected, the needle crept on without a shadow and touched the retina.
+    tip, cut_end = np.array([804.0, 305.0]), np.array([1058.0, 527.0])
+    mask = bar_mask(tip, cut_end, 44.0)
+    trocar = np.array([1111.0, 167.0])  # 337 px from the tip, 364 px from the cut end
+    assert np.linalg.norm(feature_from_mask(mask, back_hint_px=trocar).tip_px - tip) > 200  # the cut end
+    needle_tip, light_tip = np.array([781.0, 311.0]), np.array([603.0, 86.5])
+    u = (needle_tip - light_tip) / np.linalg.norm(needle_tip - light_tip)
+    f = feature_from_mask(mask, back_hint_px=trocar, tip_ray=(needle_tip, u))
+    assert np.linalg.norm(f.tip_px - tip) < 3
+    # A shadow along the ray (both ends near it) is left to the hint.
+    along = bar_mask(needle_tip + 40 * u, needle_tip + 400 * u, 30.0)
+    g = feature_from_mask(along, back_hint_px=needle_tip + 400 * u, tip_ray=(needle_tip, u))
+    assert np.linalg.norm(g.tip_px - (needle_tip + 40 * u)) < 3
+
+
 def test_implausible_blobs_are_rejected() -> None:
     blob = np.zeros((SIZE, SIZE), bool)
     cv2.circle(blob.view(np.uint8), (500, 500), 40, 1, -1)
