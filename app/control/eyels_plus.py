@@ -12,6 +12,10 @@
 - Limit cycles halve the steps; no progress for ``stuck_steps`` → back off and retry, then give up.
 - Every command then passes the retina guard (:mod:`guard`), which this controller tells only
   upper bounds (:meth:`~app.control.plus_estimates.PlusEstimates.safety_model`).
+- On a perception whose gap may read long (``Features.gap_excess_px`` above what the guard takes a
+  measured gain from: YOLO, classical), the paper's rules decide: everything eyels+ adds rests on
+  gap slopes over a few px, which such a gap bends (with YOLO masks it measured 8 px/mm where the
+  truth was 20, and touched the retina on 5 of 30 seeds).
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ from dataclasses import replace
 
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
+from app.control.guard import MAX_EXCESS_FOR_GAIN_PX
 from app.control.measure import Measures, measure
 from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
 from app.control.paper import PaperController
@@ -75,6 +80,11 @@ class EyeLSPlusController(PlusEstimates, PaperController):
 
     # -- the decision ---------------------------------------------------------------------------
     def decide(self, f: Features) -> Decision:
+        if f.gap_excess_px > MAX_EXCESS_FOR_GAIN_PX:
+            d = PaperController.decide(self, f)
+            why = (f" (eyels+ on the paper's rules: this perception's tip–shadow gap may read up to "
+                   f"{f.gap_excess_px:.1f} px long, too much for its height estimates)")
+            return replace(d, numbers={**d.numbers, "paper_rules": 1.0}, explanation=d.explanation + why)
         if not f.needle_visible:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         m = self.inferred_overlap(f, measure(f))

@@ -64,3 +64,23 @@ def test_eyels_plus_lands_with_fewer_steps_than_paper(seed):
     assert plus.run() == "landed" and paper.run() == "landed"
     assert len(plus.history) < len(paper.history)
     assert plus.min_clearance_mm > 0
+
+
+def test_a_gap_that_may_read_long_hands_the_decisions_to_the_papers_rules():
+    # eyels+'s height estimates rest on gap slopes over a few px: from YOLO's or classical's gap
+    # (several px of possible excess) the paper decides, and says so in every decision.
+    from dataclasses import replace
+
+    from app.control.paper import PaperController
+
+    for f in (frame(d_n_t=200.0, heading_deg=20.0), frame(d_n_t=80.0, esp_x=900.0), frame(d_n_t=300.0, esp_x=705.0)):
+        plus, paper = make_controller("eyels+"), PaperController()
+        long_read = replace(f, gap_excess_px=6.5)
+        d, p = plus.decide(long_read), paper.decide(long_read)
+        assert d.command == p.command and d.phase == p.phase
+        assert d.numbers["paper_rules"] == 1.0 and "eyels+ on the paper's rules" in d.explanation
+        own = make_controller("eyels+").decide(replace(f, gap_excess_px=0.5))  # nearly unbiased: its own
+        assert "paper_rules" not in own.numbers
+    # On its own eyels+ combines moves where the paper moves one joint: the test could fail.
+    f = frame(d_n_t=300.0, esp_x=705.0)
+    assert make_controller("eyels+").decide(f).command != PaperController().decide(f).command
