@@ -24,10 +24,10 @@ def _device() -> str:
 
 class YoloSegmenter:
     name = "yolo"
-    # p95 of the near-retina gap excess with the shadow tip in view, shipped weights: 6.35 px (n 205;
+    # p95 of the near-retina gap excess with the shadow tip in view, shipped weights: 7.02 px (n 209;
     # `eyels feat-eval --n 600 --seed 9003 --phase near_shadow --segmenter yolo`). Other weights
     # need their own figure (models/README.md).
-    gap_excess_px = 6.5
+    gap_excess_px = 7.0
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
                  threads: int = 1, refine_edges: bool = True) -> None:
