@@ -62,8 +62,8 @@ def test_tip_is_the_end_away_from_the_hint() -> None:
 
 def test_tip_is_the_end_on_the_light_ray_before_the_hint() -> None:
     # Seed 161576974 (classical), step 1300: the needle's shadow, cut by the window's edge, runs away
-    # from the trocar estimate, so the end nearer the trocar was its tip: the cut end was taken for
-    # it and rejected, the needle crept on without a shadow and touched the retina.
+    # from the trocar estimate, so its tip end is the nearer one and was taken for the back; the cut
+    # end, taken for the tip, was rejected, and the needle crept on without a shadow to the retina.
     tip, cut_end = np.array([804.0, 305.0]), np.array([1058.0, 527.0])
     mask = bar_mask(tip, cut_end, 44.0)
     trocar = np.array([1111.0, 167.0])  # 337 px from the tip, 364 px from the cut end

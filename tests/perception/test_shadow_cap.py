@@ -38,7 +38,7 @@ def test_tips_and_lines_from_oracle_masks() -> None:
 
 
 def test_gap_excess_near_the_retina_is_measured_and_covered() -> None:
-    # The retina guard takes a segmenter's declared gap excess off the gap; it must cover what the
+    # The retina guard and eyels+ go by a segmenter's declared gap excess; it must cover what the
     # segmenter really does near the retina (most of the time: the figure is a p95).
     frames = list(heldout_frames(150, 4243, phase="near_shadow"))
     assert sum(smp.phase == "near_shadow" for smp in frames) >= 140
