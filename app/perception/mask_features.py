@@ -7,7 +7,6 @@ the box aligned with the line, i.e. the farthest contour point projected on the 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 
 import cv2
@@ -245,8 +244,8 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
     if length < limits.min_length_px or length / max(width, 1e-9) < limits.min_elongation:
         return None
     end_a, end_b = c + t_min * d, c + t_max * d
-    off_a, off_b = (math.inf, math.inf) if tip_ray is None else (ray_distance_px(e, tip_ray) for e in (end_a, end_b))
-    if abs(off_a - off_b) > width:  # (inf − inf is nan: no ray, no decision)
+    off_a, off_b = (0.0, 0.0) if tip_ray is None else (ray_distance_px(e, tip_ray) for e in (end_a, end_b))
+    if abs(off_a - off_b) > width:
         back_is_a = off_a > off_b
     elif back_hint_px is None and prior_direction is not None:
         back_is_a = float(d @ np.asarray(prior_direction, float)) >= 0.0  # a → b runs the prior's way
