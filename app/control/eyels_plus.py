@@ -25,7 +25,7 @@ from dataclasses import replace
 
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
-from app.control.guard import MAX_EXCESS_FOR_GAIN_PX
+from app.control.guard import gain_measurable
 from app.control.measure import Measures, measure
 from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
 from app.control.paper import PaperController
@@ -80,7 +80,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
 
     # -- the decision ---------------------------------------------------------------------------
     def decide(self, f: Features) -> Decision:
-        if f.gap_excess_px > MAX_EXCESS_FOR_GAIN_PX:
+        if not gain_measurable(f):
             d = PaperController.decide(self, f)
             why = (f" (eyels+ on the paper's rules: this perception's tip–shadow gap may read up to "
                    f"{f.gap_excess_px:.1f} px long, too much for its height estimates)")

@@ -61,6 +61,12 @@ def _descending(cmd: NeedleCommand) -> tuple[float, float]:
     return max(cmd.dr_mm, 0.0), max(-cmd.dv_deg, 0.0)
 
 
+def gain_measurable(f: Features) -> bool:
+    """Whether this frame's perception reads the gap true enough to measure a gain from its slope
+    (its calibrated excess within ``MAX_EXCESS_FOR_GAIN_PX``): the guard and eyels+ both go by it."""
+    return f.gap_excess_px <= MAX_EXCESS_FOR_GAIN_PX
+
+
 def _excess_words(excess_px: float) -> str:
     return f", up to {excess_px:.1f} px too long as perceived" if excess_px > 0 else ""
 
@@ -91,7 +97,7 @@ class RetinaGuard(ControllerWrapper):
         model_of = getattr(self.inner, "safety_model", None)
         model = model_of(f) if callable(model_of) else None
         k = model.k_high_px_per_mm if model is not None else None
-        measured = k is not None and k > 0 and f.gap_excess_px <= MAX_EXCESS_FOR_GAIN_PX
+        measured = k is not None and k > 0 and gain_measurable(f)
         return (k if measured else PRIOR_K_PX_PER_MM), model, measured
 
     def decide(self, f: Features) -> Decision:
