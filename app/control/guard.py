@@ -18,7 +18,9 @@ Rules, in order, each stated in the decision's explanation:
 2. the worst-case descent of the command (the robot may overshoot by ``STEP_OVERSHOOT``) would cross
    the floor: its descending part is shrunk to what fits (only when the controller tells the
    needle's elevation; without it rule 1 alone applies, so "paper" is never slowed);
-3. the shadow vanished while the tip was near the floor: no descent until it is seen again.
+3. the shadow vanished while the tip was near the floor: no descent until it is seen again;
+4. the shadow tip seen, near the tip, may not be the tip's, which may be under the needle
+   (:func:`~app.control.overlap.maybe_met`): no descent, and rule 3 holds after it.
 A non-descending command (retreat, rotation up, a stop, the landing) always passes unchanged.
 """
 
@@ -30,6 +32,7 @@ from dataclasses import dataclass, replace
 from app.control.base import Controller, ControllerWrapper, Decision
 from app.control.config import ControllerConfig
 from app.control.gap import GapNoise, read_gap
+from app.control.overlap import maybe_met
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -128,9 +131,13 @@ class RetinaGuard(ControllerWrapper):
         excess_px = f.gap_excess_px if measured else 0.0
         gap_low_px = reading.gap_px - Z_FRAME * sigma_px - excess_px
         h_low_mm = gap_low_px / k_hi
-        self._near_lost = 1 if h_low_mm <= NEAR_FLOORS * floor_mm else 0
+        met = maybe_met(f, reading.gap_px, c.sigma_app_px)
+        self._near_lost = 1 if h_low_mm <= NEAR_FLOORS * floor_mm or met else 0
         if not (dr_down or dv_down):
             return d
+        if met:
+            return self._block(d, 0.0, f"the shadow's end, {reading.gap_px:.1f} px from the tip, may not be the tip's "
+                               "(that may be under the needle, the gap down to 0)", {})
         numbers = {"guard_gap_low_px": gap_low_px, "guard_sigma_px": sigma_px, "guard_k_high_px_per_mm": k_hi,
                    "guard_h_low_mm": h_low_mm, "guard_gap_excess_px": excess_px,
                    "guard_measured_gain": float(measured)}

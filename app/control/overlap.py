@@ -15,6 +15,11 @@ from app.control.measure import Measures
 from app.perception.features import Features
 
 MAX_ESP_PX = 1e5  # an intersection this far away is numerically meaningless
+# A shadow tip that may not be the tip's (Features.needle_shadow_maybe_hidden) counts as met with
+# the tip when read within this many σ_app: the last stretch above the retina. Farther out the
+# needle covers that much of the light ray only when light and needle are nearly in line, which
+# the overlap case below handles (stopping there far from the retina lost seed 1826701614).
+MAYBE_HIDDEN_REACH = 2.0
 OVERLAP_WHY = {
     "hidden": "The needle shadow hides under the needle: move the light to separate them.",
     "collinear": "Light, needle and its shadow are almost in line: move the light to separate them.",
@@ -39,6 +44,12 @@ def shadow_hidden_by_needle(f: Features, collinear_sin: float) -> bool:
     """Light tip, needle tip and needle line almost collinear: the shadow falls under the needle."""
     s = light_needle_sin(f)
     return s is not None and s < collinear_sin
+
+
+def maybe_met(f: Features, gap_px: float | None, sigma_app_px: float) -> bool:
+    """The shadow tip seen, ``gap_px`` from the tip, may not be the tip's, which may be under the
+    needle, near the retina: tip and shadow may already have met."""
+    return f.needle_shadow_maybe_hidden and gap_px is not None and gap_px <= MAYBE_HIDDEN_REACH * sigma_app_px
 
 
 def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:

@@ -17,7 +17,7 @@ from dataclasses import replace
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
-from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
+from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, maybe_met, overlap_case
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -90,14 +90,18 @@ class PaperController:
             done=True,
         )
 
-    def safety(self, m: Measures, sigma_app_px: float, scale: float = 1.0) -> Decision | None:
-        if m.d_n_ns_px is None or m.d_n_ns_px > sigma_app_px:
+    def safety(self, m: Measures, sigma_app_px: float, may_have_met: bool = False) -> Decision | None:
+        """Algo-1 lines 6-7; ``may_have_met`` (:func:`~app.control.overlap.maybe_met`): the shadow tip
+        seen may not be the tip's, which may lie under the needle, so tip and shadow may have met."""
+        near = m.d_n_ns_px is not None and m.d_n_ns_px <= sigma_app_px
+        if not near and not may_have_met:
             return None
         c = self.config
-        return Decision(
-            "safety", "safety", NeedleCommand(-c.step_r_mm * scale, 0.0, c.step_v_deg * scale),
-            m.numbers(), "Tip is about to meet its shadow before the target: retracting and rotating up.",
-        )
+        why = ("Tip is about to meet its shadow before the target: retracting and rotating up." if near else
+               f"The shadow's end, {m.d_n_ns_px:.1f} px from the tip, is so near it that the tip's own shadow "
+               "may be under the needle and the end seen where the shaft's shadow comes out: taking tip and "
+               "shadow as met, retracting and rotating up.")
+        return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg), m.numbers(), why)
 
     def horizontal(self, m: Measures) -> Decision | None:
         c = self.config
@@ -190,7 +194,7 @@ class PaperController:
         c = self.config
         m = self.inferred_overlap(f, measure(f))
         for rule in (lambda: self.landing(f, m, c.sigma_app_px * self.handoff_scale),
-                     lambda: self.safety(m, c.sigma_app_px),
+                     lambda: self.safety(m, c.sigma_app_px, maybe_met(f, m.d_n_ns_px, c.sigma_app_px)),
                      lambda: self.horizontal(m)):
             d = rule()
             if d is not None:

@@ -111,19 +111,20 @@ def light_ray(needle: MaskFeature | None, light_tip_px: np.ndarray | None) -> tu
 def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
                    trocar_px: np.ndarray | None = None, cfg: ExtractConfig = ExtractConfig(),
                    prior: Line2D | None = None, image: np.ndarray | None = None,
-                   ) -> tuple[MaskFeature | None, Features]:
+                   gap_excess_px: float = 0.0) -> tuple[MaskFeature | None, Features]:
     """One frame's :class:`Features`, and the needle they were taken from (its unconstrained
-    line is what the trocar estimator needs)."""
+    line is what the trocar estimator needs). ``gap_excess_px``: the segmenter's
+    (:attr:`~app.perception.segmentation.Segmenter.gap_excess_px`)."""
     cfg = config_for(seg, cfg)
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
-    return needle, assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg))
+    return needle, assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg), gap_excess_px)
 
 
 def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
                                trocar_px: np.ndarray | None = None,
                                cfg: ExtractConfig = ExtractConfig(), prior: Line2D | None = None,
-                               image: np.ndarray | None = None) -> Features:
-    return frame_features(seg, kps, target_type, trocar_px, cfg, prior, image)[1]
+                               image: np.ndarray | None = None, gap_excess_px: float = 0.0) -> Features:
+    return frame_features(seg, kps, target_type, trocar_px, cfg, prior, image, gap_excess_px)[1]
 
 
 def config_for(seg: Segmentation, cfg: ExtractConfig = ExtractConfig()) -> ExtractConfig:
@@ -145,14 +146,23 @@ def shadow_pull_px(seg: Segmentation, cfg: ExtractConfig = ExtractConfig()) -> f
 
 
 def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mapping[str, KeyPoint],
-             target_type: str, cfg: ExtractConfig = ExtractConfig(), pull_px: float = 0.0) -> Features:
+             target_type: str, cfg: ExtractConfig = ExtractConfig(), pull_px: float = 0.0,
+             gap_excess_px: float = 0.0) -> Features:
     """One frame's :class:`Features` from its needle and shadow and the operator-marked points;
-    ``pull_px``: see :func:`shadow_pull_px`."""
+    ``pull_px``: see :func:`shadow_pull_px`; ``gap_excess_px``: how much longer than the truth the
+    segmenter may read the tip–shadow gap (:attr:`Features.gap_excess_px`)."""
     shadow_tip = None if shadow is None else shadow.tip_px
     if shadow is not None and shadow.cap_seen is False and shadow.end_occluded < cfg.cut_end_share:
         shadow_tip = None  # an end in plain view that is no round cap: cut by the light's cone, not the tip
     if shadow_tip is not None and needle is not None:
         shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px, pull_px)
+    maybe_hidden = False
+    if shadow_tip is not None and needle is not None:
+        # Read that much shorter, the tip's shadow may lie under the needle, out of sight: then the
+        # end seen is where the shaft's shadow comes out from under the needle, and the true gap is
+        # shorter (measured with YOLO near the retina: 18-21 px read where it was 5-9 px).
+        gap_px = float(np.hypot(*(shadow_tip - needle.tip_px)))
+        maybe_hidden = gap_px - gap_excess_px <= needle_cover_px(needle, kps["light_tip"].px)
     if shadow_tip is None:
         shadow = None
     ts = kps["target_shadow"]
@@ -167,7 +177,30 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
         target_type=target_type,
         confidence={"needle": 0.0 if needle is None else needle.confidence,
                     "needle_shadow": 0.0 if shadow is None else shadow.confidence},
+        needle_shadow_maybe_hidden=maybe_hidden,
+        gap_excess_px=gap_excess_px,
     )
+
+
+def needle_cover_px(needle: MaskFeature, light_tip_px: np.ndarray) -> float:
+    """How far beyond the needle tip, along the light ray, the needle's silhouette covers the
+    fundus (px): the tip's shadow nearer the tip than that is out of sight.
+
+    The silhouette is the shaft's band, ``width_px`` wide, ending in a round cap. A ray that runs
+    forward from the tip leaves it after the cap's radius; one that runs back across the shaft
+    (the light beyond the tip) only where it is half a width from the axis.
+    """
+    u = needle.tip_px - np.asarray(light_tip_px, float)
+    n = float(np.hypot(*u))
+    half_px = 0.5 * needle.width_px
+    if n < 1e-6:
+        return half_px
+    u /= n
+    d = needle.line.direction
+    if float(u @ d) >= 0.0:
+        return half_px
+    sin = abs(float(u[0] * d[1] - u[1] * d[0]))
+    return min(half_px / max(sin, 1e-9), needle.length_px)
 
 
 def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip_px: np.ndarray,

@@ -58,6 +58,8 @@ class FeatureEvaluator:
         self.mask_iou: dict[str, list[float]] = {"needle": [], "needle_shadow": []}
         self.gap_excess_px: list[float] = []  # measured − true tip–shadow gap, true gap ≤ NEAR_GAP_PX
         self.hidden_gap_excess_px: list[float] = []  # ... with the shadow tip under the needle
+        # Features.needle_shadow_maybe_hidden over the same frames, shadow tip in view / hidden
+        self.flagged: dict[bool, list[bool]] = {True: [], False: []}
 
     def add(self, smp: HeldOut) -> None:
         seg = self.segmenter.segment(smp.frame.image, smp.frame.masks)
@@ -67,7 +69,8 @@ class FeatureEvaluator:
                 union = np.count_nonzero(truth_mask | seg.masks[name])
                 ious.append(np.count_nonzero(truth_mask & seg.masks[name]) / union)
         kps = smp.frame.keypoints
-        f = features_from_segmentation(seg, kps, smp.state.target_type, cfg=self.cfg, image=smp.frame.image)
+        f = features_from_segmentation(seg, kps, smp.state.target_type, cfg=self.cfg, image=smp.frame.image,
+                                       gap_excess_px=self.segmenter.gap_excess_px)
         truth = oracle_features(smp.state)
         self._add_gap(f, truth, kps["needle_shadow_tip"].visible)
         for name, tip, line, tip_t, line_t, in_image in (
@@ -104,6 +107,7 @@ class FeatureEvaluator:
         if true_px <= NEAR_GAP_PX:
             excess = float(np.linalg.norm(tips[0] - tips[1])) - true_px
             (self.gap_excess_px if shadow_in_image else self.hidden_gap_excess_px).append(excess)
+            self.flagged[shadow_in_image].append(f.needle_shadow_maybe_hidden)
 
     @staticmethod
     def gap_summary(a: list[float]) -> dict[str, float]:
@@ -121,11 +125,13 @@ class FeatureEvaluator:
             rows.append(f"{name:<14} {int(s['n']):>4} {s['tip_median_px']:8.2f} {s['tip_p95_px']:8.2f} "
                         f"{s['angle_median_deg']:8.2f} {s['angle_p95_deg']:8.2f} {s['recall']:7.3f} "
                         f"{s['false_rate']:6.3f} {iou:8.3f} | {hidden}")
-        for what, a in (("in view", self.gap_excess_px), ("hidden", self.hidden_gap_excess_px)):
+        for what, a, flags in (("in view", self.gap_excess_px, self.flagged[True]),
+                               ("hidden", self.hidden_gap_excess_px, self.flagged[False])):
             g = self.gap_summary(a)
+            share = f"{np.mean(flags):.3f}" if flags else "-"
             rows.append(f"gap excess, shadow tip {what} (measured − true, true gap ≤ {NEAR_GAP_PX:.0f} px): "
                         f"n {int(g['n'])}, median {g['median_px']:.2f}, p95 {g['p95_px']:.2f}, "
-                        f"p99 {g['p99_px']:.2f}, max {g['max_px']:.2f} px")
+                        f"p99 {g['p99_px']:.2f}, max {g['max_px']:.2f} px; flagged 'may be under the needle' {share}")
         return "\n".join(rows) + (
             "\n(tip errors px at full resolution, angles deg, over frames whose tip is in the image; recall: found"
             " when it is; false: found when there is no tip in view; mask IoU median over frames with the class;"

@@ -72,6 +72,10 @@ class Features:
     # (px): a calibrated bound from its segmenter (0 for ground truth), which the retina guard
     # takes off the gap. Frame-to-frame noise is measured online; this bias is not visible there.
     gap_excess_px: float = 0.0
+    # The shadow tip seen is so near the needle tip (allowing for gap_excess_px) that the tip's own
+    # shadow may lie under the needle, out of sight: the end seen may be where the shaft's shadow
+    # comes out from under the needle, and the true gap anything down to 0.
+    needle_shadow_maybe_hidden: bool = False
 
     def with_trocar(self, trocar_px: np.ndarray | None) -> Features:
         """This frame with the trocar estimate filled in.
@@ -111,4 +115,5 @@ class Features:
             "target_type": self.target_type,
             "confidence": {k: round(v, 4) for k, v in self.confidence.items()},
             "gap_excess_px": self.gap_excess_px,
+            "needle_shadow_maybe_hidden": self.needle_shadow_maybe_hidden,
         }

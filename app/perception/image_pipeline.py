@@ -82,7 +82,7 @@ class ImagePerception:
         seg = self.segmenter.segment(frame.image, frame.masks)
         t2 = time.perf_counter()
         needle, f = frame_features(seg, frame.keypoints, state.target_type, trocar_px, self.cfg, self.needle.last,
-                                   frame.image)
+                                   frame.image, self.segmenter.gap_excess_px)
         # The trocar estimator must see the line as the mask gives it, not one already forced
         # through its own estimate.
         self.free_needle_line = None if needle is None else needle.free_line or needle.line
@@ -93,7 +93,6 @@ class ImagePerception:
                         needle_shadow_tip_px=s_tip, needle_shadow_line=s_line)
         else:
             self.needle.last = f.needle_line
-        f = replace(f, gap_excess_px=self.segmenter.gap_excess_px)
         t3 = time.perf_counter()
         self.last_frame = frame
         self.last_masks = seg.masks

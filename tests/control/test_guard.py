@@ -102,6 +102,21 @@ def test_shadow_vanishing_near_the_floor_blocks_descents():
     assert far.decide(frame(None)).command.dr_mm > 0  # far above, a lost shadow is not a reason
 
 
+def test_a_shadow_tip_that_may_be_under_the_needle_blocks_descents():
+    # 28 px passes on its own (twice the floor); flagged, it may be where the shaft's shadow comes
+    # out from under the needle, the tip's own shadow nearer, down to 0.
+    assert guarded(INSERT).decide(frame(28.0)).command.dr_mm > 0
+    g = guarded(INSERT)
+    d = g.decide(replace(frame(28.0), needle_shadow_maybe_hidden=True))
+    assert d.command.dr_mm == 0.0 and d.command.dv_deg == 0.0 and "under the needle" in d.explanation
+    assert g.decide(frame(None)).command.dr_mm == 0.0  # and once it is gone, rule 3 holds
+    up = guarded(NeedleCommand(-0.1, 0.0, 0.1))
+    assert up.decide(replace(frame(28.0), needle_shadow_maybe_hidden=True)).command.dr_mm < 0
+    # Far out (light and needle nearly in line, the needle covering much of the ray) it is no reason.
+    far = guarded(INSERT)
+    assert far.decide(replace(frame(20 * FLOOR_PX), needle_shadow_maybe_hidden=True)).command.dr_mm > 0
+
+
 def test_worst_case_step_is_shrunk_to_what_fits():
     # With a measured gain (20 px/mm) and a steep needle, a full step would cross the floor.
     model = SafetyModel(k_high_px_per_mm=20.0, descent_per_mm_high=0.9, lever_mm_high=15.0)

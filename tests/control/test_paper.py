@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -117,6 +118,28 @@ def test_safety_has_priority_over_every_motion():
     assert (d.phase, d.situation) == ("safety", "safety")
     cfg = ControllerConfig()
     assert d.command.dr_mm == -cfg.step_r_mm and d.command.dv_deg == cfg.step_v_deg and d.command.dh_deg == 0
+
+
+def test_a_shadow_tip_that_may_be_under_the_needle_counts_as_met_unless_it_lands():
+    # The tip 20 px before the target, its shadow 22 px beyond it: no safety on the gap alone, so
+    # the paper inserts. Flagged (the tip's shadow may be under the needle, the end seen where the
+    # shaft's shadow comes out) it retracts and rotates up, and says why.
+    tip = tip_of(d_n_t=20.0)
+    f = frame(d_n_t=20.0, esp_x=705.0, shadow_tip=(tip[0] + 22.0, tip[1]))
+    assert decide(f).phase == "insertion"
+    d = decide(replace(f, needle_shadow_maybe_hidden=True))
+    assert (d.phase, d.situation) == ("safety", "safety") and d.command.dr_mm < 0 < d.command.dv_deg
+    assert "under the needle" in d.explanation and "22.0 px" in d.explanation
+    # The hand-off still comes first: the true gap can only be shorter, the tip only lower.
+    t = TARGET + np.array([4.0, -3.0])
+    landing = Features(target_px=TARGET, light_tip_px=LIGHT, target_shadow_px=TARGET, needle_tip_px=t,
+                       needle_line=Line2D(t, _unit(TARGET - TROCAR)), needle_shadow_tip_px=TARGET + [12.0, 0.0],
+                       needle_shadow_line=Line2D(TARGET + [12.0, 0.0], _unit([1.0, 2.0])), needle_trocar_px=TROCAR,
+                       target_type="retinal", needle_shadow_maybe_hidden=True)
+    assert decide(landing).phase == "landed"
+    # Far out, a flag means light and needle nearly in line, not the retina: no reason to retract.
+    far = frame(d_n_t=200.0, esp_x=705.0, shadow_tip=(tip_of(d_n_t=200.0)[0] + 80.0, tip_of(d_n_t=200.0)[1]))
+    assert decide(replace(far, needle_shadow_maybe_hidden=True)).phase == decide(far).phase != "safety"
 
 
 @pytest.mark.parametrize(("heading_deg", "sign"), [(6.0, -1), (-6.0, 1)])

@@ -44,10 +44,21 @@ def test_classical_perceiver_sees_what_the_oracle_sees() -> None:
 YOLO_SEEDS = [episode_seeds(0, 1)[0], episode_seeds(0, 4)[3]]
 
 
+# Above a retinal target the hand-off comes higher than the oracle's: within ~25 px of the tip a
+# shadow tip seen from masks may be the end of the shaft's shadow coming out from under the needle
+# (Features.needle_shadow_maybe_hidden), so the needle is not let nearer (~1.3 mm against the
+# oracle's ~0.7 mm). The paper's own hand-off allows a 2σ_app gap: 2 mm at the flattest light.
+MAX_RETINAL_HEIGHT_MM = 2.0
+
+
 def _landed_close(s: Session, oracle: Session) -> bool:
-    err_mm = np.linalg.norm(s.state.needle_tip_mm - s.state.target_mm)
-    oracle_err_mm = np.linalg.norm(oracle.state.needle_tip_mm - oracle.state.target_mm)
-    return bool(err_mm < 1.5 * oracle_err_mm + 0.2)
+    """Within 1.5× the oracle's xy error (+ 0.2 mm), and its depth error for a floating target;
+    above a retinal target, at most MAX_RETINAL_HEIGHT_MM."""
+    d, d_oracle = (x.state.needle_tip_mm - x.state.target_mm for x in (s, oracle))
+    xy_ok = np.hypot(*d[:2]) < 1.5 * np.hypot(*d_oracle[:2]) + 0.2
+    if s.state.target_type == "retinal":
+        return bool(xy_ok and 0.0 < d[2] < MAX_RETINAL_HEIGHT_MM)
+    return bool(xy_ok and abs(d[2]) < 1.5 * abs(d_oracle[2]) + 0.2)
 
 
 @pytest.mark.parametrize("perception", ["classical", "yolo"])
