@@ -190,13 +190,11 @@ def needle_cover_px(needle: MaskFeature, light_tip_px: np.ndarray) -> float:
     forward from the tip leaves it after the cap's radius; one that runs back across the shaft
     (the light beyond the tip) only where it is half a width from the axis.
     """
-    u = needle.tip_px - np.asarray(light_tip_px, float)
-    n = float(np.hypot(*u))
     half_px = 0.5 * needle.width_px
-    if n < 1e-6:
+    ray = light_ray(needle, light_tip_px)
+    if ray is None:  # the light over the tip: no direction, only the cap
         return half_px
-    u /= n
-    d = needle.line.direction
+    u, d = ray[1], needle.line.direction
     if float(u @ d) >= 0.0:
         return half_px
     sin = abs(float(u[0] * d[1] - u[1] * d[0]))
