@@ -24,6 +24,8 @@ OVERLAP_WHY = {
     "hidden": "The needle shadow hides under the needle: move the light to separate them.",
     "collinear": "Light, needle and its shadow are almost in line: move the light to separate them.",
     "unlit": "The target's shadow is not lit: move the light over the target.",
+    "stays_hidden": ("The needle shadow went under the needle and has not come out while it backed away: "
+                     "move the light to separate them."),
 }
 
 

@@ -22,6 +22,11 @@ from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
 MIN_STEP_SCALE = 1 / 16
+# Frames of retreat on a shadow taken to be under the needle tip (inferred_overlap) before the
+# light is asked for: by then (~1.3 mm back and up) a shadow that was under the tip is out again.
+# One that is not was never the tip's (yolo seed 1190382222: the shaft's shadow, read 28 px from a
+# tip 7 mm above the retina, vanished, and the needle backed out of view).
+MAX_INFERRED_FRAMES = 8
 MAX_HANDOFF_SCALE = 2.0
 
 
@@ -41,6 +46,7 @@ class PaperController:
         # seen. A shadow that vanishes right beside the tip has slid under the needle, i.e. tip
         # and shadow meet: the safety rule must still fire (see :meth:`inferred_overlap`).
         self._last_d_n_ns_px: float | None = None
+        self._inferred_frames = 0  # frames in a row with tip and shadow taken as met, unseen
         self._shadow_seen = False  # a shadow never seen yet is not enabled, not hidden
         self._probe_sign = 0.0  # direction of the pre-trocar turns, kept so the lines spread
         # The paper tuned its motion steps in the cases that got stuck; here that is automatic:
@@ -71,11 +77,14 @@ class PaperController:
         if m.d_n_ns_px is not None:
             self._last_d_n_ns_px = m.d_n_ns_px
             self._shadow_seen = True
+            self._inferred_frames = 0
             return m
         last = self._last_d_n_ns_px
         if last is not None and last <= 4 * self.config.sigma_app_px:
+            self._inferred_frames += 1
             return replace(m, d_n_ns_px=0.0)
         self._last_d_n_ns_px = None
+        self._inferred_frames = 0
         return m
 
     # -- the rules, each returning a Decision or None when it does not apply -----------------
@@ -193,6 +202,8 @@ class PaperController:
     def rules(self, f: Features) -> Decision:
         c = self.config
         m = self.inferred_overlap(f, measure(f))
+        if self._inferred_frames > MAX_INFERRED_FRAMES:
+            return self.light_correction(m, OVERLAP_WHY["stays_hidden"])
         for rule in (lambda: self.landing(f, m, c.sigma_app_px * self.handoff_scale),
                      lambda: self.safety(m, c.sigma_app_px, maybe_met(f, m.d_n_ns_px, c.sigma_app_px)),
                      lambda: self.horizontal(m)):

@@ -23,6 +23,7 @@ from app.sim.state import NeedleCommand
 
 LOST = "perception_lost"
 AWAIT = "awaiting_frame"
+JUMPED = "the needle shadow jumped"
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,11 @@ class WatchdogConfig:
     retract_steps: int = 6  # axial Δ_R steps back, then stop
     shadow_line_tol_px: float = 12.0  # shadow tip off the light→tip ray by more than this: implausible
     shadow_jump_px: float = 40.0  # shadow-tip jump allowed beyond twice the needle tip's own motion
+    # A shadow that jumped and then stays put (within settle_px) for settle_frames frames while
+    # the needle holds is the shadow now: a reading that had been wrong and came right looks like
+    # a jump too (yolo seed 376383645: the tip read at a rim-cut end, then at its true end).
+    settle_frames: int = 3
+    settle_px: float = 6.0
     # Frames between capture and decision (measured from frame timestamps): after each motion the
     # needle waits that many frames, so the next decision sees the result of the last motion.
     latency_frames: int = 0
@@ -55,7 +61,7 @@ def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray,
         # seen from the light, the shadow moves by the tip's motion times their distance ratio
         lever = max(1.0, float(np.hypot(*(ns - lp))) / max(float(np.hypot(*(n - lp))), 1.0))
         if float(np.hypot(*(ns - last_shadow))) > 2.0 * lever * tip_motion + cfg.shadow_jump_px:
-            return "the needle shadow jumped"
+            return JUMPED
     return None
 
 
@@ -74,6 +80,8 @@ class Watchdog(ControllerWrapper):
         self.retracted = 0
         self._last: tuple[np.ndarray, ...] | None = None  # needle tip, its shadow, light tip
         self._waiting = 0  # frames still in flight since the last motion
+        self._settling: tuple[np.ndarray, ...] | None = None  # a jumped reading, and how long it stayed
+        self._settled_frames = 0
 
     def decide(self, f: Features) -> Decision:
         cfg = self.config
@@ -82,8 +90,11 @@ class Watchdog(ControllerWrapper):
             return Decision(AWAIT, None, STOP, {"frames_in_flight": float(self._waiting + 1)},
                             "Waiting for a frame that shows the last motion (camera latency).")
         why = "the needle tip is not in view" if not f.needle_visible else shadow_implausible(f, cfg, self._last)
+        if why == JUMPED and self._settled(f):
+            why = None
         if why is None:
             self.lost_frames = 0
+            self._settling, self._settled_frames = None, 0
             # A shadow that (re)appears may be anywhere: the jump test compares consecutive frames only.
             self._last = None if f.needle_shadow_tip_px is None else tuple(
                 np.asarray(p, dtype=float) for p in (f.needle_tip_px, f.needle_shadow_tip_px, f.light_tip_px))
@@ -105,6 +116,16 @@ class Watchdog(ControllerWrapper):
                             f"Perception lost for {self.lost_frames} frames ({why}): retracting the needle.")
         return Decision(LOST, None, STOP, numbers,
                         f"Perception lost ({why}): needle retracted, stopping for the surgeon.", done=True)
+
+    def _settled(self, f: Features) -> bool:
+        """This jumped reading has stayed where the last one was for ``settle_frames`` frames."""
+        now = tuple(np.asarray(p, dtype=float) for p in (f.needle_tip_px, f.needle_shadow_tip_px))
+        prev = self._settling
+        still = prev is not None and all(float(np.hypot(*(a - b))) <= self.config.settle_px
+                                         for a, b in zip(now, prev, strict=True))
+        self._settled_frames = self._settled_frames + 1 if still else 1
+        self._settling = now
+        return self._settled_frames >= self.config.settle_frames
 
 
 def make_supervised(name: str, config: ControllerConfig | None = None,

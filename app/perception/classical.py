@@ -21,7 +21,7 @@ import numpy as np
 from app.perception.glare import GlareParams, ProbeEnd, glow_centre, probe_cut, probe_end
 from app.perception.occluded import JoinParams, extend_under_probe, join_across_probe
 from app.perception.segmentation import Segmentation
-from app.perception.window import bright_hull
+from app.perception.window import bright_hull, scaled_hull
 
 WORK_PX = 512  # processing width
 TINY_DIV = 4  # the illumination and the window are estimated at WORK_PX / TINY_DIV
@@ -144,7 +144,7 @@ class ClassicalSegmenter:
         tiny = cv2.resize(v8, tiny_hw[::-1], interpolation=cv2.INTER_AREA)
         lit_tiny = cv2.GaussianBlur(cv2.morphologyEx(tiny, cv2.MORPH_CLOSE, _kernel(31)), (0, 0), 2.0)
         lit = cv2.resize(lit_tiny, value.shape[::-1], interpolation=cv2.INTER_LINEAR).astype(np.float32)
-        window = self._window(tiny, value.shape)
+        window, hull = self._window(tiny, value.shape)
         dark = (value < p.max_shadow_ratio * lit) & (lit > p.min_lit_value) & window
         dark &= chroma >= p.min_shadow_chroma * value
         dark &= ~needle
@@ -153,18 +153,20 @@ class ClassicalSegmenter:
         # A shadow is at least as wide as the needle; the window's dark rim is a thin crescent.
         shadow, shadow_conf = _best_component(dark, 1.5, int(800 * scale**2), p.min_shadow_half_width_px * scale)
         up = {"needle": _upscale(needle, (h, w)), "needle_shadow": _upscale(shadow, (h, w))}
-        return Segmentation(up, {"needle": needle_conf, "needle_shadow": shadow_conf}, mask_step_px=1.0 / scale)
+        return Segmentation(up, {"needle": needle_conf, "needle_shadow": shadow_conf}, mask_step_px=1.0 / scale,
+                            window_hull=None if hull is None else scaled_hull(hull, w / tiny.shape[1]))
 
     @staticmethod
-    def _window(tiny: np.ndarray, shape_hw: tuple[int, int]) -> np.ndarray:
-        """The microscope's round window: the convex hull of what is not black, a little eroded
-        (found on the 1/8-scale image, where it costs little)."""
+    def _window(tiny: np.ndarray, shape_hw: tuple[int, int]) -> tuple[np.ndarray, np.ndarray | None]:
+        """The microscope's round window, a little eroded, at ``shape_hw``, and its rim on
+        ``tiny``: the convex hull of what is not black (found on the 1/8-scale image, where it
+        costs little)."""
         window = np.zeros(tiny.shape, np.uint8)
         hull = bright_hull(tiny, blur_sigma_px=1.5)
         if hull is not None:
             cv2.fillConvexPoly(window, hull, 1)
         window = cv2.resize(window, shape_hw[::-1], interpolation=cv2.INTER_NEAREST)
-        return cv2.erode(window, _kernel(9)).astype(bool)
+        return cv2.erode(window, _kernel(9)).astype(bool), hull
 
 
 def _upscale(mask: np.ndarray, shape_hw: tuple[int, int]) -> np.ndarray:

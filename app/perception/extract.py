@@ -20,11 +20,12 @@ from app.perception.mask_features import (
     ShapeLimits,
     blobs,
     feature_from_contour,
-    feature_from_mask,
+    largest_blob,
     through_pivot,
 )
 from app.perception.segmentation import Segmentation
 from app.perception.shadow_end import light_beyond_end
+from app.perception.window import rim_span_share, window_hull
 from app.sim.observe import KeyPoint
 
 
@@ -51,6 +52,10 @@ class ExtractConfig:
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
     check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip
+    # A shadow blob whose outline runs on the window's rim (within rim_px) over more than
+    # max_rim_span of its length is a cut stub (cut_along_rim).
+    rim_px: float = 8.0
+    max_rim_span: float = 0.5
     max_blobs: int = 4  # needle-class blobs considered (the light probe may be one of them)
     choice: ChoiceConfig = ChoiceConfig()  # which of them is the needle
 
@@ -88,15 +93,36 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
         occluder = None
         if needle is not None:
             occluder = near_mask(mask, seg.masks["needle_shadow"], cfg.touch_px)
-        shadow = feature_from_mask(seg.masks["needle_shadow"], hint, cfg.shadow_limits,
-                                   seg.confidence["needle_shadow"], cfg.shadow_tip_window_px,
-                                   cfg.shadow_end_offset, occluder, cfg.shadow_window_widths,
-                                   cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0,
-                                   tip_ray=light_ray(needle, light_tip_px))
+        shadow_mask = seg.masks["needle_shadow"]
+        contour = largest_blob(shadow_mask)
+        hull = None if contour is None else frame_window_hull(seg, image)
+        rim = None if hull is None else (hull, cfg.rim_px)
+        shadow = None if contour is None else feature_from_contour(
+            contour, shadow_mask.shape, hint, cfg.shadow_limits, seg.confidence["needle_shadow"],
+            cfg.shadow_tip_window_px, cfg.shadow_end_offset, occluder, cfg.shadow_window_widths,
+            cap_fit=cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0, tip_ray=light_ray(needle, light_tip_px),
+            window_rim=rim)
+        if shadow is not None and rim is not None and cut_along_rim(contour, shadow, rim, cfg.max_rim_span):
+            shadow = None
         if shadow is not None and image is not None and cfg.check_light_beyond:
             occupied = mask | seg.masks["needle_shadow"]
             shadow = shadow if light_beyond_end(image, shadow, occupied) else None
     return needle, shadow
+
+
+def frame_window_hull(seg: Segmentation, image: np.ndarray | None) -> np.ndarray | None:
+    """The window's rim: the segmenter's, else found on ``image`` (None without either)."""
+    if seg.window_hull is not None or image is None:
+        return seg.window_hull
+    return window_hull(image)
+
+
+def cut_along_rim(contour: np.ndarray, shadow: MaskFeature, rim: tuple[np.ndarray, float], max_span: float) -> bool:
+    """The shadow blob is what is left of a shadow the window's rim (hull, px) cut along its
+    length: its line runs along the cut, not the shadow, and says nothing of where the shadow
+    goes (measured in the closed loop: lens-shaped stubs at the rim read ~90° off, and the
+    controllers stopped for a light move that could not help)."""
+    return rim_span_share(contour, shadow.line.direction, *rim) > max_span
 
 
 def light_ray(needle: MaskFeature | None, light_tip_px: np.ndarray | None) -> tuple[np.ndarray, np.ndarray] | None:

@@ -13,6 +13,7 @@ import cv2
 import numpy as np
 
 from app.perception.features import Line2D
+from app.perception.window import depth_in_hull_px
 
 OCCLUDED_END = 0.8  # share of a blob's end bordering an occluder at which the end is wholly a cut
 CAP_DEPTH = 0.8  # half-widths behind the end taken as the end cap (tuned on oracle masks: 0.6-1.0)
@@ -213,7 +214,8 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
                          occluder: np.ndarray | None = None,
                          window_widths: tuple[float, float] | None = None,
                          prior_direction: np.ndarray | None = None, cap_fit: bool = False,
-                         tip_ray: tuple[np.ndarray, np.ndarray] | None = None) -> MaskFeature | None:
+                         tip_ray: tuple[np.ndarray, np.ndarray] | None = None,
+                         window_rim: tuple[np.ndarray, float] | None = None) -> MaskFeature | None:
     """The line and tip of one blob's contour (N, 2), or None if it is implausible.
 
     The line is refitted through the blob's mid-points over ``tip_window_px`` behind the tip (a
@@ -230,6 +232,8 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
     the half-line the tip lies on (a needle shadow's: light tip → needle tip, beyond it), which
     picks the end nearer it when the two ends' distances differ by more than the blob's width. A
     wide shadow cut by the window's edge may reach nearer the trocar than its own tip does.
+    ``window_rim`` (the window's hull, px) goes before all: an end within that of the rim is where
+    the window cuts the blob, so it is the back, whenever the other end is not.
     """
     if len(contour) < 5:
         return None
@@ -245,7 +249,11 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
         return None
     end_a, end_b = c + t_min * d, c + t_max * d
     off_a, off_b = (0.0, 0.0) if tip_ray is None else (ray_distance_px(e, tip_ray) for e in (end_a, end_b))
-    if abs(off_a - off_b) > width:
+    cut_a, cut_b = (False, False) if window_rim is None else (
+        depth_in_hull_px(np.stack([end_a, end_b]), window_rim[0]) <= window_rim[1])
+    if cut_a != cut_b:
+        back_is_a = bool(cut_a)
+    elif abs(off_a - off_b) > width:
         back_is_a = off_a > off_b
     elif back_hint_px is None and prior_direction is not None:
         back_is_a = float(d @ np.asarray(prior_direction, float)) >= 0.0  # a → b runs the prior's way

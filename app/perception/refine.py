@@ -16,7 +16,7 @@ import cv2
 import numpy as np
 
 from app.perception.segmentation import Segmentation
-from app.perception.window import window_mask
+from app.perception.window import hull_mask, window_hull
 
 BLUE_SHARE = 0.88  # blue / max(red, green) at or above which a pixel may be steel
 
@@ -95,7 +95,8 @@ def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfi
     masks = dict(seg.masks)
     if not any(m.any() for m in masks.values()):
         return seg
-    outside = ~window_mask(image)  # the masks end at the window's rim
+    hull = window_hull(image)
+    outside = ~hull_mask(hull, image.shape[:2])  # the masks end at the window's rim
     pad = cfg.band_px + 1
     needle = masks["needle"]
     box = _crop(needle, pad)
@@ -112,4 +113,4 @@ def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfi
         out = np.zeros_like(shadow)
         out[box] = _redraw(shadow[box], darkness, cfg, outside[box], exclude=masks["needle"][box])
         masks["needle_shadow"] = out
-    return Segmentation(masks, dict(seg.confidence), mask_step_px=1.0, refined=True)
+    return Segmentation(masks, dict(seg.confidence), mask_step_px=1.0, refined=True, window_hull=hull)

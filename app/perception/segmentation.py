@@ -34,6 +34,8 @@ class Segmentation:
     # Edges redrawn on the image's pixels from coarser masks (app.perception.refine): an end cap's
     # shape is measured, but one that is not round does not prove the shadow cut by the light cone.
     refined: bool = False
+    # The microscope window's rim (app.perception.window.window_hull) where the segmenter found it.
+    window_hull: np.ndarray | None = None
 
     @staticmethod
     def empty(shape_hw: tuple[int, int]) -> Segmentation:

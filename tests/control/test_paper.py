@@ -217,3 +217,21 @@ def test_stuck_seeds_of_the_angle_band_edge_now_land(seed):
 
     rec = run_episode(seed, "paper", max_steps=1500).record
     assert rec["outcome"] == "landed" and not rec["contact"] and rec["min_clearance_mm"] > 0.1
+
+
+def test_a_shadow_that_stays_under_the_needle_asks_for_the_light():
+    # The shadow vanished 10 px from the tip: taken as met, the needle backs away. Where it has
+    # not come out after MAX_INFERRED_FRAMES back-offs, it was not the tip's: ask for the light.
+    from app.control.paper import MAX_INFERRED_FRAMES
+
+    c = make_controller("paper", ControllerConfig())
+    tip = tip_of(d_n_t=150.0)
+    assert c.decide(frame(d_n_t=150.0, esp_x=705.0, shadow_tip=(tip[0] + 10.0, tip[1]))).phase == "safety"
+    gone = frame(d_n_t=150.0)
+    phases = [c.decide(gone).phase for _ in range(MAX_INFERRED_FRAMES + 2)]
+    assert phases[:MAX_INFERRED_FRAMES] == ["safety"] * MAX_INFERRED_FRAMES
+    assert phases[MAX_INFERRED_FRAMES:] == ["light_correction_needed"] * 2
+    assert "has not come out" in c.decide(gone).explanation
+    # Seen again (the light moved), the rules go on, and the count starts over.
+    assert c.decide(frame(d_n_t=150.0, esp_x=705.0, shadow_tip=(tip[0] + 12.0, tip[1]))).phase == "safety"
+    assert c.decide(gone).phase == "safety"

@@ -66,6 +66,21 @@ def test_implausible_shadows():
     assert shadow_implausible(_f(shadow=(700.0, 500.0)), cfg, moved_light) is None
 
 
+def test_a_jumped_shadow_that_stays_put_is_taken_after_settle_frames():
+    """A reading that was wrong and came right looks like a jump; held still, it stays put."""
+    w = Watchdog(Echo(), step_r_mm=0.2, config=WatchdogConfig(hold_frames=10, settle_frames=3))
+    assert w.decide(_f()).phase == "insertion"  # shadow at 560 px
+    jumped = _f(shadow=(700.0, 500.0))
+    assert [w.decide(jumped).phase for _ in range(2)] == [LOST, LOST]
+    assert w.decide(_f(shadow=(703.0, 501.0))).phase == "insertion"  # within settle_px: the third frame
+    assert w.lost_frames == 0
+    # one that keeps moving never settles
+    w.reset()
+    w.decide(_f())
+    phases = [w.decide(_f(shadow=(700.0 + 20.0 * i, 500.0))).phase for i in range(6)]
+    assert phases == [LOST] * 6 and w.inner.calls == 1
+
+
 def test_total_dropout_holds_then_retracts_without_touching():
     cfg = scenario_for(3)
     s = Session(cfg, "eyels+", faults=FaultConfig(dropout=1.0), fault_seed=1)

@@ -1,0 +1,103 @@
+"""A shadow the window's rim cut along its length is not read for a line.
+
+In the closed loop (paper + yolo, --seed 0 and 1 batches) 8 of 60 episodes ended asking for the
+light: the needle shadow ran out of the window, and what was left in view was a lens-shaped stub
+along the rim. Its fitted line ran along the rim, ~90° off the shadow's, so p_esp looked
+ill-conditioned and the controller stopped for a light move that could not help.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from app.perception.extract import ExtractConfig, extract_needle_and_shadow, frame_window_hull
+from app.perception.mask_features import largest_blob
+from app.perception.segmentation import Segmentation
+from app.perception.window import depth_in_hull_px, rim_span_share, window_hull
+
+CENTRE, RADIUS = (512, 512), 450
+
+
+def _image() -> np.ndarray:
+    img = np.zeros((1024, 1024, 3), np.uint8)
+    cv2.circle(img, CENTRE, RADIUS, (170, 70, 40), cv2.FILLED)
+    return img
+
+
+def _disc(centre: tuple[int, int], radius: int) -> np.ndarray:
+    yy, xx = np.mgrid[:1024, :1024]
+    return (xx - centre[0]) ** 2 + (yy - centre[1]) ** 2 <= radius**2
+
+
+WINDOW = _disc(CENTRE, RADIUS)
+# A wide shadow beyond the right rim with 35 px of it in view: a lens along the rim, 2 x 170 px tall.
+LENS = _disc((1000, 512), 70) & WINDOW
+# A shadow bar that crosses the rim: its back end cut, its tip in view.
+BAR = np.zeros((1024, 1024), bool)
+BAR[490:535, 700:1024] = True
+BAR &= WINDOW
+
+
+def test_depth_in_hull_is_the_distance_to_the_nearest_edge() -> None:
+    square = np.array([[0.0, 0.0], [100.0, 0.0], [100.0, 100.0], [0.0, 100.0]])
+    pts = np.array([[50.0, 50.0], [10.0, 60.0], [50.0, -5.0], [99.0, 99.0]])
+    assert depth_in_hull_px(pts, square) == pytest.approx([50.0, 10.0, -5.0, 1.0])
+    assert depth_in_hull_px(pts, square[::-1]) == pytest.approx([50.0, 10.0, -5.0, 1.0])  # either winding
+
+
+def test_window_hull_follows_the_rim() -> None:
+    hull = window_hull(_image())
+    rim = np.array([[CENTRE[0] + RADIUS * np.cos(a), CENTRE[1] + RADIUS * np.sin(a)]
+                    for a in np.linspace(0, 2 * np.pi, 36, endpoint=False)])
+    assert np.abs(depth_in_hull_px(rim, hull)).max() < 4.0
+
+
+@pytest.mark.parametrize(("mask", "cut"), [(LENS, True), (BAR, False)])
+def test_rim_span_tells_a_stub_cut_along_its_length_from_a_shadow_crossing_the_rim(mask, cut) -> None:
+    hull = window_hull(_image())
+    contour = largest_blob(mask)
+    vx, vy, _, _ = cv2.fitLine(contour.astype(np.float32), cv2.DIST_L2, 0, 0.01, 0.01).ravel()
+    share = rim_span_share(contour, np.array([vx, vy]), hull, 8.0)
+    assert (share > 0.8) if cut else (share < 0.3)
+
+
+@pytest.mark.parametrize(("mask", "found"), [(LENS, False), (BAR, True)])
+def test_a_rim_cut_stub_is_no_shadow_but_a_shadow_crossing_the_rim_is(mask, found) -> None:
+    img = _image()
+    img[mask] = (40, 15, 8)
+    seg = Segmentation({"needle": np.zeros_like(mask), "needle_shadow": mask},
+                       {"needle": 0.0, "needle_shadow": 0.9}, mask_step_px=1.0)
+    _, shadow = extract_needle_and_shadow(seg, None, image=img)
+    assert (shadow is not None) == found
+    if found:  # its line runs along the bar, its tip at the bar's end in view
+        assert abs(shadow.line.direction[1]) < 0.05 and abs(shadow.tip_px[0] - 700) < 25
+
+
+def test_the_segmenter_s_window_is_used_where_it_gives_one() -> None:
+    masks = {"needle": np.zeros_like(LENS), "needle_shadow": LENS}
+    far = np.array([[0.0, 0.0], [4000.0, 0.0], [4000.0, 4000.0], [0.0, 4000.0]]) - 1500.0  # a rim far away
+    seg = Segmentation(masks, {"needle": 0.0, "needle_shadow": 0.9}, window_hull=far)
+    assert frame_window_hull(seg, _image()) is far
+    _, shadow = extract_needle_and_shadow(seg, None, image=_image())
+    assert shadow is not None  # with no rim near it, the stub reads as a shadow (along the rim)
+    bare = Segmentation(masks, seg.confidence)
+    assert np.abs(depth_in_hull_px(frame_window_hull(bare, _image()), window_hull(_image()))).max() < 1e-9
+    assert frame_window_hull(bare, None) is None  # nothing to find the window on
+    assert extract_needle_and_shadow(bare, None, image=None)[1] is not None
+
+
+def test_an_end_on_the_rim_is_the_back_whatever_else_says() -> None:
+    """A shadow that runs out of the window: the end at the rim is a cut, the tip the other end,
+    even where the back hint (the trocar) lies beyond the tip's end."""
+    img = _image()
+    img[BAR] = (40, 15, 8)
+    seg = Segmentation({"needle": np.zeros_like(BAR), "needle_shadow": BAR},
+                       {"needle": 0.0, "needle_shadow": 0.9}, mask_step_px=1.0)
+    wrong_hint = np.array([200.0, 512.0])  # on the tip's side
+    cfg = ExtractConfig(check_light_beyond=False)
+    _, shadow = extract_needle_and_shadow(seg, wrong_hint, cfg, image=img)
+    assert shadow is not None and abs(shadow.tip_px[0] - 700) < 25 and shadow.line.direction[0] < 0
+    _, blind = extract_needle_and_shadow(seg, wrong_hint, cfg, image=None)  # no window: the hint decides
+    assert blind is not None and blind.tip_px[0] > 900
