@@ -101,3 +101,23 @@ def test_an_end_on_the_rim_is_the_back_whatever_else_says() -> None:
     assert shadow is not None and abs(shadow.tip_px[0] - 700) < 25 and shadow.line.direction[0] < 0
     _, blind = extract_needle_and_shadow(seg, wrong_hint, cfg, image=None)  # no window: the hint decides
     assert blind is not None and blind.tip_px[0] > 900
+
+
+def test_on_a_render_the_stub_classical_found_is_dropped() -> None:
+    """Held-out render 140 of seed 9001 (scenario 3079550283): the needle shadow runs out of the
+    window; classical's mask keeps the stub at the rim, whose line read 147° off the truth."""
+    from itertools import islice
+
+    from app.perception.extract import line_angle_deg
+    from app.perception.heldout import heldout_frames
+    from app.perception.oracle import oracle_features
+    from app.perception.segmentation import make_segmenter
+
+    smp = next(islice(heldout_frames(141, 9001), 140, None))
+    assert smp.seed == 3079550283
+    seg = make_segmenter("classical").segment(smp.frame.image)
+    light, img = smp.frame.keypoints["light_tip"].px, smp.frame.image
+    truth = oracle_features(smp.state).needle_shadow_line
+    _, kept = extract_needle_and_shadow(seg, None, ExtractConfig(max_rim_span=2.0), light, image=img)
+    assert kept is not None and line_angle_deg(kept.line, truth) > 30
+    assert extract_needle_and_shadow(seg, None, ExtractConfig(), light, image=img)[1] is None
