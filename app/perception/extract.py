@@ -51,6 +51,9 @@ class ExtractConfig:
     unknown_mask_step_px: float = 4.0  # a segmenter that does not say (YOLO's masks unrefined: 320 of 1024 px)
     trocar_reach_px: float = 1000.0  # beyond the needle's back end, toward its trocar
     max_ray_offset_px: float = 60.0  # a shadow tip this far off the light ray is not the needle's
+    # ... nor one this far on the light's side of the needle tip (classical read shaft shadows
+    # 270-325 px behind the tip as tips, which the ray then put on the needle tip: gap 0, safety)
+    max_behind_px: float = 12.0
     check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip
     # A shadow blob whose outline runs on the window's rim (within rim_px) over more than
     # max_rim_span of its length is a cut stub (cut_along_rim).
@@ -181,7 +184,8 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
     if shadow is not None and shadow.cap_seen is False and shadow.end_occluded < cfg.cut_end_share:
         shadow_tip = None  # an end in plain view that is no round cap: cut by the light's cone, not the tip
     if shadow_tip is not None and needle is not None:
-        shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px, pull_px)
+        shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px, pull_px,
+                                  cfg.max_behind_px)
     maybe_hidden = False
     if shadow_tip is not None and needle is not None:
         # Read that much shorter, the tip's shadow may lie under the needle, out of sight: then the
@@ -228,12 +232,13 @@ def needle_cover_px(needle: MaskFeature, light_tip_px: np.ndarray) -> float:
 
 
 def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip_px: np.ndarray,
-                 max_offset_px: float, pull_px: float = 0.0) -> np.ndarray | None:
+                 max_offset_px: float, pull_px: float = 0.0, max_behind_px: float = np.inf) -> np.ndarray | None:
     """The shadow tip moved onto the image ray light tip → needle tip, where it must lie.
 
     The shadow of the tip is on the 3D ray from the light through the tip, and a ray stays a ray
     in the image (the paper's prior for the target and its shadow). A mask estimate off the ray
-    by more than ``max_offset_px`` is not the needle's shadow (None).
+    by more than ``max_offset_px``, or more than ``max_behind_px`` on the light's side of the tip,
+    is not the needle's shadow (None); one nearer behind it is taken as at the tip (met).
     """
     ray = np.asarray(needle_tip_px, float) - np.asarray(light_tip_px, float)
     n = float(np.hypot(*ray))
@@ -242,7 +247,7 @@ def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip
     u = ray / n
     rel = np.asarray(shadow_tip_px, float) - needle_tip_px
     along = float(rel @ u)
-    if abs(float(rel[0] * u[1] - rel[1] * u[0])) > max_offset_px:
+    if abs(float(rel[0] * u[1] - rel[1] * u[0])) > max_offset_px or along < -max_behind_px:
         return None
     return needle_tip_px + max(along - pull_px, 0.0) * u  # beyond the tip, never on the light's side
 

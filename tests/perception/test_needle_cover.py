@@ -69,6 +69,18 @@ def test_a_shadow_tip_that_may_be_under_the_needle_is_flagged() -> None:
     assert not assemble(_needle(), None, _kps(light), "retinal", gap_excess_px=7.0).needle_shadow_maybe_hidden
 
 
+def test_a_shadow_tip_behind_the_needle_tip_is_no_tip() -> None:
+    """On the light's side of the tip a shadow end is not the tip's shadow (classical read shaft
+    shadows 270-325 px behind it, which the ray then put on the tip: gap 0, and a retreat)."""
+    ray = np.array([1.0, 0.0])  # the light straight behind, on the needle's axis
+    kps = _kps(_light_for(ray))
+    assert assemble(_needle(), _shadow(TIP - 270.0 * ray + [0.0, 3.0]), kps, "retinal").needle_shadow_tip_px is None
+    near = assemble(_needle(), _shadow(TIP - 5.0 * ray), kps, "retinal").needle_shadow_tip_px
+    assert near is not None and np.allclose(near, TIP)  # within max_behind_px: taken as met
+    beyond = assemble(_needle(), _shadow(TIP + 50.0 * ray), kps, "retinal").needle_shadow_tip_px
+    assert np.allclose(beyond, TIP + 50.0 * ray)
+
+
 def test_hidden_shadow_tips_are_flagged_on_renders() -> None:
     """Near the retina (the last ~1 mm), most shadow tips the needle covers but the classical
     segmenter still reports are flagged; farther out, shadow tips in plain view are not."""
