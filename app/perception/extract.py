@@ -103,8 +103,8 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
         shadow = None if contour is None else feature_from_contour(
             contour, shadow_mask.shape, hint, cfg.shadow_limits, seg.confidence["needle_shadow"],
             cfg.shadow_tip_window_px, cfg.shadow_end_offset, occluder, cfg.shadow_window_widths,
-            cap_fit=cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0, tip_ray=light_ray(needle, light_tip_px),
-            window_rim=rim)
+            cap_fit=cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0,
+            tip_ray=light_ray(needle, light_tip_px), window_rim=rim)
         if shadow is not None and rim is not None and cut_along_rim(contour, shadow, rim, cfg.max_rim_span):
             shadow = None
         if shadow is not None and image is not None and cfg.check_light_beyond:
