@@ -60,7 +60,6 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         super().reset()
         self.reset_estimates()
         self._hidden_steps = 0
-        self._inferred = 0  # frames the shadow has been inferred under the tip
         self._probe_given_up_gap: float | None = None  # where the last inconclusive probe stopped
         self._best = math.inf
         self._since_best = 0
@@ -72,8 +71,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         """The paper's rule (a shadow that vanished beside the tip means tip and shadow met), for a
         bounded time: after the back-offs it triggers, the shadow is simply not in view."""
         out = super().inferred_overlap(f, m)
-        self._inferred = self._inferred + 1 if m.d_n_ns_px is None and out.d_n_ns_px is not None else 0
-        if self._inferred > HIDDEN_BACKOFF_STEPS:
+        if self._inferred_frames > HIDDEN_BACKOFF_STEPS:  # the paper's own count of such frames
             self._last_d_n_ns_px = None
             return m
         return out

@@ -80,8 +80,8 @@ class Watchdog(ControllerWrapper):
         self.retracted = 0
         self._last: tuple[np.ndarray, ...] | None = None  # needle tip, its shadow, light tip
         self._waiting = 0  # frames still in flight since the last motion
-        self._settling: tuple[np.ndarray, ...] | None = None  # a jumped reading, and how long it stayed
-        self._settled_frames = 0
+        self._settling: tuple[np.ndarray, ...] | None = None  # the last jumped reading (tip, shadow)
+        self._settled_frames = 0  # frames it has stayed put
 
     def decide(self, f: Features) -> Decision:
         cfg = self.config
