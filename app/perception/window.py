@@ -79,9 +79,19 @@ def rim_span_share(contour_px: np.ndarray, direction: np.ndarray, hull: np.ndarr
     """The share of a blob's length, along ``direction``, over which its outline (N, 2) runs on
     the window's rim (within ``rim_px`` inside ``hull``): near 1 when the rim cut the blob along
     its length, so that its long side is the cut and not the blob's own shape."""
-    t = np.asarray(contour_px, float) @ np.asarray(direction, float)
+    pts = np.asarray(contour_px, float).reshape(-1, 2)
+    t = pts @ np.asarray(direction, float)
     length = float(t.max() - t.min())
-    on_rim = depth_in_hull_px(contour_px, hull) <= rim_px
+    # A point nearer the hull's centroid than its inner radius less rim_px is off the rim, so only
+    # the others are measured (an edge's line is at most as much nearer a point as the centroid
+    # is): a blob inside the window costs no (points x edges) product, ~2 ms a frame.
+    a = np.asarray(hull, float).reshape(-1, 2)
+    c = a.mean(axis=0)
+    inner_px = float(depth_in_hull_px(c[None], a)[0])
+    on_rim = np.zeros(len(pts), bool)
+    near = np.hypot(*(pts - c).T) >= inner_px - rim_px
+    if near.any():
+        on_rim[near] = depth_in_hull_px(pts[near], a) <= rim_px
     if length <= 0.0 or np.count_nonzero(on_rim) < 2:
         return 0.0
     return float(t[on_rim].max() - t[on_rim].min()) / length

@@ -63,6 +63,22 @@ def test_rim_span_tells_a_stub_cut_along_its_length_from_a_shadow_crossing_the_r
     assert (share > 0.8) if cut else (share < 0.3)
 
 
+def test_rim_span_share_skips_only_points_that_cannot_be_on_the_rim() -> None:
+    # The share measured on the points near the rim equals the one measured on every point.
+    hull = window_hull(_image())
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        r = rng.uniform(0, RADIUS + 20, 300)
+        a = rng.uniform(0, 2 * np.pi, 300)
+        pts = np.stack([CENTRE[0] + r * np.cos(a), CENTRE[1] + r * np.sin(a)], axis=1)
+        d = rng.normal(size=2)
+        d /= np.linalg.norm(d)
+        t = pts @ d
+        on = depth_in_hull_px(pts, hull) <= 8.0
+        every = (t[on].max() - t[on].min()) / (t.max() - t.min()) if on.sum() >= 2 else 0.0
+        assert rim_span_share(pts, d, hull, 8.0) == pytest.approx(every)
+
+
 @pytest.mark.parametrize(("mask", "found"), [(LENS, False), (BAR, True)])
 def test_a_rim_cut_stub_is_no_shadow_but_a_shadow_crossing_the_rim_is(mask, found) -> None:
     img = _image()
