@@ -34,13 +34,16 @@ class TrocarEstimator:
         self.reset()
 
     def reset(self) -> None:
+        self._restart()
+        self.rejected = 0  # lines left out, over the episode
+
+    def _restart(self) -> None:
         # Normal equations A x = b with A = Σ n nᵀ (symmetric: a, c on the diagonal, o off it),
         # and Σ d² for the residuals, kept as Python floats: this runs once per control step.
         self._a = self._o = self._c = self._b0 = self._b1 = self._dd = 0.0
         self._first_dir: np.ndarray | None = None
         self._max_sin = 0.0
         self.n_lines = 0
-        self.rejected = 0  # lines left out, over the episode
         self._rejected_run = 0
 
     def _solve(self) -> tuple[float, float] | None:
@@ -75,9 +78,7 @@ class TrocarEstimator:
             self.rejected += 1
             self._rejected_run += 1
             if self._rejected_run >= MAX_REJECTED_RUN:
-                rejected = self.rejected
-                self.reset()
-                self.rejected = rejected
+                self._restart()
             return
         self._rejected_run = 0
         self._a += nx * nx

@@ -84,7 +84,7 @@ def rim_span_share(contour_px: np.ndarray, direction: np.ndarray, hull: np.ndarr
     length = float(t.max() - t.min())
     # A point nearer the hull's centroid than its inner radius less rim_px is off the rim, so only
     # the others are measured (an edge's line is at most as much nearer a point as the centroid
-    # is): a blob inside the window costs no (points x edges) product, ~2 ms a frame.
+    # is): a blob inside the window costs no (points x edges) product, ~1 ms a frame.
     a = np.asarray(hull, float).reshape(-1, 2)
     c = a.mean(axis=0)
     inner_px = float(depth_in_hull_px(c[None], a)[0])
