@@ -37,6 +37,7 @@ def test_a_line_far_off_the_others_does_not_move_the_estimate() -> None:
     plain = np.linalg.lstsq(normals, offsets, rcond=None)[0]
     assert np.linalg.norm(plain - before) > 20.0
 
+
 def test_lines_that_agree_are_all_kept_and_exact_ones_locate_the_trocar_exactly() -> None:
     est = TrocarEstimator()
     for line in _noisy_lines(40, np.random.default_rng(1)):
