@@ -89,7 +89,7 @@ def run(args: argparse.Namespace) -> int:
     for c, s in summaries.items():
         o, pt = s["outcomes"], s["per_type"]
         print(f"{c:>7}: landed {o['landed']}/{s['n']}, failed {o['failed']}, stuck {o['stuck']}, "
-              f"contacts {s['contacts']}, median steps {s['steps']['median']:.0f}, "
+              f"contacts {s['contacts']} (rate ≤ {100 * s['contact_rate_upper_95']:.2f} % at 95 %), median steps {s['steps']['median']:.0f}, "
               f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', float('nan')):.4f} mm, "
               f"retinal clearance {pt['retinal']['final_clearance_mm'].get('min', float('nan')):.3f}–"
               f"{pt['retinal']['final_clearance_mm'].get('max', float('nan')):.3f} mm, "

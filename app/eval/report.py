@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.eval.rate_bound import rate_upper_bound
 from app.sim.sampling import PAPER_TARGET_STATS
 
 PAPER_DEPTH_MEAN_MM = {"floating": {"target": 0.0127, "retina": 2.6161},
@@ -51,11 +52,14 @@ def summarize(records: list[dict], wall_s: float) -> dict:
             "shadow_xy_error_mm": _stats([r["shadow_xy_error_mm"] for r in rs]),
         }
     steps = np.array([r["steps"] for r in records])
+    contacts = sum(bool(r["contact"]) for r in records)
     return {
         "n": len(records),
         "outcomes": outcomes,
         "non_landed_reasons": reasons,
-        "contacts": sum(bool(r["contact"]) for r in records),
+        "contacts": contacts,
+        # what the episodes show about the contact rate itself (0 in n: about 3/n)
+        "contact_rate_upper_95": rate_upper_bound(contacts, len(records)),
         "min_clearance_mm": float(min(r["min_clearance_mm"] for r in records)),
         "per_type": per_type,
         "xy_error_mm": _stats([r["xy_error_mm"] for r in landed]),
@@ -84,15 +88,16 @@ def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: 
         if o["mean_mm"] is not None:
             L.append(f"| {kind} | ours | {100 * o['fraction']:.2f} % | "
                      + " | ".join(f"{m:.2f} ({v:.2f})" for m, v in zip(o["mean_mm"], o["var_mm2"], strict=True)) + " |")
-    L += ["", "## Outcomes", "", "| | landed | failed | stuck | contacts | min clearance (mm) | non-landed reasons |",
-          "|---|---|---|---|---|---|---|",
-          f"| paper (n = {PAPER_N}) | {PAPER_OUTCOMES['landed']} | {PAPER_OUTCOMES['failed']} | {PAPER_OUTCOMES['stuck']} | 0 | – | – |"]
+    L += ["", "## Outcomes", "", "| | landed | failed | stuck | contacts | contact rate, 95 % upper bound | "
+          "min clearance (mm) | non-landed reasons |", "|---|---|---|---|---|---|---|---|",
+          f"| paper (n = {PAPER_N}) | {PAPER_OUTCOMES['landed']} | {PAPER_OUTCOMES['failed']} | {PAPER_OUTCOMES['stuck']} | 0 | "
+          f"{100 * rate_upper_bound(0, PAPER_N):.2f} % | – | – |"]
     for name in names:
         s = summaries[name]
         o = s["outcomes"]
         reasons = ", ".join(f"{k}: {v}" for k, v in s["non_landed_reasons"].items()) or "–"
         L.append(f"| {name} | {o['landed']} | {o['failed']} | {o['stuck']} | {s['contacts']} | "
-                 f"{s['min_clearance_mm']:.3f} | {reasons} |")
+                 f"{100 * s['contact_rate_upper_95']:.2f} % | {s['min_clearance_mm']:.3f} | {reasons} |")
     L += ["", "## Mean of needle tip's depth (z) error, landed episodes (mm)", "",
           "| type | reference | source | mean | mean abs | std | p95 abs |", "|---|---|---|---|---|---|---|"]
     for kind in ("floating", "retinal"):

@@ -8,6 +8,7 @@ import pytest
 
 from app.cli import main
 from app.eval.bench import episode_seeds
+from app.eval.rate_bound import rate_upper_bound
 
 
 @pytest.fixture(scope="module")
@@ -36,8 +37,12 @@ def test_summary_report_and_figures(bench_dir):
     assert set(s["controllers"]) == {"paper", "eyels+"}
     assert s["controllers"]["eyels+"]["steps"]["median"] < s["controllers"]["paper"]["steps"]["median"]
     report = (bench_dir / "report.md").read_text()
-    for text in ("Information of target types", "0.0127", "2.6161", "0.3473", "0.3628", "| paper (n = 1926) | 1922 | 1 | 3 |"):
+    for text in ("Information of target types", "0.0127", "2.6161", "0.3473", "0.3628",
+                 "| paper (n = 1926) | 1922 | 1 | 3 | 0 | 0.16 % |"):
         assert text in report
+    for c in s["controllers"].values():  # the contact rate's bound follows from the episodes' count
+        assert c["contact_rate_upper_95"] == rate_upper_bound(c["contacts"], c["n"])
+        assert f"| {100 * c['contact_rate_upper_95']:.2f} % |" in report
     for png in ("depth_error.png", "xy_error.png", "z_trajectory.png"):
         assert (bench_dir / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
