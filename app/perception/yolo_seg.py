@@ -8,6 +8,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from app.perception.past_probe import cut_probe_from_needle
 from app.perception.refine import refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
 from app.perception.yolo_env import set_cpu_threads, ultralytics
@@ -67,5 +68,7 @@ class YoloSegmenter:
                 out.masks[name] |= masks[i]
                 out.confidence[name] = max(out.confidence[name], float(conf[i]))
         # The masks come from prototypes at 1/4 of the model's input (~13 px cells here): their
-        # edges are redrawn on the image's pixels (app.perception.refine).
-        return refine(out, image) if self.refine_edges else out
+        # edges are redrawn on the image's pixels (app.perception.refine). Then the probe's glowing
+        # end, which the model takes in with a needle tip beside it, is cut out (after the redraw,
+        # which would grow the needle back into the grey glow).
+        return cut_probe_from_needle(refine(out, image), image) if self.refine_edges else out

@@ -21,14 +21,14 @@ from app.sim.state import SimState, reset
 SEG = ClassicalSegmenter()
 
 
-def _overlap(seed: int) -> tuple[SimState, MicroscopeFrame]:
+def overlap_render(seed: int) -> tuple[SimState, MicroscopeFrame]:
     """A plain render with the needle tip under the light (the paper's overlap case)."""
     state, phase = sample_approach_state(reset(sample_scenario(seed)), np.random.default_rng(seed), "overlap")
     assert phase == "overlap"
     return state, Renderer().render(state)
 
 
-def _heldout(scenario_seed: int) -> tuple[SimState, MicroscopeFrame]:
+def heldout_render(scenario_seed: int) -> tuple[SimState, MicroscopeFrame]:
     """One randomised held-out frame, drawn exactly as app.perception.heldout draws it."""
     rng = np.random.default_rng([scenario_seed, 1])
     base = ScenarioConfig(light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
@@ -47,14 +47,14 @@ def _tip_error_px(state: SimState, frame: MicroscopeFrame) -> float:
 def test_needle_tip_next_to_the_light_glow(seed: int) -> None:
     # The glow and the stub of the probe it lights are grey-white like the needle and touch its
     # tip (the tip within ~40 px of the light tip here); the tip must still be the needle's.
-    state, frame = _overlap(seed)
+    state, frame = overlap_render(seed)
     assert np.linalg.norm(frame.keypoints["needle_tip"].px - frame.keypoints["light_tip"].px) < 50
     assert _tip_error_px(state, frame) < 8.0
 
 
 def test_glow_centre_is_the_light_tip() -> None:
     for seed in (0, 2, 15):
-        _, frame = _overlap(seed)
+        _, frame = overlap_render(seed)
         small = frame.image[::2, ::2]  # work scale, roughly
         c = glow_centre(small.min(axis=2))
         assert c is not None
@@ -66,14 +66,14 @@ def test_glow_centre_is_the_light_tip() -> None:
     3234524191,  # the same in the 'far' phase
 ])
 def test_needle_in_the_dark_beside_a_lit_probe_shaft(scenario_seed: int) -> None:
-    state, frame = _heldout(scenario_seed)
+    state, frame = heldout_render(scenario_seed)
     assert _tip_error_px(state, frame) < 8.0
 
 
 @pytest.mark.parametrize("scenario_seed", [3734005469, 448203962])
 def test_needle_seen_on_both_sides_of_the_probe_shaft(scenario_seed: int) -> None:
     # The probe's shaft lies over the needle and cuts its image in two; the tip is beyond the probe.
-    state, frame = _heldout(scenario_seed)
+    state, frame = heldout_render(scenario_seed)
     assert _tip_error_px(state, frame) < 8.0
 
 
@@ -114,6 +114,6 @@ def test_a_thin_dark_crescent_is_not_a_shadow_but_a_wide_dark_bar_is() -> None:
 def test_needle_seen_on_both_sides_of_a_floating_target() -> None:
     # A pale floating target in front of the needle near its tip: not steel (too little blue),
     # so not part of the needle, but what hides it; the tip beyond is the needle's.
-    state, frame = _heldout(2580710574)
+    state, frame = heldout_render(2580710574)
     assert state.target_type == "floating"
     assert _tip_error_px(state, frame) < 8.0
