@@ -76,8 +76,8 @@ class ClassicalSegmenter:
         grey = bright & steel
         grey = cv2.morphologyEx(grey.astype(np.uint8), cv2.MORPH_OPEN, _kernel(3))
         grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, _kernel(7))
-        # What may hide part of the needle besides the probe: a pale target floating in front.
         self.probe = find_probe(grey, work, self.glare)
+        # What may hide part of the needle besides the probe: a pale target floating in front.
         return needle_past_probe(grey, work, self.probe, lambda m: best_bar(m, p.min_elongation, min_area_px),
                                  self.glare, self.join, covered=bright & ~steel)
 
