@@ -10,7 +10,7 @@ the needle joined across it or carried under it (app.perception.occluded). All a
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
@@ -37,6 +37,8 @@ class WorkImage:
     value: np.ndarray  # float32 max channel
     chroma: np.ndarray  # float32 max - min
     min_rgb: np.ndarray  # uint8 min channel (the glow's saturated core)
+    # unlit() per (probe_min_value, probe_max_value): finding the probe and cutting it both need it
+    _unlit: dict[tuple[float, float], np.ndarray] = field(default_factory=dict, compare=False, repr=False)
 
     @staticmethod
     def of(image: np.ndarray) -> WorkImage:
@@ -52,7 +54,10 @@ class WorkImage:
 
     def unlit(self, glare: GlareParams) -> np.ndarray:
         """Dark grey, unlit pixels: the probe's shaft (the lit needle is brighter)."""
-        return self.low_chroma() & (self.value >= glare.probe_min_value) & (self.value <= glare.probe_max_value)
+        key = (glare.probe_min_value, glare.probe_max_value)
+        if key not in self._unlit:
+            self._unlit[key] = self.low_chroma() & (self.value >= key[0]) & (self.value <= key[1])
+        return self._unlit[key]
 
 
 def find_probe(grey: np.ndarray, work: WorkImage, glare: GlareParams = DEFAULT_GLARE) -> ProbeEnd | None:
