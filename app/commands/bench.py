@@ -12,7 +12,7 @@ from app.eval.bench import check_args, run_bench, write_episodes
 from app.eval.episode import run_episode
 from app.eval.faults import parse_faults
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
-from app.eval.report import report_markdown, summarize, target_statistics
+from app.eval.report import report_markdown, summarize, summary_line, target_statistics
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -87,14 +87,8 @@ def run(args: argparse.Namespace) -> int:
     xy_error_figure(records, out / "xy_error.png")
     z_trajectory_figure(_z_traces(records, controllers, args.perception, args.max_steps), out / "z_trajectory.png")
     for c, s in summaries.items():
-        o, pt = s["outcomes"], s["per_type"]
-        print(f"{c:>7}: landed {o['landed']}/{s['n']}, failed {o['failed']}, stuck {o['stuck']}, "
-              f"contacts {s['contacts']} (rate ≤ {100 * s['contact_rate_upper_95']:.2f} % at 95 %), median steps {s['steps']['median']:.0f}, "
-              f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', float('nan')):.4f} mm, "
-              f"retinal clearance {pt['retinal']['final_clearance_mm'].get('min', float('nan')):.3f}–"
-              f"{pt['retinal']['final_clearance_mm'].get('max', float('nan')):.3f} mm, "
-              f"xy p95 {s['xy_error_mm'].get('p95_abs', float('nan')):.3f} mm, wall {s['wall_s']:.1f} s, "
-              f"cpu {cpu_s[c]:.1f} s = {1000 * cpu_s[c] / max(sum(r['steps'] for r in records if r['controller'] == c), 1):.3f} ms/step"
+        steps = max(sum(r["steps"] for r in records if r["controller"] == c), 1)
+        print(summary_line(c, s) + f", cpu {cpu_s[c]:.1f} s = {1000 * cpu_s[c] / steps:.3f} ms/step"
               + (f", faults {faults.label()}" if not faults.clean else "") + (", auto light" if args.auto_light else ""))
     print(f"load average {load_start} (start) → {load_end} (end); report: {out / 'report.md'}")
     return 0

@@ -70,11 +70,26 @@ def summarize(records: list[dict], wall_s: float) -> dict:
     }
 
 
+def summary_line(name: str, s: dict) -> str:
+    """One controller's :func:`summarize` in a line, as the bench commands print it."""
+    o, pt = s["outcomes"], s["per_type"]
+    nan = float("nan")
+    return (f"{name:>7}: landed {o['landed']}/{s['n']}, failed {o['failed']}, stuck {o['stuck']}, "
+            f"contacts {s['contacts']} (rate ≤ {100 * s['contact_rate_upper_95']:.2f} % at 95 %), "
+            f"median steps {s['steps']['median']:.0f}, "
+            f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', nan):.4f} mm, "
+            f"retinal clearance {pt['retinal']['final_clearance_mm'].get('min', nan):.3f}–"
+            f"{pt['retinal']['final_clearance_mm'].get('max', nan):.3f} mm, "
+            f"xy p95 {s['xy_error_mm'].get('p95_abs', nan):.3f} mm, wall {s['wall_s']:.1f} s")
+
+
 def _f(v, nd: int = 4) -> str:
     return "–" if v is None else f"{v:.{nd}f}"
 
 
-def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: dict) -> str:
+def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: dict,
+                    z_trajectory: bool = True) -> str:
+    """The bench report; ``z_trajectory``: whether the run drew ``z_trajectory.png`` (a pool does not)."""
     names = list(summaries)
     L = [f"# EyeLS simulation benchmark — {meta['n']} episodes, bench seed {meta['seed']}, "
          f"{meta['perception']} perception", "",
@@ -128,6 +143,7 @@ def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: 
         L.append(f"| {name} | {s['steps']['mean']:.1f} | {s['steps']['median']:.0f} | {s['steps']['p95']:.0f} | "
                  f"{s['wall_s']:.1f} |")
     L += ["", "## Figures", "", "- `depth_error.png`: depth-error distributions per target type (target and retina references)",
-          "- `xy_error.png`: xy errors of needle tip and needle shadow per target type",
-          "- `z_trajectory.png`: z of the needle tip (and its shadow) along one floating and one retinal approach", ""]
-    return "\n".join(L)
+          "- `xy_error.png`: xy errors of needle tip and needle shadow per target type"]
+    if z_trajectory:
+        L.append("- `z_trajectory.png`: z of the needle tip (and its shadow) along one floating and one retinal approach")
+    return "\n".join(L + [""])

@@ -1,0 +1,66 @@
+"""``eyels bench-pool``: bench runs made alike pooled into one report, optionally against a baseline
+(the oracle on the same seeds) with issue 5's closed-loop targets."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from app.errors import UserError
+from app.eval.bench import write_episodes
+from app.eval.plots import depth_error_figure, xy_error_figure
+from app.eval.pool import against_baseline, comparison_markdown, load_run, pool
+from app.eval.report import report_markdown, summarize, summary_line, target_statistics
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    p = sub.add_parser("bench-pool", help="pool `eyels bench` runs into one report, against a baseline")
+    p.add_argument("runs", nargs="+", metavar="DIR", help="`eyels bench` output folders, run alike on distinct seeds")
+    p.add_argument("--baseline", nargs="+", metavar="DIR", help="bench folders of the baseline (the oracle) "
+                   "on the same seeds: the report holds the runs against it")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    meta, records, wall = pool([load_run(d) for d in args.runs])
+    base = None
+    if args.baseline:
+        _, base, _ = pool([load_run(d) for d in args.baseline])
+    controllers = list(dict.fromkeys(r["controller"] for r in records))
+    summaries = {c: summarize([r for r in records if r["controller"] == c], wall.get(c, 0.0)) for c in controllers}
+    targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
+    comparisons = {}  # all refusals come before anything is written
+    lines = [report_markdown(summaries, targets, meta, z_trajectory=False)]
+    if base is not None:
+        label = f"{base[0]['perception']} ({', '.join(args.baseline)})"
+        for c in controllers:
+            theirs = [r for r in base if r["controller"] == c]
+            if not theirs:
+                raise UserError(f"--baseline: no {c} episodes in {', '.join(args.baseline)}")
+            comparisons[c] = against_baseline([r for r in records if r["controller"] == c], theirs)
+            lines += comparison_markdown(c, comparisons[c], label)
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise UserError(f"--out: cannot create {out} ({e.strerror})") from None
+    write_episodes(records, out / "episodes.jsonl")
+    (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries,
+                                                  "against_baseline": comparisons}, indent=2) + "\n")
+    (out / "report.md").write_text("\n".join(lines))
+    depth_error_figure(records, out / "depth_error.png")
+    xy_error_figure(records, out / "xy_error.png")
+    print(f"pooled {len(args.runs)} runs: {meta['n']} episodes, {meta['perception']} perception, bench seeds {meta['seed']}")
+    for c, s in summaries.items():
+        print(summary_line(c, s))
+        if c in comparisons:
+            k = comparisons[c]
+            ratios = ", ".join(f"{name} " + ("–" if e["ratio"] is None else f"{e['ratio']:.2f}×")
+                               for name, e in k["errors"].items())
+            share = "–" if k["landed_share"] is None else f"{100 * k['landed_share']:.1f} %"
+            print(f"{'':>7}  against the baseline on {k['n']} seeds: landed {k['landed']} vs {k['baseline_landed']} "
+                  f"({share}), {ratios}")
+    print(f"report: {out / 'report.md'}")
+    return 0

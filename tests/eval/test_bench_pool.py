@@ -1,0 +1,77 @@
+"""``eyels bench-pool``: real bench runs pooled, held against a baseline, and bad pools refused."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from app.cli import main
+from app.eval.rate_bound import rate_upper_bound
+
+
+def _bench(out, seed: int, max_steps: int) -> None:
+    assert main(["bench", "--n", "6", "--seed", str(seed), "--controller", "paper", "--out", str(out),
+                 "--workers", "1", "--max-steps", str(max_steps), "--no-progress"]) == 0
+
+
+def _episodes(d) -> list[dict]:
+    return [json.loads(line) for line in (d / "episodes.jsonl").read_text().splitlines()]
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("pool")
+    # "Ours": a step limit that leaves some episodes stuck; the baseline: the same seeds, no limit to speak of.
+    for seed in (11, 12):
+        _bench(root / f"short{seed}", seed, 300)
+        _bench(root / f"base{seed}", seed, 3000)
+    return root
+
+
+def test_pool_sums_the_runs_and_holds_them_against_the_baseline(runs, capsys):
+    out = runs / "pooled"
+    assert main(["bench-pool", str(runs / "short11"), str(runs / "short12"),
+                 "--baseline", str(runs / "base11"), str(runs / "base12"), "--out", str(out)]) == 0
+    ours = _episodes(runs / "short11") + _episodes(runs / "short12")
+    base = _episodes(runs / "base11") + _episodes(runs / "base12")
+    assert _episodes(out) == ours
+    s = json.loads((out / "summary.json").read_text())
+    c = s["controllers"]["paper"]
+    landed = sum(r["outcome"] == "landed" for r in ours)
+    base_landed = sum(r["outcome"] == "landed" for r in base)
+    assert c["n"] == s["meta"]["n"] == 12 and c["outcomes"]["landed"] == landed
+    assert c["contact_rate_upper_95"] == rate_upper_bound(0, 12)
+    assert 0 < landed < base_landed  # the step limit did cost landings, so the share is not 100 %
+    k = s["against_baseline"]["paper"]
+    assert (k["n"], k["landed"], k["baseline_landed"]) == (12, landed, base_landed)
+    assert k["landed_share"] == pytest.approx(landed / base_landed) and not k["landed_met"]
+    xy = lambda rs: np.mean([r["xy_error_mm"] for r in rs if r["outcome"] == "landed"])  # noqa: E731
+    assert k["errors"]["xy to target"]["ratio"] == pytest.approx(xy(ours) / xy(base))
+    report = (out / "report.md").read_text()
+    assert f"| landed | {landed} | {base_landed} | {100 * landed / base_landed:.1f} % | ≥ 99 % | **not met** |" in report
+    assert "| retina contacts | 0 | – | – | 0 | met |" in report
+    assert "z_trajectory.png" not in report  # a pool draws no z trajectories
+    for png in ("depth_error.png", "xy_error.png"):
+        assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    printed = capsys.readouterr().out
+    assert f"landed {landed}/12" in printed and f"landed {landed} vs {base_landed}" in printed
+
+
+@pytest.mark.parametrize("case, message", [
+    ("repeat", "episode seed"),  # the same run twice: every target counted twice
+    ("mixed", "max_steps is 3000"),
+    ("missing", "no summary.json"),
+    ("disjoint", "--baseline: no episode seed in common"),
+])
+def test_bad_pools_are_refused_and_write_nothing(runs, tmp_path, capsys, case, message):
+    args = {"repeat": [str(runs / "short11"), str(runs / "short11")],
+            "mixed": [str(runs / "short11"), str(runs / "base12")],
+            "missing": [str(runs / "short11"), str(tmp_path)],
+            "disjoint": [str(runs / "short11"), "--baseline", str(runs / "base12")]}[case]
+    out = tmp_path / "out"
+    assert main(["bench-pool", *args, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not out.exists()
