@@ -20,6 +20,7 @@ import numpy as np
 from app.errors import UserError
 
 # What must agree for runs to pool (meta keys of summary.json).
+RECORD_KEYS = ("controller", "seed", "outcome", "target_type", "contact", "depth_error_mm", "xy_error_mm")
 ALIKE = ("perception", "max_steps", "auto_light", "faults")
 # Issue 5's closed-loop targets against the oracle on the same seeds.
 MIN_LANDED_SHARE = 0.99
@@ -49,6 +50,10 @@ def load_run(path: str | Path) -> Run:
         raise UserError(f"{p}: not a bench output ({type(e).__name__}: {e})") from None
     if not records:
         raise UserError(f"{p}: episodes.jsonl holds no episodes")
+    for i, rec in enumerate(records, 1):
+        missing = [k for k in RECORD_KEYS if not isinstance(rec, dict) or k not in rec]
+        if missing:
+            raise UserError(f"{p}/episodes.jsonl, episode {i}: no {', '.join(missing)} (not a bench episode)")
     return Run(p, meta, records, wall)
 
 

@@ -64,9 +64,17 @@ def test_pool_sums_the_runs_and_holds_them_against_the_baseline(runs, capsys):
     ("mixed", "max_steps is 3000"),
     ("missing", "no summary.json"),
     ("disjoint", "--baseline: no episode seed in common"),
+    ("edited", "episode 2: no outcome"),
 ])
 def test_bad_pools_are_refused_and_write_nothing(runs, tmp_path, capsys, case, message):
-    args = {"repeat": [str(runs / "short11"), str(runs / "short11")],
+    edited = tmp_path / "edited"
+    edited.mkdir()
+    (edited / "summary.json").write_text((runs / "short12" / "summary.json").read_text())
+    rows = _episodes(runs / "short12")
+    del rows[1]["outcome"]
+    (edited / "episodes.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    args = {"edited": [str(runs / "short11"), str(edited)],
+            "repeat": [str(runs / "short11"), str(runs / "short11")],
             "mixed": [str(runs / "short11"), str(runs / "base12")],
             "missing": [str(runs / "short11"), str(tmp_path)],
             "disjoint": [str(runs / "short11"), "--baseline", str(runs / "base12")]}[case]
