@@ -17,13 +17,7 @@ from dataclasses import replace
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
-from app.control.overlap import (
-    MAYBE_HIDDEN_REACH,
-    OVERLAP_WHY,
-    esp_ill_conditioned,
-    maybe_met,
-    overlap_case,
-)
+from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, maybe_met, overlap_case
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -86,25 +80,12 @@ class PaperController:
             self._inferred_frames = 0
             return m
         last = self._last_d_n_ns_px
-        if last is not None and last <= self.inferred_reach_px():
+        if last is not None and last <= 4 * self.config.sigma_app_px:
             self._inferred_frames += 1
             return replace(m, d_n_ns_px=0.0)
         self._last_d_n_ns_px = None
         self._inferred_frames = 0
         return m
-
-    def inferred_reach_px(self) -> float:
-        """How near the tip a shadow last seen must have been to have slid under the needle since.
-
-        4 σ_app at full steps. A step moves the shadow by a share of that in proportion to its
-        scale, so once the steps are cut (a limit cycle) a shadow that drops out farther away is
-        the segmenter missing it, not the needle covering it; the reach never shrinks below where
-        :func:`~app.control.overlap.maybe_met` looks (2 σ_app: the needle's cover plus a
-        segmenter's excess). 4 σ_app at 1/16 steps held two yolo floating targets for 1000+ steps
-        (59182744, 1207456315: the shadow, 60 px off, dropped out of a mask every few frames and
-        each time the needle backed away); both land now, the oracle's 1926 episodes are unchanged.
-        """
-        return self.config.sigma_app_px * max(4.0 * self.step_scale, MAYBE_HIDDEN_REACH)
 
     # -- the rules, each returning a Decision or None when it does not apply -----------------
     def landing(self, f: Features, m: Measures, sigma_app_px: float) -> Decision | None:

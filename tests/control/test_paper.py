@@ -235,18 +235,3 @@ def test_a_shadow_that_stays_under_the_needle_asks_for_the_light():
     # Seen again (the light moved), the rules go on, and the count starts over.
     assert c.decide(frame(d_n_t=150.0, esp_x=705.0, shadow_tip=(tip[0] + 12.0, tip[1]))).phase == "safety"
     assert c.decide(gone).phase == "safety"
-
-
-@pytest.mark.parametrize("step_scale, gap_px, met", [
-    (1.0, 45.0, True), (1.0, 58.0, True),  # full steps: 4 σ_app (60 px)
-    (1 / 16, 45.0, False), (1 / 16, 58.0, False),  # cut steps: a drop-out, not a slide under the needle
-    (1 / 16, 28.0, True), (0.5, 28.0, True),  # never below 2 σ_app (30 px)
-])
-def test_a_shadow_gone_is_taken_as_under_the_needle_only_within_a_step_of_it(step_scale, gap_px, met):
-    c = make_controller("paper", ControllerConfig())
-    c.inner.step_scale = step_scale  # as a limit cycle leaves it (c is the retina guard around it)
-    tip = tip_of(d_n_t=150.0)
-    c.decide(frame(d_n_t=150.0, esp_x=705.0, shadow_tip=(tip[0] + gap_px, tip[1])))
-    d = c.decide(frame(d_n_t=150.0))  # the shadow is gone
-    assert (d.phase == "safety") == met
-    assert d.phase == "safety" or d.phase == "shadow_enabling"
