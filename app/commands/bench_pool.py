@@ -34,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     comparisons = {}  # all refusals come before anything is written
     lines = [report_markdown(summaries, targets, meta, z_trajectory=False)]
     if base is not None:
-        label = f"{base[0]['perception']} ({', '.join(args.baseline)})"
+        label = f"{base[0].get('perception', 'the baseline')} ({', '.join(args.baseline)})"
         for c in controllers:
             theirs = [r for r in base if r["controller"] == c]
             if not theirs:
