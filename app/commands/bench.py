@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 import os
-from pathlib import Path
 
+from app.commands.common import make_out_dir
 from app.errors import UserError
 from app.eval.bench import check_args, run_bench, write_episodes
 from app.eval.episode import run_episode
@@ -58,11 +58,7 @@ def run(args: argparse.Namespace) -> int:
     check_args(args.n, controllers, args.perception, args.workers)  # refuse before creating anything
     for level in (args.faults or "").split(";"):
         parse_faults(level.strip() or None)
-    out = Path(args.out)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise UserError(f"--out: cannot create {out} ({e.strerror})") from None
+    out = make_out_dir(args.out)
     if args.faults and ";" in args.faults:  # several levels: the fault-sweep table, per controller
         from app.commands.faults_sweep import run_levels
 

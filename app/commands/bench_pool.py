@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
+from app.commands.common import make_out_dir
 from app.errors import UserError
 from app.eval.bench import write_episodes
 from app.eval.plots import depth_error_figure, xy_error_figure
@@ -28,24 +28,22 @@ def run(args: argparse.Namespace) -> int:
     base = None
     if args.baseline:
         _, base, _ = pool([load_run(d) for d in args.baseline])
-    controllers = list(dict.fromkeys(r["controller"] for r in records))
-    summaries = {c: summarize([r for r in records if r["controller"] == c], wall.get(c, 0.0)) for c in controllers}
-    targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
+    by_controller: dict[str, list[dict]] = {}
+    for r in records:
+        by_controller.setdefault(r["controller"], []).append(r)
+    summaries = {c: summarize(rs, wall.get(c, 0.0)) for c, rs in by_controller.items()}
+    targets = target_statistics(next(iter(by_controller.values())))
     comparisons = {}  # all refusals come before anything is written
     lines = [report_markdown(summaries, targets, meta, z_trajectory=False)]
     if base is not None:
         label = f"{base[0].get('perception', 'the baseline')} ({', '.join(args.baseline)})"
-        for c in controllers:
+        for c, ours in by_controller.items():
             theirs = [r for r in base if r["controller"] == c]
             if not theirs:
                 raise UserError(f"--baseline: no {c} episodes in {', '.join(args.baseline)}")
-            comparisons[c] = against_baseline([r for r in records if r["controller"] == c], theirs)
+            comparisons[c] = against_baseline(ours, theirs)
             lines += comparison_markdown(c, comparisons[c], label)
-    out = Path(args.out)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise UserError(f"--out: cannot create {out} ({e.strerror})") from None
+    out = make_out_dir(args.out)
     write_episodes(records, out / "episodes.jsonl")
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries,
                                                   "against_baseline": comparisons}, indent=2) + "\n")

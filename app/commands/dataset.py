@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
 from tqdm import tqdm
 
+from app.commands.common import make_out_dir
 from app.errors import UserError
 from app.sim.dataset import generate, photos_in, write_dataset
 
@@ -28,10 +28,7 @@ def run(args: argparse.Namespace) -> int:
     if args.imgsz is not None and not 64 <= args.imgsz <= 4096:
         raise UserError(f"--imgsz: {args.imgsz} (allowed: 64 to 4096)")
     photos_in(args.fundus_dir)  # refuse a bad directory before starting
-    try:
-        Path(args.out).mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise UserError(f"--out: cannot create directory {args.out} ({e.strerror})") from None
+    make_out_dir(args.out, "directory")
     t0 = time.perf_counter()
     samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir), total=args.n, unit="img")
     counts = write_dataset(args.out, samples)

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
+from app.commands.common import make_out_dir
 from app.errors import UserError
 from app.eval.bench import check_args
 from app.eval.fault_sweep import TABLE_HEADER, parse_levels, run_sweep, sweep_table, table_line
@@ -41,12 +41,7 @@ def run_levels(args: argparse.Namespace, spec: str | None) -> list[dict]:
 
 
 def run(args: argparse.Namespace) -> int:
-    out = Path(args.out) if args.out else None
-    if out is not None:
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as e:
-            raise UserError(f"--out: cannot create {out} ({e.strerror})") from None
+    out = make_out_dir(args.out) if args.out else None
     rows = run_levels(args, args.levels)
     if out is not None:
         (out / "sweep.json").write_text(json.dumps(rows, indent=2) + "\n")

@@ -19,8 +19,9 @@ import numpy as np
 
 from app.errors import UserError
 
-# What must agree for runs to pool (meta keys of summary.json).
+# What the pool reads of each episode record.
 RECORD_KEYS = ("controller", "seed", "outcome", "target_type", "contact", "depth_error_mm", "xy_error_mm")
+# What must agree for runs to pool (meta keys of summary.json).
 ALIKE = ("perception", "max_steps", "auto_light", "faults")
 # Issue 5's closed-loop targets against the oracle on the same seeds.
 MIN_LANDED_SHARE = 0.99
