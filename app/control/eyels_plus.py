@@ -184,13 +184,16 @@ class EyeLSPlusController(PlusEstimates, PaperController):
                 return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg),
                                 m.numbers(), "Tip is too close to the retina: retracting and rotating up.")
         if m.d_n_ns_px is None:
-            if overlap_case(f, m, c.collinear_sin, self._shadow_seen, c.sigma_close_px) == "hidden":
+            case = overlap_case(f, m, c.collinear_sin, self._shadow_seen, c.sigma_close_px)
+            if case == "hidden":
                 # A way out before asking for the light: backing off and up moves the shadow.
                 self._hidden_steps += 1
                 if self._hidden_steps <= HIDDEN_BACKOFF_STEPS:
                     return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg),
                                     m.numbers(), "Needle shadow lost near the needle: backing off to find it.")
                 return self.light_correction(m, OVERLAP_WHY["hidden"])
+            if case == "dark":
+                return self.light_correction(m, OVERLAP_WHY["dark"])
             # Insertion descends far faster than rotation: bring the tip closer before the shadow.
             to_near = (m.ahead_px - ENABLING_APPROACH * c.sigma_close_px) / self.tip_px_per_mm
             if m.d_n_t_px > BLIND_DESCENT_NEAR * c.sigma_close_px:  # not over the target's lit area yet: no blind descent

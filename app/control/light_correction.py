@@ -55,6 +55,10 @@ class LightCorrector:
     def exhausted(self) -> bool:
         return self.total_deg >= self.config.max_total_deg
 
+    def shadow_still_missing(self, f: Features) -> bool:
+        """The needle shadow this correction had to bring back into view is still not seen."""
+        return self._need_shadow and f.needle_shadow_tip_px is None
+
     def propose(self, f: Features, moved: bool = True, force: bool = False) -> LightCommand | None:
         """The next light step for this frame, or None when done (satisfied) or given up.
 

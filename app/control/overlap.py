@@ -20,12 +20,19 @@ MAX_ESP_PX = 1e5  # an intersection this far away is numerically meaningless
 # needle covers that much of the light ray only when light and needle are nearly in line, which
 # the overlap case below handles (stopping there far from the retina lost seed 1826701614).
 MAYBE_HIDDEN_REACH = 2.0
+# The retina where the tip's shadow must fall lit at less than this share of the light spot
+# (Features.needle_tip_light_share): too dark to show a shadow. Measured on 300 held-out renders
+# with the shipped YOLO weights: 23 frames below it, 21 with no shadow found; the contact of yolo
+# seed 319577159 came down at shares of 0.08-0.12.
+DARK_TIP_SHARE = 0.15
 OVERLAP_WHY = {
     "hidden": "The needle shadow hides under the needle: move the light to separate them.",
     "collinear": "Light, needle and its shadow are almost in line: move the light to separate them.",
     "unlit": "The target's shadow is not lit: move the light over the target.",
     "stays_hidden": ("The needle shadow went under the needle and has not come out while it backed away: "
                      "move the light to separate them."),
+    "dark": ("The retina where the needle tip's shadow must fall is too dark to show it, so nothing would "
+             "warn of the retina: move the light toward the needle tip."),
 }
 
 
@@ -54,6 +61,12 @@ def maybe_met(f: Features, gap_px: float | None, sigma_app_px: float) -> bool:
     return f.needle_shadow_maybe_hidden and gap_px is not None and gap_px <= MAYBE_HIDDEN_REACH * sigma_app_px
 
 
+def tip_in_dark(f: Features) -> bool:
+    """The retina where the tip's shadow must fall is too dark for a shadow to be seen there."""
+    share = f.needle_tip_light_share
+    return share is not None and share < DARK_TIP_SHARE
+
+
 def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:
     """p_esp cannot be trusted: no intersection, a near-parallel one, or a non-finite one."""
     if m.d_lp_esp_px is None or not math.isfinite(m.d_lp_esp_px) or abs(m.d_lp_esp_px) > MAX_ESP_PX:
@@ -62,14 +75,19 @@ def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:
 
 
 def overlap_case(f: Features, m: Measures, collinear_sin: float, shadow_seen: bool, near_px: float) -> str | None:
-    """Which light problem this frame shows: "unlit", "hidden", "collinear", or None.
+    """Which light problem this frame shows: "unlit", "hidden", "dark", "collinear", or None.
 
-    "hidden" needs a shadow seen before (a shadow never enabled is not hidden) and the tip within
-    ``near_px`` of the target (farther away, shadow enabling brings the shadow out first).
+    "hidden" and "dark" (no shadow, and the retina where it must fall too dark to show one) need
+    the tip within ``near_px`` of the target: farther away, shadow enabling brings the shadow out
+    first, often into the spot, which the light aims at the target. "hidden" also needs a shadow
+    seen before (a shadow never enabled is not hidden).
     """
     if f.target_shadow_px is None:
         return "unlit"
     if m.d_n_ns_px is None:
-        hidden = shadow_seen and m.d_n_t_px <= near_px and shadow_hidden_by_needle(f, collinear_sin)
-        return "hidden" if hidden else None
+        if m.d_n_t_px > near_px:
+            return None
+        if shadow_seen and shadow_hidden_by_needle(f, collinear_sin):
+            return "hidden"
+        return "dark" if tip_in_dark(f) else None
     return "collinear" if esp_ill_conditioned(m, collinear_sin) else None

@@ -86,10 +86,17 @@ def auto_light_decision(session: Session, corrector: LightCorrector, f: Features
     asked = decision is not None and decision.phase == LIGHT_NEEDED
     if decision is not None and not asked:
         return decision
+    was_active = corrector.active
     cmd = corrector.propose(f, corrector.moved, force=asked)
     if cmd is None:
-        if asked:
-            return Decision(LIGHT_NEEDED, None, STOP, decision.numbers,
+        # Given up in the middle of a correction with the needle shadow still unseen: the
+        # controller would go on blind, for the moved light need not show why it asked (yolo seed
+        # 319577159: the light ended beside the tip, the shadow never came out, and the needle went
+        # on down to the retina). The operator takes over then too. With the shadow in view the
+        # controller goes on: the separation may be short of the corrector's aim, yet enough.
+        gave_up_blind = was_active and corrector.exhausted() and corrector.shadow_still_missing(f)
+        if asked or gave_up_blind:
+            return Decision(LIGHT_NEEDED, None, STOP, {} if decision is None else decision.numbers,
                             f"Automatic light correction gave up after {corrector.total_deg:.0f}°: "
                             "move the light by hand.")
         return None

@@ -15,6 +15,7 @@ import numpy as np
 
 from app.perception.candidates import Candidate, ChoiceConfig, angle_deg, choose_needle
 from app.perception.features import Features, Line2D
+from app.perception.lit import tip_light_share
 from app.perception.mask_features import (
     MaskFeature,
     ShapeLimits,
@@ -146,7 +147,13 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
     (:attr:`~app.perception.segmentation.Segmenter.gap_excess_px`)."""
     cfg = config_for(seg, cfg)
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
-    return needle, assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg), gap_excess_px)
+    f = assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg), gap_excess_px)
+    if image is not None and needle is not None:
+        mask = seg.masks.get("needle")
+        share = tip_light_share(image, needle.tip_px, kps["light_tip"].px, 0.5 * needle.width_px,
+                                mask if mask is not None and mask.shape == image.shape[:2] else None)
+        f = replace(f, needle_tip_light_share=share)
+    return needle, f
 
 
 def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,

@@ -76,6 +76,9 @@ class Features:
     # shadow may lie under the needle, out of sight: the end seen may be where the shaft's shadow
     # comes out from under the needle, and the true gap anything down to 0.
     needle_shadow_maybe_hidden: bool = False
+    # The retina's brightness where the tip's shadow must fall, as a share of the light spot's
+    # (app.perception.lit); None where not measured (ground truth sees every shadow that is lit).
+    needle_tip_light_share: float | None = None
 
     def with_trocar(self, trocar_px: np.ndarray | None) -> Features:
         """This frame with the trocar estimate filled in.
@@ -116,4 +119,6 @@ class Features:
             "confidence": {k: round(v, 4) for k, v in self.confidence.items()},
             "gap_excess_px": self.gap_excess_px,
             "needle_shadow_maybe_hidden": self.needle_shadow_maybe_hidden,
+            "needle_tip_light_share": (None if self.needle_tip_light_share is None
+                                       else round(self.needle_tip_light_share, 4)),
         }

@@ -128,3 +128,24 @@ def test_switching_auto_light_on_resumes_a_stopped_session(diffcase):
     assert s.run() == "failed" and s.reason == "light_correction_needed"
     s.set_auto_light(True)
     assert not s.done and s.run() == "landed"
+
+
+def test_auto_light_giving_up_mid_correction_stops_for_the_operator(diffcase):
+    """The bound reached while correcting hands the needle to the operator even when the frame no
+    longer shows why the light was asked for (the controller would go on, e.g. blind)."""
+    from app.eval.light_assist import auto_light_decision
+
+    s = Session(diffcase, "paper", auto_light=True)
+    f = _f(shadow=None, light=(100.0, 490.0))  # still hidden: the corrector wants to go on
+    c = LightCorrector(LightCorrectionConfig(step_deg=2.0, max_total_deg=4.0))
+    assert auto_light_decision(s, c, f, None).phase == "light_correction"  # not asked, not active: a first step
+    assert auto_light_decision(s, c, f, None).phase == "light_correction"
+    gave_up = auto_light_decision(s, c, f, None)
+    assert gave_up.phase == "light_correction_needed" and "gave up after 4°" in gave_up.explanation
+    assert gave_up.command.is_zero()
+    c = LightCorrector(LightCorrectionConfig(step_deg=2.0, max_total_deg=2.0))
+    assert auto_light_decision(s, c, f, None).phase == "light_correction"
+    in_view = _f(light=(100.0, 490.0))  # the shadow out again, if not as far apart as aimed for
+    assert auto_light_decision(s, c, in_view, None) is None and c.exhausted()  # the controller goes on
+    done = LightCorrector()
+    assert auto_light_decision(s, done, _f(light=(500.0, 100.0)), None) is None  # satisfied: the controller goes on

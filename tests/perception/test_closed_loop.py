@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from app.control.overlap import DARK_TIP_SHARE
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
 from app.eval.session import Session
@@ -74,3 +75,21 @@ def test_closed_loop_on_images_never_touches_the_retina(perception: str) -> None
             landed += 1
             assert _landed_close(s, oracle), f"seed {seed}: landed too far from the target with {perception}"
     assert landed >= 1
+
+
+def test_yolo_never_descends_blind_after_the_light_correction_gave_up() -> None:
+    """yolo seed 319577159 (bench seed 5, episode 18) touched the retina: its tip's shadow fell in
+    the dark rim of the light's cone, shadow enabling rotated down and inserted with no shadow
+    ever seen. Now the dark retina asks for the light, and when the correction gives up with the
+    shadow still unseen the needle stops for the operator, far above the retina."""
+    seed = episode_seeds(5, 30)[18]
+    s = Session(scenario_for(seed), "paper", "yolo", max_steps=1500, auto_light=True)
+    s.run()
+    phases = [r.decision.phase for r in s.history]
+    assert not s.state.contact and s.min_clearance_mm > 1.0
+    first = phases.index("light_correction")  # the controller's request, answered at once
+    assert s.history[first].features.needle_tip_light_share < DARK_TIP_SHARE
+    assert all(r.features.needle_shadow_tip_px is None for r in s.history[:first + 1])
+    if s.outcome != "landed":
+        assert (s.outcome, s.reason) == ("failed", "light_correction_needed")
+        assert "gave up" in s.history[-1].decision.explanation
