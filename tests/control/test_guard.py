@@ -117,6 +117,16 @@ def test_a_shadow_tip_that_may_be_under_the_needle_blocks_descents():
     assert far.decide(replace(frame(20 * FLOOR_PX), needle_shadow_maybe_hidden=True)).command.dr_mm > 0
 
 
+def test_no_descent_without_a_shadow_where_the_retina_is_too_dark_to_show_one():
+    d = guarded(INSERT).decide(replace(frame(None), needle_tip_light_share=0.05))  # tip 20 px from the target
+    assert d.command.dr_mm == 0.0 and d.command.dv_deg == 0.0 and "too dark" in d.explanation
+    assert guarded(INSERT).decide(replace(frame(None), needle_tip_light_share=0.6)).command.dr_mm > 0  # lit
+    far = replace(frame(None, tip=(100.0, 500.0)), needle_tip_light_share=0.05)  # 420 px from the target
+    assert guarded(INSERT).decide(far).command.dr_mm > 0
+    up = guarded(NeedleCommand(-0.1, 0.0, 0.1))
+    assert up.decide(replace(frame(None), needle_tip_light_share=0.05)).command.dr_mm < 0  # backing off passes
+
+
 def test_worst_case_step_is_shrunk_to_what_fits():
     # With a measured gain (20 px/mm) and a steep needle, a full step would cross the floor.
     model = SafetyModel(k_high_px_per_mm=20.0, descent_per_mm_high=0.9, lever_mm_high=15.0)
