@@ -9,6 +9,7 @@ import os
 from app.commands.common import make_out_dir
 from app.errors import UserError
 from app.eval.bench import check_args, run_bench, write_episodes
+from app.eval.code_version import code_version
 from app.eval.episode import run_episode
 from app.eval.faults import parse_faults
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
@@ -75,7 +76,8 @@ def run(args: argparse.Namespace) -> int:
     summaries = {c: summarize([r for r in records if r["controller"] == c], wall[c]) for c in controllers}
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
     meta = {"n": args.n, "seed": args.seed, "perception": args.perception, "workers": args.workers,
-            "max_steps": args.max_steps, "faults": faults.label(), "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end}
+            "max_steps": args.max_steps, "faults": faults.label(), "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end,
+            "code": code_version()}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},
                                                  indent=2) + "\n")
     (out / "report.md").write_text(report_markdown(summaries, targets, meta))

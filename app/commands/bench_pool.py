@@ -50,7 +50,10 @@ def run(args: argparse.Namespace) -> int:
     (out / "report.md").write_text("\n".join(lines))
     depth_error_figure(records, out / "depth_error.png")
     xy_error_figure(records, out / "xy_error.png")
-    print(f"pooled {len(args.runs)} runs: {meta['n']} episodes, {meta['perception']} perception, bench seeds {meta['seed']}")
+    print(f"pooled {len(args.runs)} runs: {meta['n']} episodes, {meta['perception']} perception, bench seeds {meta['seed']}, "
+          f"code {meta['code']}")
+    if ", " in meta["code"]:  # settings are checked; which code ran is only told
+        print("note: the runs were made from different code (or some did not record it)")
     for c, s in summaries.items():
         print(summary_line(c, s))
         if c in comparisons:

@@ -82,6 +82,7 @@ def pool(runs: list[Run]) -> tuple[dict, list[dict], dict[str, float]]:
     meta = {k: first.meta.get(k) for k in ALIKE}
     meta.update(n=len({s for _, s in seen}), seed=", ".join(str(r.meta.get("seed")) for r in runs),
                 workers=", ".join(sorted({str(r.meta.get("workers")) for r in runs})), load_start="–", load_end="–",
+                code=", ".join(sorted({str(r.meta.get("code") or "not recorded") for r in runs})),
                 pooled_from=[str(r.path) for r in runs])
     wall: dict[str, float] = {}
     for r in runs:

@@ -93,7 +93,8 @@ def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: 
     names = list(summaries)
     L = [f"# EyeLS simulation benchmark — {meta['n']} episodes, bench seed {meta['seed']}, "
          f"{meta['perception']} perception", "",
-         f"Workers {meta['workers']}, load average at start {meta['load_start']}, at end {meta['load_end']}.", "",
+         f"Workers {meta['workers']}, load average at start {meta['load_start']}, at end {meta['load_end']}. "
+         f"Code: {meta.get('code') or 'not recorded'}.", "",
          "## Information of target types (paper's Table vs ours)", "",
          "| type | source | percent | x mean (var) | y mean (var) | z mean (var) |", "|---|---|---|---|---|---|"]
     for kind in ("floating", "retinal"):

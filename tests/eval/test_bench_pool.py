@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import json
+import shutil
 
 import numpy as np
 import pytest
 
 from app.cli import main
+from app.eval.code_version import code_version
 from app.eval.rate_bound import rate_upper_bound
 
 
@@ -57,6 +59,21 @@ def test_pool_sums_the_runs_and_holds_them_against_the_baseline(runs, capsys):
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     printed = capsys.readouterr().out
     assert f"landed {landed}/12" in printed and f"landed {landed} vs {base_landed}" in printed
+    code = json.loads((runs / "short11" / "summary.json").read_text())["meta"]["code"]
+    assert code == code_version() and s["meta"]["code"] == str(code or "not recorded")
+    assert f"code {s['meta']['code']}" in printed and "different code" not in printed
+
+
+def test_pool_tells_runs_of_different_code(runs, tmp_path, capsys):
+    other = tmp_path / "other12"
+    shutil.copytree(runs / "short12", other)
+    summary = json.loads((other / "summary.json").read_text())
+    summary["meta"]["code"] = "0123456789"
+    (other / "summary.json").write_text(json.dumps(summary))
+    assert main(["bench-pool", str(runs / "short11"), str(other), "--out", str(tmp_path / "pooled")]) == 0
+    printed = capsys.readouterr().out
+    assert "0123456789, " in printed or ", 0123456789" in printed
+    assert "note: the runs were made from different code" in printed
 
 
 @pytest.mark.parametrize("case, message", [
