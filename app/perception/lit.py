@@ -35,9 +35,11 @@ def tip_light_share(image: np.ndarray, tip_px: np.ndarray, light_px: np.ndarray,
         return None
     u = ray / length
     v = np.array([-u[1], u[0]])
-    bright = image.max(axis=2) if image.ndim == 3 else image
-    spot = max(float(np.percentile(bright[::GRID_PX, ::GRID_PX], SPOT_PERCENTILE)), 1.0)
-    h, w = bright.shape
+    def bright(region: np.ndarray) -> np.ndarray:  # read only where needed: a whole frame costs ms
+        return region.max(axis=2) if region.ndim == 3 else region
+
+    spot = max(float(np.percentile(bright(image[::GRID_PX, ::GRID_PX]), SPOT_PERCENTILE)), 1.0)
+    h, w = image.shape[:2]
     side = half_width_px + SIDE_PX
     values = []
     for t in np.arange(0.0, REACH_PX + 1e-9, STEP_PX):
@@ -49,7 +51,7 @@ def tip_light_share(image: np.ndarray, tip_px: np.ndarray, light_px: np.ndarray,
             if needle_mask is not None and needle_mask[y, x]:
                 continue
             k = PATCH_HALF_PX
-            values.append(float(np.median(bright[max(0, y - k):y + k + 1, max(0, x - k):x + k + 1])))
+            values.append(float(np.median(bright(image[max(0, y - k):y + k + 1, max(0, x - k):x + k + 1]))))
     if not values:  # every sample on the needle: nothing beside the ray to read
         return None
     return float(np.median(values)) / spot
