@@ -67,6 +67,7 @@ def run(args: argparse.Namespace) -> int:
         (out / "sweep.json").write_text(json.dumps(dict(zip(controllers, rows, strict=True)), indent=2) + "\n")
         return 0
     faults = parse_faults(args.faults)
+    code = code_version()  # now, not when the run ends: the checkout may move on meanwhile
     load_start = _load()
     cpu_s: dict[str, float] = {}
     records, wall = run_bench(args.n, args.seed, controllers, args.perception, args.workers, args.max_steps,
@@ -77,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
     meta = {"n": args.n, "seed": args.seed, "perception": args.perception, "workers": args.workers,
             "max_steps": args.max_steps, "faults": faults.label(), "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end,
-            "code": code_version()}
+            "code": code}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},
                                                  indent=2) + "\n")
     (out / "report.md").write_text(report_markdown(summaries, targets, meta))
