@@ -22,7 +22,7 @@ Rules, in order, each stated in the decision's explanation:
 4. the shadow tip seen, near the tip, may not be the tip's, which may be under the needle
    (:func:`~app.control.overlap.maybe_met`): no descent, and rule 3 holds after it;
 5. no shadow seen, the tip near the target, and the retina where its shadow must fall too dark to
-   show one (:func:`~app.control.overlap.tip_in_dark`): no descent (both controllers ask for the
+   show one (:func:`~app.control.overlap.dark_near_target`): no descent (both controllers ask for the
    light there first; this holds for any other).
 A non-descending command (retreat, rotation up, a stop, the landing) always passes unchanged.
 """
@@ -35,7 +35,7 @@ from dataclasses import dataclass, replace
 from app.control.base import Controller, ControllerWrapper, Decision
 from app.control.config import ControllerConfig
 from app.control.gap import GapNoise, read_gap
-from app.control.overlap import maybe_met, tip_in_dark
+from app.control.overlap import dark_near_target, maybe_met
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -127,7 +127,7 @@ class RetinaGuard(ControllerWrapper):
                     self._near_lost = 0
             if self._near_lost and (dr_down or dv_down):
                 return self._block(d, 0.0, "the needle shadow vanished next to the tip near the retina", {})
-            if (dr_down or dv_down) and self._dark_near_target(f):
+            if (dr_down or dv_down) and dark_near_target(f, c.sigma_close_px):
                 return self._block(d, 0.0, "no needle shadow seen, and the retina where it must fall is too dark "
                                    "to show one", {})
             return d
@@ -169,11 +169,6 @@ class RetinaGuard(ControllerWrapper):
         return self._block(d, max(room_mm, 0.0) / drop_mm,
                            f"a full step could drop the tip {drop_mm:.2f} mm with only {room_mm:.2f} mm to spare",
                            {**numbers, "guard_drop_mm": drop_mm})
-
-    def _dark_near_target(self, f: Features) -> bool:
-        if f.needle_tip_px is None or not tip_in_dark(f):
-            return False
-        return math.hypot(*(f.needle_tip_px - f.target_px)) <= self.config.sigma_close_px
 
     def _block(self, d: Decision, fraction: float, why: str, numbers: dict[str, float]) -> Decision:
         """Shrink the descending part of the command to ``fraction`` (0: none); the rest passes."""

@@ -61,10 +61,13 @@ def maybe_met(f: Features, gap_px: float | None, sigma_app_px: float) -> bool:
     return f.needle_shadow_maybe_hidden and gap_px is not None and gap_px <= MAYBE_HIDDEN_REACH * sigma_app_px
 
 
-def tip_in_dark(f: Features) -> bool:
-    """The retina where the tip's shadow must fall is too dark for a shadow to be seen there."""
+def dark_near_target(f: Features, near_px: float) -> bool:
+    """The tip within ``near_px`` of the target, and the retina where its shadow must fall too dark
+    for a shadow to be seen there: the one test of the "dark" case, for controllers and guard."""
     share = f.needle_tip_light_share
-    return share is not None and share < DARK_TIP_SHARE
+    if share is None or share >= DARK_TIP_SHARE or f.needle_tip_px is None:
+        return False
+    return math.hypot(*(f.needle_tip_px - f.target_px)) <= near_px
 
 
 def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:
@@ -89,5 +92,5 @@ def overlap_case(f: Features, m: Measures, collinear_sin: float, shadow_seen: bo
             return None
         if shadow_seen and shadow_hidden_by_needle(f, collinear_sin):
             return "hidden"
-        return "dark" if tip_in_dark(f) else None
+        return "dark" if dark_near_target(f, near_px) else None
     return "collinear" if esp_ill_conditioned(m, collinear_sin) else None

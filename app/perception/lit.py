@@ -35,6 +35,7 @@ def tip_light_share(image: np.ndarray, tip_px: np.ndarray, light_px: np.ndarray,
         return None
     u = ray / length
     v = np.array([-u[1], u[0]])
+
     def bright(region: np.ndarray) -> np.ndarray:  # read only where needed: a whole frame costs ms
         return region.max(axis=2) if region.ndim == 3 else region
 
