@@ -8,7 +8,7 @@ import os
 
 from app.commands.common import make_out_dir
 from app.errors import UserError
-from app.eval.bench import check_args, run_bench, write_episodes
+from app.eval.bench import check_args, parse_episode_seeds, run_bench, write_episodes
 from app.eval.code_version import code_version
 from app.eval.episode import run_episode
 from app.eval.faults import parse_faults
@@ -20,6 +20,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p = sub.add_parser("bench", help="run the paper's simulation benchmark and write a report")
     p.add_argument("--n", type=int, default=1926, help="episodes per controller (default 1926, as the paper)")
     p.add_argument("--seed", type=int, default=0, help="bench seed; episode seeds derive from it")
+    p.add_argument("--episodes", metavar="S,S,...", help="run these episode seeds instead (a rerun of some "
+                   "episodes of earlier benches, e.g. after a fix; see bench-pool --rerun)")
     p.add_argument("--controller", default="paper,eyels+", help="comma-separated controllers (default both)")
     p.add_argument("--perception", default="oracle", help="perception kind (default oracle)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
@@ -56,7 +58,11 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--controller: give at least one controller")
     if args.max_steps <= 0:
         raise UserError(f"--max-steps: {args.max_steps} must be positive")
-    check_args(args.n, controllers, args.perception, args.workers)  # refuse before creating anything
+    seeds = None if args.episodes is None else parse_episode_seeds(args.episodes)
+    n = args.n if seeds is None else len(seeds)
+    check_args(n, controllers, args.perception, args.workers)  # refuse before creating anything
+    if seeds is not None and args.faults and ";" in args.faults:
+        raise UserError("--episodes: give one --faults level with it (the sweep runs its own seeds)")
     for level in (args.faults or "").split(";"):
         parse_faults(level.strip() or None)
     out = make_out_dir(args.out)
@@ -70,13 +76,14 @@ def run(args: argparse.Namespace) -> int:
     code = code_version()  # now, not when the run ends: the checkout may move on meanwhile
     load_start = _load()
     cpu_s: dict[str, float] = {}
-    records, wall = run_bench(args.n, args.seed, controllers, args.perception, args.workers, args.max_steps,
-                              progress=not args.no_progress, faults=faults, auto_light=args.auto_light, cpu_s=cpu_s)
+    records, wall = run_bench(n, args.seed, controllers, args.perception, args.workers, args.max_steps,
+                              progress=not args.no_progress, faults=faults, auto_light=args.auto_light, cpu_s=cpu_s,
+                              seeds=seeds)
     load_end = _load()
     write_episodes(records, out / "episodes.jsonl")
     summaries = {c: summarize([r for r in records if r["controller"] == c], wall[c]) for c in controllers}
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
-    meta = {"n": args.n, "seed": args.seed, "perception": args.perception, "workers": args.workers,
+    meta = {"n": n, "seed": args.seed if seeds is None else "episodes given", "perception": args.perception, "workers": args.workers,
             "max_steps": args.max_steps, "faults": faults.label(), "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end,
             "code": code}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},

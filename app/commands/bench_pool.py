@@ -19,12 +19,14 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("runs", nargs="+", metavar="DIR", help="`eyels bench` output folders, run alike on distinct seeds")
     p.add_argument("--baseline", nargs="+", metavar="DIR", help="bench folders of the baseline (the oracle) "
                    "on the same seeds: the report holds the runs against it")
+    p.add_argument("--rerun", nargs="+", metavar="DIR", help="`eyels bench --episodes` folders, run alike: each "
+                   "of their episodes replaces the pooled one of the same seed (a fix rerun where it acts)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     return p
 
 
 def run(args: argparse.Namespace) -> int:
-    meta, records, wall = pool([load_run(d) for d in args.runs])
+    meta, records, wall = pool([load_run(d) for d in args.runs], [load_run(d) for d in args.rerun or ()])
     base = None
     if args.baseline:
         _, base, _ = pool([load_run(d) for d in args.baseline])
@@ -52,6 +54,9 @@ def run(args: argparse.Namespace) -> int:
     xy_error_figure(records, out / "xy_error.png")
     print(f"pooled {len(args.runs)} runs: {meta['n']} episodes, {meta['perception']} perception, bench seeds {meta['seed']}, "
           f"code {meta['code']}")
+    if args.rerun:
+        print(f"{meta['rerun_n']} episodes replaced by their reruns (code {meta['rerun_code']}; "
+              f"the pooled runs: {meta['pooled_code']})")
     if ", " in meta["code"]:  # settings are checked; which code ran is only told
         print("note: the runs were made from different code (or some did not record it)")
     for c, s in summaries.items():

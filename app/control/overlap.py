@@ -61,13 +61,17 @@ def maybe_met(f: Features, gap_px: float | None, sigma_app_px: float) -> bool:
     return f.needle_shadow_maybe_hidden and gap_px is not None and gap_px <= MAYBE_HIDDEN_REACH * sigma_app_px
 
 
-def dark_near_target(f: Features, near_px: float) -> bool:
-    """The tip within ``near_px`` of the target, and the retina where its shadow must fall too dark
-    for a shadow to be seen there: the one test of the "dark" case, for controllers and guard."""
+def tip_in_dark(f: Features) -> bool:
+    """The retina where the tip's shadow must fall is too dark for a shadow to be seen there
+    (False where perception does not read it: the oracle)."""
     share = f.needle_tip_light_share
-    if share is None or share >= DARK_TIP_SHARE or f.needle_tip_px is None:
-        return False
-    return math.hypot(*(f.needle_tip_px - f.target_px)) <= near_px
+    return share is not None and share < DARK_TIP_SHARE and f.needle_tip_px is not None
+
+
+def dark_near_target(f: Features, near_px: float) -> bool:
+    """The tip within ``near_px`` of the target, in the dark (:func:`tip_in_dark`): the one test of
+    the "dark" case, for controllers and guard."""
+    return tip_in_dark(f) and math.hypot(*(f.needle_tip_px - f.target_px)) <= near_px
 
 
 def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:

@@ -17,7 +17,13 @@ from dataclasses import replace
 from app.control.base import STOP, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
-from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, maybe_met, overlap_case
+from app.control.overlap import (
+    OVERLAP_WHY,
+    esp_ill_conditioned,
+    maybe_met,
+    overlap_case,
+    tip_in_dark,
+)
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -27,6 +33,13 @@ MIN_STEP_SCALE = 1 / 16
 # One that is not was never the tip's (yolo seed 1190382222: the shaft's shadow, read 28 px from a
 # tip 7 mm above the retina, vanished, and the needle backed out of view).
 MAX_INFERRED_FRAMES = 8
+# After those frames, with the retina where the tip's shadow must fall too dark to show one and the
+# tip far from the target, the shadow seen was never the tip's (a false mask on the tip itself:
+# yolo seeds 708591124, 1871822497, 19103596, 726285598, 1817346418, 1190382222, 4-6 mm above the
+# retina, 240-620 px from the target). No light move can show a phantom: it is forgotten instead.
+PHANTOM_WHY = ("The shadow seen beside the tip did not come back while the needle backed away, and the retina "
+               "where the tip's shadow must fall is too dark to show one, far from the target: it was not the "
+               "tip's shadow, and the approach goes on as if none had been seen. ")
 MAX_HANDOFF_SCALE = 2.0
 
 
@@ -203,7 +216,21 @@ class PaperController:
         c = self.config
         m = self.inferred_overlap(f, measure(f))
         if self._inferred_frames > MAX_INFERRED_FRAMES:
-            return self.light_correction(m, OVERLAP_WHY["stays_hidden"])
+            if not (tip_in_dark(f) and m.d_n_t_px > c.sigma_close_px):
+                return self.light_correction(m, OVERLAP_WHY["stays_hidden"])
+            m = self.forget_shadow(m)
+            d = self.rules_on(f, m)
+            return replace(d, explanation=PHANTOM_WHY + d.explanation)
+        return self.rules_on(f, m)
+
+    def forget_shadow(self, m: Measures) -> Measures:
+        """Drop a shadow taken as under the tip: no longer met, and never seen."""
+        self._last_d_n_ns_px, self._inferred_frames, self._shadow_seen = None, 0, False
+        return replace(m, d_n_ns_px=None)
+
+    def rules_on(self, f: Features, m: Measures) -> Decision:
+        """The rules in their priority order, on this frame's measures."""
+        c = self.config
         for rule in (lambda: self.landing(f, m, c.sigma_app_px * self.handoff_scale),
                      lambda: self.safety(m, c.sigma_app_px, maybe_met(f, m.d_n_ns_px, c.sigma_app_px)),
                      lambda: self.horizontal(m)):

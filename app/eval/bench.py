@@ -36,6 +36,18 @@ def _job(args: tuple) -> tuple[int, dict, float]:
     return index, record, time.process_time() - t0
 
 
+def parse_episode_seeds(text: str) -> list[int]:
+    """``--episodes``: comma-separated episode seeds, each a whole number ≥ 0, none twice."""
+    seeds: list[int] = []
+    for item in (t.strip() for t in text.split(",")):
+        if not item.isdigit():
+            raise UserError(f"--episodes: {item!r} is not an episode seed (allowed: whole numbers >= 0, comma-separated)")
+        if int(item) in seeds:
+            raise UserError(f"--episodes: {item} is given twice")
+        seeds.append(int(item))
+    return seeds
+
+
 def check_args(n: int, controllers: list[str], perception: str, workers: int) -> None:
     if n <= 0:
         raise UserError(f"--n: {n} must be a positive number of episodes")
@@ -59,16 +71,20 @@ def run_bench(
     faults: FaultConfig | None = None,
     auto_light: bool = False,
     cpu_s: dict[str, float] | None = None,
+    seeds: list[int] | None = None,
 ) -> tuple[list[dict], dict[str, float]]:
     """All episodes (controller-major, seed order) and the wall time per controller in seconds.
 
     ``cpu_s``, when given, receives the episodes' summed CPU time per controller (seconds of process
     time in the workers, so it does not grow with the load of other programs the way wall time does).
+    ``seeds``: these episode seeds instead of the ``n`` the bench seed gives (a rerun of some episodes).
     """
+    if seeds is not None:
+        n = len(seeds)
     check_args(n, controllers, perception, workers)
     if bench_seed < 0:
         raise UserError(f"--seed: {bench_seed} (allowed: a whole number >= 0)")
-    seeds = episode_seeds(bench_seed, n)
+    seeds = episode_seeds(bench_seed, n) if seeds is None else seeds
     records: list[dict] = []
     wall: dict[str, float] = {}
     ctx = get_context("fork") if hasattr(os, "fork") else get_context()

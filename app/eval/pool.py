@@ -58,17 +58,26 @@ def load_run(path: str | Path) -> Run:
     return Run(p, meta, records, wall)
 
 
-def pool(runs: list[Run]) -> tuple[dict, list[dict], dict[str, float]]:
-    """The pooled meta, records and wall time per controller of runs made alike; refuses mixed
-    settings and repeated seeds."""
-    if not runs:
-        raise UserError("give at least one bench folder")
-    first = runs[0]
-    for r in runs[1:]:
+def _check_alike(first: Run, others: list[Run]) -> None:
+    for r in others:
         for key in ALIKE:
             if r.meta.get(key) != first.meta.get(key):
                 raise UserError(f"{r.path}: {key} is {r.meta.get(key)!r}, {first.path} has {first.meta.get(key)!r} "
                                 "(only runs made alike pool)")
+
+
+def _codes(runs: list[Run]) -> str:
+    return ", ".join(sorted({str(r.meta.get("code") or "not recorded") for r in runs}))
+
+
+def pool(runs: list[Run], reruns: list[Run] = ()) -> tuple[dict, list[dict], dict[str, float]]:
+    """The pooled meta, records and wall time per controller of runs made alike; refuses mixed
+    settings and repeated seeds. ``reruns`` (``eyels bench --episodes``, made alike): each of their
+    episodes replaces the pooled one of its controller and seed, which must be there."""
+    if not runs:
+        raise UserError("give at least one bench folder")
+    first = runs[0]
+    _check_alike(first, [*runs[1:], *reruns])
     seen: dict[tuple[str, int], Path] = {}
     records: list[dict] = []
     for r in runs:
@@ -79,16 +88,34 @@ def pool(runs: list[Run]) -> tuple[dict, list[dict], dict[str, float]]:
                                 "(a target counted twice)")
             seen[key] = r.path
             records.append(rec)
+    records = _replaced(records, seen, reruns)
     meta = {k: first.meta.get(k) for k in ALIKE}
     meta.update(n=len({s for _, s in seen}), seed=", ".join(str(r.meta.get("seed")) for r in runs),
                 workers=", ".join(sorted({str(r.meta.get("workers")) for r in runs})), load_start="–", load_end="–",
-                code=", ".join(sorted({str(r.meta.get("code") or "not recorded") for r in runs})),
-                pooled_from=[str(r.path) for r in runs])
+                code=_codes([*runs, *reruns]), pooled_from=[str(r.path) for r in runs])
+    if reruns:
+        meta.update(rerun_from=[str(r.path) for r in reruns], rerun_n=sum(len(r.records) for r in reruns),
+                    pooled_code=_codes(runs), rerun_code=_codes(list(reruns)))
     wall: dict[str, float] = {}
     for r in runs:
         for c, w in r.wall_s.items():
             wall[c] = wall.get(c, 0.0) + w
     return meta, records, wall
+
+
+def _replaced(records: list[dict], pooled: dict[tuple[str, int], Path], reruns: list[Run]) -> list[dict]:
+    """``records`` with the episodes of ``reruns`` put in place of the pooled ones."""
+    new: dict[tuple[str, int], dict] = {}
+    for r in reruns:
+        for rec in r.records:
+            key = (rec["controller"], int(rec["seed"]))
+            if key not in pooled:
+                raise UserError(f"--rerun {r.path}: episode seed {key[1]} ({key[0]}) is in none of the pooled runs "
+                                "(a rerun replaces an episode, it adds none)")
+            if key in new:
+                raise UserError(f"--rerun {r.path}: episode seed {key[1]} ({key[0]}) is rerun twice")
+            new[key] = rec
+    return [new.get((rec["controller"], int(rec["seed"])), rec) for rec in records]
 
 
 def _mean(records: list[dict], kind: str | None, key: str, absolute: bool = False) -> float | None:

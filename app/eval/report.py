@@ -87,6 +87,13 @@ def _f(v, nd: int = 4) -> str:
     return "–" if v is None else f"{v:.{nd}f}"
 
 
+def _rerun_note(meta: dict) -> str:
+    if not meta.get("rerun_n"):
+        return ""
+    return (f" {meta['rerun_n']} episodes are reruns ({', '.join(meta['rerun_from'])}, code {meta['rerun_code']}) "
+            f"in place of those of the pooled runs (code {meta['pooled_code']}).")
+
+
 def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: dict,
                     z_trajectory: bool = True) -> str:
     """The bench report; ``z_trajectory``: whether the run drew ``z_trajectory.png`` (a pool does not)."""
@@ -94,7 +101,7 @@ def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: 
     L = [f"# EyeLS simulation benchmark — {meta['n']} episodes, bench seed {meta['seed']}, "
          f"{meta['perception']} perception", "",
          f"Workers {meta['workers']}, load average at start {meta['load_start']}, at end {meta['load_end']}. "
-         f"Code: {meta.get('code') or 'not recorded'}.", "",
+         f"Code: {meta.get('code') or 'not recorded'}." + _rerun_note(meta), "",
          "## Information of target types (paper's Table vs ours)", "",
          "| type | source | percent | x mean (var) | y mean (var) | z mean (var) |", "|---|---|---|---|---|---|"]
     for kind in ("floating", "retinal"):

@@ -235,3 +235,28 @@ def test_a_shadow_that_stays_under_the_needle_asks_for_the_light():
     # Seen again (the light moved), the rules go on, and the count starts over.
     assert c.decide(frame(d_n_t=150.0, esp_x=705.0, shadow_tip=(tip[0] + 12.0, tip[1]))).phase == "safety"
     assert c.decide(gone).phase == "safety"
+
+
+@pytest.mark.parametrize(("d_n_t", "share", "forgotten"), [
+    (150.0, 0.05, True),  # far from the target, in the dark: a phantom, forgotten
+    (150.0, 0.6, False),  # lit: a real shadow stays under the needle, ask for the light
+    (80.0, 0.05, False),  # near the target: the "dark" case asks for the light
+])
+def test_a_vanished_shadow_far_from_the_target_in_the_dark_is_forgotten(d_n_t, share, forgotten):
+    # yolo seeds 708591124 and five more: a false shadow mask on the tip 4-6 mm above the retina,
+    # in the dark, vanished; the back-offs ended in a light request no light move could answer.
+    from app.control.paper import MAX_INFERRED_FRAMES, PHANTOM_WHY, PaperController
+
+    c = PaperController()  # the rules alone: the retina guard holds descents a while after a loss
+    tip = tip_of(d_n_t=d_n_t)
+    seen = replace(frame(d_n_t=d_n_t, esp_x=705.0, shadow_tip=(tip[0] + 1.0, tip[1])), needle_tip_light_share=share)
+    assert c.decide(seen).phase == "safety"
+    gone = replace(frame(d_n_t=d_n_t), needle_tip_light_share=share)
+    assert [c.decide(gone).phase for _ in range(MAX_INFERRED_FRAMES)] == ["safety"] * MAX_INFERRED_FRAMES
+    d = c.decide(gone)
+    if not forgotten:
+        assert d.phase == "light_correction_needed"
+        return
+    assert d.phase == "shadow_enabling" and d.command.dr_mm > 0 and d.explanation.startswith(PHANTOM_WHY)
+    nxt = c.decide(gone)  # forgotten for good: no retreat, no note
+    assert nxt.phase == "shadow_enabling" and not nxt.explanation.startswith(PHANTOM_WHY)

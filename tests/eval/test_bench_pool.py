@@ -76,6 +76,58 @@ def test_pool_tells_runs_of_different_code(runs, tmp_path, capsys):
     assert "note: the runs were made from different code" in printed
 
 
+def test_a_rerun_replaces_the_episodes_it_holds(runs, tmp_path, capsys):
+    # `bench --episodes`: two episodes of short12 run again. On the same code they come out the
+    # same; edited as a fix might change them, they must take the place of the pooled two.
+    short = _episodes(runs / "short12")
+    picked = [short[0]["seed"], short[3]["seed"]]
+    rerun = tmp_path / "rerun"
+    assert main(["bench", "--episodes", f"{picked[0]},{picked[1]}", "--controller", "paper", "--out", str(rerun),
+                 "--workers", "1", "--max-steps", "300", "--no-progress"]) == 0
+    again = _episodes(rerun)
+    assert [r["seed"] for r in again] == picked and again == [short[0], short[3]]  # same code: the same episodes
+    for r in again:  # as if a fix had changed them
+        r["outcome"], r["steps"] = "failed", 7
+    (rerun / "episodes.jsonl").write_text("".join(json.dumps(r) + "\n" for r in again))
+    out = tmp_path / "pooled"
+    capsys.readouterr()
+    assert main(["bench-pool", str(runs / "short11"), str(runs / "short12"), "--rerun", str(rerun),
+                 "--out", str(out)]) == 0
+    pooled = _episodes(out)
+    expect = _episodes(runs / "short11") + [again[0], *short[1:3], again[1], *short[4:]]
+    assert pooled == expect and len(pooled) == 12
+    s = json.loads((out / "summary.json").read_text())
+    assert s["meta"]["rerun_n"] == 2 and s["controllers"]["paper"]["n"] == 12
+    assert "2 episodes replaced by their reruns" in capsys.readouterr().out
+    assert "2 episodes are reruns" in (out / "report.md").read_text()
+
+
+@pytest.mark.parametrize("case, message", [
+    ("not pooled", "is in none of the pooled runs"),
+    ("twice", "is rerun twice"),
+    ("unlike", "max_steps is 3000"),
+])
+def test_bad_reruns_are_refused(runs, tmp_path, capsys, case, message):
+    args = {"not pooled": ["--rerun", str(runs / "short11")],  # short11 is not among the pooled runs here
+            "twice": ["--rerun", str(runs / "short12"), str(runs / "short12")],
+            "unlike": ["--rerun", str(runs / "base12")]}[case]
+    out = tmp_path / "out"
+    assert main(["bench-pool", str(runs / "short12"), *args, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("episodes, message", [("12,x", "'x' is not an episode seed"), ("5,5", "5 is given twice"),
+                                                 ("", "'' is not an episode seed")])
+def test_bad_episode_lists_are_refused(tmp_path, capsys, episodes, message):
+    out = tmp_path / "out"
+    assert main(["bench", "--episodes", episodes, "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not out.exists()
+
+
 @pytest.mark.parametrize("case, message", [
     ("repeat", "episode seed"),  # the same run twice: every target counted twice
     ("mixed", "max_steps is 3000"),
