@@ -44,10 +44,15 @@ class LightCorrector:
         self._last: float | None = None  # the score before the last move
 
     def _score(self, f: Features) -> float:
-        """Target shadow lit first, then the needle shadow seen (when needed), then the separation."""
+        """Target shadow lit first, then the needle shadow seen (when needed), then the separation.
+
+        A separation past the usable one scores no more: there, only the shadow still unseen is
+        wanted, and a turn goes on one way to bring it out. Scored on, the sine's maximum (light
+        ray square to the needle) held the light there, turning 1° back and forth for 150° (yolo
+        seed 1241873584, the shadow never seen)."""
         s = light_needle_sin(f)
         seen = f.needle_shadow_tip_px is not None or not self._need_shadow
-        return 2.0 * (f.target_shadow_px is not None) + 1.0 * seen + (0.0 if s is None else s)
+        return 2.0 * (f.target_shadow_px is not None) + 1.0 * seen + (0.0 if s is None else min(s, self.config.usable_sin))
 
     def satisfied(self, f: Features) -> bool:
         return self._score(f) >= 3.0 + self.config.usable_sin

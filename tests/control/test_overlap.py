@@ -68,6 +68,19 @@ def test_corrector_turns_clockwise_then_reverses_when_worse_and_gives_up():
     assert LightCorrector().propose(separated) is None  # nothing to correct
 
 
+def test_corrector_keeps_turning_one_way_past_the_usable_separation():
+    # The light across the needle (sin 1.0, then 0.99): a lower sine there is no worse, so the
+    # turn goes on the same way until the shadow shows (yolo seed 1241873584 turned 1° back and
+    # forth about the sine's maximum for 150° and never found it).
+    c = LightCorrector()
+    square, past = _f(shadow=None, light=(500.0, 100.0)), _f(shadow=None, light=(445.0, 100.0))
+    assert light_needle_sin(past) == pytest.approx(0.99, abs=0.005)
+    signs = [c.propose(square, force=True).dh_deg]  # the controller asks; the correction goes on by itself
+    signs += [c.propose(f).dh_deg for f in (past, past, square)]
+    assert signs == [CLOCKWISE] * 4
+    assert c.propose(_f(light=(445.0, 100.0))) is None  # the shadow is out: done
+
+
 @pytest.fixture(scope="module")
 def diffcase():
     return load_scenario(DIFFCASE)
