@@ -70,6 +70,15 @@ class EpisodeResult:
     z_trace: list[tuple[float, float]] | None = None  # (tip z, needle-shadow z) per step
 
 
+def phase_counts(history) -> dict[str, int]:
+    """How many steps each decision phase took, in the order they first came: a later fix that acts
+    only in some phase (a light request, a lost needle) can change only the episodes that show it."""
+    counts: dict[str, int] = {}
+    for rec in history:
+        counts[rec.decision.phase] = counts.get(rec.decision.phase, 0) + 1
+    return counts
+
+
 def run_episode(
     seed: int,
     controller: str,
@@ -122,5 +131,6 @@ def run_episode(
         "faults": s.faults.config.label(),
         "auto_light": auto_light,
         "light_rotated_deg": round(s.light_corrector.total_deg, 3) if s.light_corrector else 0.0,
+        "phases": phase_counts(s.history),
     }
     return EpisodeResult(record, z if keep_z else None)

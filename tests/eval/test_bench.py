@@ -30,6 +30,9 @@ def test_landings_and_no_contact(bench_dir):
     assert floating and sum(floating) / len(floating) <= 0.05
     retinal = [r["final_clearance_mm"] for r in by["eyels+"] if r["target_type"] == "retinal"]
     assert retinal and min(retinal) > 0.0 and max(retinal) <= 0.35
+    for r in rows:  # every step's decision phase is counted, and an episode ends in its outcome's
+        assert sum(r["phases"].values()) == r["steps"]
+        assert (r["outcome"] == "landed") == ("landed" in r["phases"]) and r["phases"].get("landed", 1) == 1
 
 
 def test_summary_report_and_figures(bench_dir):
