@@ -34,9 +34,10 @@ MIN_STEP_SCALE = 1 / 16
 # tip 7 mm above the retina, vanished, and the needle backed out of view).
 MAX_INFERRED_FRAMES = 8
 # After those frames, with the retina where the tip's shadow must fall too dark to show one and the
-# tip far from the target, the shadow seen was never the tip's (a false mask on the tip itself:
-# yolo seeds 708591124, 1871822497, 19103596, 726285598, 1817346418, 1190382222, 4-6 mm above the
-# retina, 240-620 px from the target). No light move can show a phantom: it is forgotten instead.
+# tip far from the target, the shadow seen was never the tip's (yolo seed 708591124, traced: a
+# one-frame false mask on the tip itself, where the truth had no shadow in view; five more stopped
+# so, 4-6 mm above the retina, 240-620 px from the target). No light move can show a phantom: it
+# is forgotten instead.
 PHANTOM_WHY = ("The shadow seen beside the tip did not come back while the needle backed away, and the retina "
                "where the tip's shadow must fall is too dark to show one, far from the target: it was not the "
                "tip's shadow, and the approach goes on as if none had been seen. ")
