@@ -101,7 +101,10 @@ def run_bench(
                 bar.update()
         else:
             with ctx.Pool(workers) as pool:
-                for i, rec, dt in pool.imap_unordered(_job, jobs, chunksize=8):
+                # Chunks of 8 spare the oracle's short episodes the round trips; a few long image
+                # episodes need small ones, or one worker gets them all (13 reruns: 8 and 5).
+                chunk = max(1, min(8, n // (4 * workers)))
+                for i, rec, dt in pool.imap_unordered(_job, jobs, chunksize=chunk):
                     out[i], cpu = rec, cpu + dt
                     bar.update()
         bar.close()
