@@ -243,8 +243,9 @@ def test_a_shadow_that_stays_under_the_needle_asks_for_the_light():
     (80.0, 0.05, False),  # near the target: the "dark" case asks for the light
 ])
 def test_a_vanished_shadow_far_from_the_target_in_the_dark_is_forgotten(d_n_t, share, forgotten):
-    # yolo seeds 708591124 and five more: a false shadow mask on the tip 4-6 mm above the retina,
-    # in the dark, vanished; the back-offs ended in a light request no light move could answer.
+    # yolo seed 708591124 (traced: a one-frame false shadow mask on the tip, 6 mm above the retina,
+    # in the dark) and five more like it: the back-offs ended in a light request no light move
+    # could answer.
     from app.control.paper import MAX_INFERRED_FRAMES, PHANTOM_WHY, PaperController
 
     c = PaperController()  # the rules alone: the retina guard holds descents a while after a loss
