@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
@@ -73,10 +74,7 @@ class EpisodeResult:
 def phase_counts(history) -> dict[str, int]:
     """How many steps each decision phase took, in the order they first came: a later fix that acts
     only in some phase (a light request, a lost needle) can change only the episodes that show it."""
-    counts: dict[str, int] = {}
-    for rec in history:
-        counts[rec.decision.phase] = counts.get(rec.decision.phase, 0) + 1
-    return counts
+    return dict(Counter(rec.decision.phase for rec in history))
 
 
 def run_episode(

@@ -12,6 +12,7 @@ the oracle lands it lands, and by its errors as a multiple of the oracle's (issu
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -66,11 +67,11 @@ def _check_alike(first: Run, others: list[Run]) -> None:
                                 "(only runs made alike pool)")
 
 
-def _codes(runs: list[Run]) -> str:
+def _codes(runs: Sequence[Run]) -> str:
     return ", ".join(sorted({str(r.meta.get("code") or "not recorded") for r in runs}))
 
 
-def pool(runs: list[Run], reruns: list[Run] = ()) -> tuple[dict, list[dict], dict[str, float]]:
+def pool(runs: list[Run], reruns: Sequence[Run] = ()) -> tuple[dict, list[dict], dict[str, float]]:
     """The pooled meta, records and wall time per controller of runs made alike; refuses mixed
     settings and repeated seeds. ``reruns`` (``eyels bench --episodes``, made alike): each of their
     episodes replaces the pooled one of its controller and seed, which must be there."""
@@ -95,7 +96,7 @@ def pool(runs: list[Run], reruns: list[Run] = ()) -> tuple[dict, list[dict], dic
                 code=_codes([*runs, *reruns]), pooled_from=[str(r.path) for r in runs])
     if reruns:
         meta.update(rerun_from=[str(r.path) for r in reruns], rerun_n=sum(len(r.records) for r in reruns),
-                    pooled_code=_codes(runs), rerun_code=_codes(list(reruns)))
+                    pooled_code=_codes(runs), rerun_code=_codes(reruns))
     wall: dict[str, float] = {}
     for r in runs:
         for c, w in r.wall_s.items():
@@ -103,7 +104,7 @@ def pool(runs: list[Run], reruns: list[Run] = ()) -> tuple[dict, list[dict], dic
     return meta, records, wall
 
 
-def _replaced(records: list[dict], pooled: dict[tuple[str, int], Path], reruns: list[Run]) -> list[dict]:
+def _replaced(records: list[dict], pooled: dict[tuple[str, int], Path], reruns: Sequence[Run]) -> list[dict]:
     """``records`` with the episodes of ``reruns`` put in place of the pooled ones."""
     new: dict[tuple[str, int], dict] = {}
     for r in reruns:
