@@ -44,7 +44,7 @@ class _Timed:
 def run_kind(kind: str, seeds: list[int], controller: str, max_steps: int, weights: str | None) -> dict:
     lat: dict[str, list[float]] = {"render": [], "segment": [], "features": [], "perceive": [], "decide": []}
     outcomes: Counter = Counter()
-    depth, xy, contacts, steps = [], [], 0, 0
+    depth, xy, contacts, steps, reused = [], [], 0, 0, 0
     t0 = time.perf_counter()
     for seed in seeds:
         s = Session(scenario_for(seed), controller, "oracle" if kind == "oracle" else kind)
@@ -57,7 +57,9 @@ def run_kind(kind: str, seeds: list[int], controller: str, max_steps: int, weigh
         while not s.done:
             s.step()
             img = s.perceiver.image
-            if img is not None:
+            if img is not None and img.segment_reused:
+                reused += 1  # a frame seen before (a limit cycle) is not segmented again: no model latency
+            elif img is not None:
                 for k in ("render", "segment", "features", "perceive"):
                     lat[k].append(img.timings_ms[k])
         outcomes[s.outcome] += 1
@@ -67,7 +69,7 @@ def run_kind(kind: str, seeds: list[int], controller: str, max_steps: int, weigh
             tip, tgt = s.state.needle_tip_mm, s.state.target_mm
             depth.append(abs(float(tip[2] - tgt[2])))
             xy.append(float(np.hypot(*(tip[:2] - tgt[:2]))))
-    return {"kind": kind, "outcomes": outcomes, "contacts": contacts, "steps": steps,
+    return {"kind": kind, "outcomes": outcomes, "contacts": contacts, "steps": steps, "reused": reused,
             "wall_s": time.perf_counter() - t0, "depth_mm": depth, "xy_mm": xy,
             "latency_ms": {k: float(np.median(v)) if v else float("nan") for k, v in lat.items()}}
 
@@ -100,4 +102,8 @@ def run(args: argparse.Namespace) -> int:
         print(_row(r, results[0]))
     print("(depth/xy: mean absolute error of landed episodes; latency: median ms per step; perceive = "
           "segment + masks to features, render apart)")
+    for r in results[1:]:
+        if r["reused"]:
+            print(f"({r['kind']}: {r['reused']} of {r['steps']} frames were ones seen before, byte for byte, and "
+                  "reused their segmentation; the latency is of the others)")
     return 0

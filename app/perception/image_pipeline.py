@@ -16,6 +16,7 @@ import numpy as np
 
 from app.perception.extract import ExtractConfig, frame_features
 from app.perception.features import Features, Line2D
+from app.perception.memo import MemoSegmenter
 from app.perception.segmentation import Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
 from app.sim.render import MicroscopeFrame, Renderer
@@ -61,7 +62,8 @@ class ImagePerception:
 
     def __init__(self, kind: str, weights: str | Path | None = None, smooth: bool = True,
                  cfg: ExtractConfig | None = None) -> None:
-        self.segmenter = cached_segmenter(kind, None if weights is None else str(weights))
+        # The model is shared by every episode; the frames it has just segmented are this one's.
+        self.segmenter = MemoSegmenter(cached_segmenter(kind, None if weights is None else str(weights)))
         self.kind = self.segmenter.name  # "classical" when yolo fell back for lack of weights
         self.smooth = smooth
         self.cfg = cfg or ExtractConfig()
@@ -70,6 +72,7 @@ class ImagePerception:
         self.last_frame: MicroscopeFrame | None = None
         self.last_masks: dict[str, np.ndarray] | None = None  # the segmenter's, for the dashboard
         self.free_needle_line: Line2D | None = None  # this frame's, unsmoothed and unconstrained
+        self.segment_reused = False
 
     def reset(self) -> None:
         self.needle.reset()
@@ -98,4 +101,5 @@ class ImagePerception:
         self.last_masks = seg.masks
         self.timings_ms = {"render": (t1 - t0) * 1e3, "segment": (t2 - t1) * 1e3, "features": (t3 - t2) * 1e3,
                            "perceive": (t3 - t1) * 1e3}
+        self.segment_reused = self.segmenter.reused  # a frame seen before: its latency is no model's
         return f
