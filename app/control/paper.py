@@ -42,6 +42,12 @@ PHANTOM_WHY = ("The shadow seen beside the tip did not come back while the needl
                "where the tip's shadow must fall is too dark to show one, far from the target: it was not the "
                "tip's shadow, and the approach goes on as if none had been seen. ")
 MAX_HANDOFF_SCALE = 2.0
+# Where inserting while rotating did not end the cycle either, σ_app of the hand-off keeps widening
+# up to this: 45 px, the paper's own σ_app in its model test, and a tip that near the target is
+# "within the 1 mm-radius surrounding area" the paper hands to the iOCT. Traced on yolo seed
+# 669652943: a read tip-shadow gap of 24 px may hide the tip's shadow under the needle, so safety
+# fired there, with the tip 33.7 px from the target, 3.7 px outside the hand-off, for 1000 steps.
+LAST_HANDOFF_SCALE = 3.0
 
 
 def _sign(x: float) -> float:
@@ -79,9 +85,11 @@ class PaperController:
         key = tuple(round(float(v), 2) for v in (*f.needle_tip_px, *f.needle_shadow_tip_px))
         if key in self._visited:
             if self.step_scale == MIN_STEP_SCALE:  # finer steps did not help: tune the threshold
-                if self.handoff_scale == MAX_HANDOFF_SCALE:
-                    self.insert_while_rotating = True
-                self.handoff_scale = min(self.handoff_scale * 1.25, MAX_HANDOFF_SCALE)
+                if self.insert_while_rotating:  # nor did that: widen the hand-off further
+                    self.handoff_scale = min(self.handoff_scale * 1.25, LAST_HANDOFF_SCALE)
+                else:
+                    self.insert_while_rotating = self.handoff_scale == MAX_HANDOFF_SCALE
+                    self.handoff_scale = min(self.handoff_scale * 1.25, MAX_HANDOFF_SCALE)
             self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
             self._visited.clear()
         self._visited.add(key)
@@ -106,10 +114,13 @@ class PaperController:
         if m.d_ns_ts_px is None or m.d_n_t_px > sigma_app_px or m.d_ns_ts_px > sigma_app_px:
             return None
         retinal = f.target_type == "retinal"
+        widened = (f" The hand-off radius is {sigma_app_px:.1f} px, widened from σ_app = {self.config.sigma_app_px:.1f} px "
+                   "because finer steps alone kept repeating the same frames." if sigma_app_px > self.config.sigma_app_px
+                   else "")
         return Decision(
             "landed", "f" if retinal else "e", STOP, m.numbers(),
             f"Tip on the target and its shadow on the target's shadow: handing off to iOCT "
-            f"({'retinal' if retinal else 'floating'} target).",
+            f"({'retinal' if retinal else 'floating'} target).{widened}",
             done=True,
         )
 
