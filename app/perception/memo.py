@@ -59,7 +59,3 @@ class MemoSegmenter:
         else:
             self._kept.move_to_end(key)
         return copied(seg)
-
-    def clear(self) -> None:
-        self._kept.clear()
-        self.reused = False
