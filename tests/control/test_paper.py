@@ -263,34 +263,35 @@ def test_a_vanished_shadow_far_from_the_target_in_the_dark_is_forgotten(d_n_t, s
     assert nxt.phase == "shadow_enabling" and not nxt.explanation.startswith(PHANTOM_WHY)
 
 
-def test_a_cycle_that_outlasts_every_tuning_widens_the_hand_off_to_the_model_tests_sigma():
-    # yolo seed 669652943: held by the safety rule with the tip 33.7 px from the target, the step
-    # tuning, a hand-off of 2 σ_app (30 px) and inserting while rotating all left it in one cycle.
-    from app.control.paper import LAST_HANDOFF_SCALE, MAX_HANDOFF_SCALE, PaperController
+def _held_in_a_cycle(d_n_t: float):
+    """A fresh "paper" fed in turn two frames that the safety rule holds (the shadow 10 or 12 px
+    from the tip, ``d_n_t`` px from a retinal target) until it stops: its decisions, and it."""
+    from app.control.paper import PaperController
 
     c = PaperController()
-    tip = tip_of(d_n_t=40.0, target_type="retinal")
+    tip = tip_of(d_n_t=d_n_t, target_type="retinal")
     toward = _unit(TARGET - tip)
-    # two frames the safety rule holds (the shadow 10 or 12 px from the tip), seen in turn
-    frames = [frame(d_n_t=40.0, target_type="retinal", esp_x=705.0, shadow_tip=tuple(tip + g * toward))
+    frames = [frame(d_n_t=d_n_t, target_type="retinal", esp_x=705.0, shadow_tip=tuple(tip + g * toward))
               for g in (10.0, 12.0)]
     decisions = []
     for i in range(200):
         decisions.append(c.decide(frames[i % 2]))
         if decisions[-1].done:
             break
-    *held, last = decisions
+    return decisions, c
+
+
+def test_a_cycle_that_outlasts_every_tuning_widens_the_hand_off_to_the_model_tests_sigma():
+    # yolo seed 669652943: held by the safety rule with the tip 33.7 px from the target, the step
+    # tuning, a hand-off of 2 σ_app (30 px) and inserting while rotating all left it in one cycle.
+    from app.control.paper import LAST_HANDOFF_SCALE, MAX_HANDOFF_SCALE
+
+    (*held, last), c = _held_in_a_cycle(40.0)
     assert {d.phase for d in held} == {"safety"}
     assert last.phase == "landed" and c.insert_while_rotating
     assert c.handoff_scale == LAST_HANDOFF_SCALE > MAX_HANDOFF_SCALE
     assert "widened from σ_app = 15.0 px" in last.explanation and "45.0 px" in last.explanation
     # Within 2 σ_app it lands before any of that: the paper's tuning as it was.
-    c = PaperController()
-    near = tip_of(d_n_t=25.0, target_type="retinal")
-    toward = _unit(TARGET - near)
-    frames = [frame(d_n_t=25.0, target_type="retinal", esp_x=705.0, shadow_tip=tuple(near + g * toward))
-              for g in (10.0, 12.0)]
-    for i in range(200):
-        if c.decide(frames[i % 2]).done:
-            break
+    (*_, last), c = _held_in_a_cycle(25.0)
+    assert last.phase == "landed"
     assert c.handoff_scale <= MAX_HANDOFF_SCALE and not c.insert_while_rotating
