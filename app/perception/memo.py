@@ -17,13 +17,15 @@ import numpy as np
 from app.perception.segmentation import Segmentation, Segmenter
 
 DEFAULT_SIZE = 4  # frames kept: a limit cycle of the step tuning runs through two
+FINGERPRINT_STEP = 16  # px between the pixels a frame is looked up by
 
 
-def image_key(image: np.ndarray) -> bytes:
-    """A digest of the image's shape, type and bytes (a few ms for a 1024-px frame)."""
+def fingerprint(image: np.ndarray) -> bytes:
+    """A digest of the image's shape, type and every 16th pixel each way (~0.03 ms for a 1024-px
+    frame, where all its bytes take ~3.4 ms): it finds the kept frame, a full comparison confirms it."""
     h = hashlib.blake2b(digest_size=16)
     h.update(repr((image.shape, image.dtype.str)).encode())
-    h.update(np.ascontiguousarray(image).data)
+    h.update(np.ascontiguousarray(image[::FINGERPRINT_STEP, ::FINGERPRINT_STEP]).data)
     return h.digest()
 
 
@@ -44,18 +46,19 @@ class MemoSegmenter:
         self.inner, self.size = segmenter, size
         self.name = segmenter.name
         self.gap_excess_px = segmenter.gap_excess_px
-        self._kept: OrderedDict[bytes, Segmentation] = OrderedDict()
+        self._kept: OrderedDict[bytes, tuple[np.ndarray, Segmentation]] = OrderedDict()  # image, its segmentation
         self.reused = False
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
-        key = image_key(image)
-        seg = self._kept.get(key)
-        self.reused = seg is not None
-        if seg is None:
+        key = fingerprint(image)
+        kept = self._kept.get(key)
+        self.reused = kept is not None and np.array_equal(kept[0], image)
+        if self.reused:
+            seg = kept[1]
+        else:
             seg = self.inner.segment(image, truth)
-            self._kept[key] = seg
+            self._kept[key] = (image.copy(), seg)
             if len(self._kept) > self.size:
                 self._kept.popitem(last=False)
-        else:
-            self._kept.move_to_end(key)
+        self._kept.move_to_end(key)
         return copied(seg)

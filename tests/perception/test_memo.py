@@ -43,14 +43,17 @@ def test_the_same_image_is_segmented_once_and_answers_the_same(image):
         np.testing.assert_array_equal(first.masks[c], again.masks[c])
 
 
-def test_a_changed_pixel_is_a_new_frame(image):
+@pytest.mark.parametrize("pixel", [(0, 0), (1, 1)])  # on the fingerprint's grid, and off it
+def test_a_changed_pixel_is_a_new_frame(image, pixel):
     inner = Counting()
     memo = MemoSegmenter(inner)
     memo.segment(image)
     other = image.copy()
-    other[0, 0, 0] ^= 1
+    other[pixel[0], pixel[1], 0] ^= 1
     memo.segment(other)
     assert not memo.reused and inner.calls == 2
+    memo.segment(other)  # the new frame is the one kept now
+    assert memo.reused and inner.calls == 2
 
 
 def test_a_caller_changing_the_masks_does_not_change_what_is_kept(image):
