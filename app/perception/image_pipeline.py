@@ -72,7 +72,6 @@ class ImagePerception:
         self.last_frame: MicroscopeFrame | None = None
         self.last_masks: dict[str, np.ndarray] | None = None  # the segmenter's, for the dashboard
         self.free_needle_line: Line2D | None = None  # this frame's, unsmoothed and unconstrained
-        self.segment_reused = False
 
     def reset(self) -> None:
         self.needle.reset()
@@ -101,5 +100,4 @@ class ImagePerception:
         self.last_masks = seg.masks
         self.timings_ms = {"render": (t1 - t0) * 1e3, "segment": (t2 - t1) * 1e3, "features": (t3 - t2) * 1e3,
                            "perceive": (t3 - t1) * 1e3}
-        self.segment_reused = self.segmenter.reused  # a frame seen before: its latency is no model's
         return f

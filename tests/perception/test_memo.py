@@ -91,7 +91,7 @@ def test_the_closed_loop_perceives_a_repeated_state_the_same_and_says_it_reused_
     perception = ImagePerception("classical", smooth=False)
     state = reset(scenario_for(3))
     first = perception.perceive(state)
-    assert not perception.segment_reused
+    assert not perception.segmenter.reused
     again = perception.perceive(state)
-    assert perception.segment_reused
+    assert perception.segmenter.reused
     assert first.to_json() == again.to_json()
