@@ -67,11 +67,13 @@ class ExtractConfig:
 def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
                               cfg: ExtractConfig = ExtractConfig(), light_tip_px: np.ndarray | None = None,
                               prior: Line2D | None = None, image: np.ndarray | None = None,
+                              target_shadow_px: np.ndarray | None = None,
                               ) -> tuple[MaskFeature | None, MaskFeature | None]:
     """The needle and shadow features of a segmentation (None where absent or implausible).
 
     ``light_tip_px`` (the operator-marked light tip) and ``image`` tell the light probe from the
-    needle; ``prior`` is the previous frame's needle (tip and direction), for continuity.
+    needle; ``prior`` is the previous frame's needle (tip and direction), for continuity;
+    ``target_shadow_px`` (operator-marked, None where unseen) is a dark spot that cuts no shadow.
     """
     needle = None
     mask = seg.masks["needle"]
@@ -110,7 +112,7 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
             shadow = None
         if shadow is not None and image is not None and cfg.check_light_beyond:
             occupied = mask | seg.masks["needle_shadow"]
-            shadow = shadow if light_beyond_end(image, shadow, occupied) else None
+            shadow = shadow if light_beyond_end(image, shadow, occupied, target_shadow_px) else None
     return needle, shadow
 
 
@@ -146,7 +148,9 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
     line is what the trocar estimator needs). ``gap_excess_px``: the segmenter's
     (:attr:`~app.perception.segmentation.Segmenter.gap_excess_px`)."""
     cfg = config_for(seg, cfg)
-    needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image)
+    ts = kps["target_shadow"]
+    needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image,
+                                               ts.px if ts.visible else None)
     f = assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg), gap_excess_px)
     if image is not None and needle is not None:
         mask = seg.masks.get("needle")

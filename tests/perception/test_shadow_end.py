@@ -45,3 +45,18 @@ def test_a_uniform_image_cannot_say_so_the_end_stands() -> None:
     _, mask = _scene(cut=False)
     flat = np.full((400, 600, 3), 90, np.uint8)
     assert light_beyond_end(flat, _feature(mask), mask)
+
+
+def test_the_targets_shadow_beyond_the_end_is_no_cut() -> None:
+    """A floating target's shadow, dark, just beyond a round end: the image cannot say it is a cut
+    when that spot is the marked target shadow, and does say so when nothing marks it."""
+    img, mask = _scene(cut=False)
+    f = _feature(mask)
+    beyond = f.tip_px + 0.9 * f.width_px * f.line.direction
+    spot = np.zeros(mask.shape, np.uint8)
+    cv2.circle(spot, (int(beyond[0]), int(beyond[1])), 14, 1, cv2.FILLED)
+    img = img.copy()
+    img[spot > 0] = (25, 10, 6)
+    assert not light_beyond_end(img, f, mask)
+    assert light_beyond_end(img, f, mask, target_shadow_px=beyond + np.array([-10.0, 0.0]))
+    assert not light_beyond_end(img, f, mask, target_shadow_px=beyond + np.array([-4.0 * f.width_px, 0.0]))
