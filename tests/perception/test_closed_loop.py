@@ -93,3 +93,17 @@ def test_yolo_never_descends_blind_after_the_light_correction_gave_up() -> None:
     if s.outcome != "landed":
         assert (s.outcome, s.reason) == ("failed", "light_correction_needed")
         assert "gave up" in s.history[-1].decision.explanation
+
+
+def test_yolo_lands_where_the_needle_shadow_meets_a_floating_targets_shadow() -> None:
+    """yolo seed 1207456315 (bench seed 2, episode 21) cycled 2.8 mm above a floating target to the
+    step limit: as the needle's shadow closed in on the target's, the dark target shadow just past
+    its end read as the light stopping there, the shadow was refused, the drop-out taken for the
+    shadow sliding under the tip, and the needle backed off, again and again. The marked target
+    shadow is no cut (shadow_end.light_beyond_end), and the needle lands."""
+    seed = episode_seeds(2, 30)[21]
+    s = Session(scenario_for(seed), "paper", "yolo", max_steps=1500, auto_light=True)
+    s.run()
+    assert not s.state.contact
+    assert s.outcome == "landed", (s.outcome, s.reason, len(s.history))
+    assert s.history[-1].decision.situation == "e"  # the floating target's hand-off
