@@ -27,6 +27,12 @@ class RefineConfig:
     core_px: int = 6  # and inside it: deeper than this, the coarse mask is kept as it is
     min_band_pixels: int = 200  # fewer than this: too little to fit a threshold, keep the mask
     min_split: float = 25.0  # 8-bit: the two classes' medians must differ this much to trust the split
+    # A shadow's redrawn mask is opened with a square of this radius (px): the dark edge of the steel
+    # beside it reads as shadow in a 1-2 px sliver, and one that touches the shadow's end moves
+    # that end along the needle (traced on yolo seed 1457523177: the shadow tip flipped by 22 px
+    # between two frames 0.01 mm apart, so the safety rule and the approach took turns until the
+    # step limit). A needle shadow is about the needle's width, 0.64 mm: tens of px.
+    shadow_open_radius_px: int = 1
 
 
 def _crop(mask: np.ndarray, pad: int) -> tuple[slice, slice] | None:
@@ -60,9 +66,9 @@ def _split(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.ndarray
 
 
 def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: np.ndarray,
-            exclude: np.ndarray | None = None) -> np.ndarray:
+            exclude: np.ndarray | None = None, open_radius_px: int = 0) -> np.ndarray:
     """``coarse`` with its edge band re-decided on ``score`` (high = this class), in its crop;
-    nothing ``outside`` the window, nothing ``exclude``d added."""
+    nothing ``outside`` the window, nothing ``exclude``d added, nothing thinner than ``2 open_radius_px + 1``."""
     coarse = coarse & ~outside  # a coarse cell reaching past the window's rim
     core = cv2.erode(coarse.astype(np.uint8), _kernel(cfg.core_px)).astype(bool)
     band = cv2.dilate(coarse.astype(np.uint8), _kernel(cfg.band_px)).astype(bool) & ~core & ~outside
@@ -72,6 +78,8 @@ def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: n
     if edge is None:
         return coarse
     out = core | edge
+    if open_radius_px > 0:
+        out = cv2.morphologyEx(out.astype(np.uint8), cv2.MORPH_OPEN, _kernel(open_radius_px)).astype(bool)
     # Keep what touches the coarse mask: a band pixel alone beyond it (a vessel, the window's
     # rim) is not this class.
     _, labels = cv2.connectedComponents(out.astype(np.uint8), connectivity=8)
@@ -111,6 +119,7 @@ def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfi
         crop = image[box]
         darkness = 255 - crop.max(axis=2)
         out = np.zeros_like(shadow)
-        out[box] = _redraw(shadow[box], darkness, cfg, outside[box], exclude=masks["needle"][box])
+        out[box] = _redraw(shadow[box], darkness, cfg, outside[box], exclude=masks["needle"][box],
+                           open_radius_px=cfg.shadow_open_radius_px)
         masks["needle_shadow"] = out
     return Segmentation(masks, dict(seg.confidence), mask_step_px=1.0, refined=True, window_hull=hull)

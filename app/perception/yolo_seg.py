@@ -25,10 +25,11 @@ def _device() -> str:
 
 class YoloSegmenter:
     name = "yolo"
-    # p95 of the near-retina gap excess with the shadow tip in view, shipped weights: 7.02 px (n 209;
-    # `eyels feat-eval --n 600 --seed 9003 --phase near_shadow --segmenter yolo`). Other weights
-    # need their own figure (models/README.md).
-    gap_excess_px = 7.0
+    # p95 of the near-retina gap excess with the shadow tip in view, shipped weights: 7.28 px (n 212;
+    # `eyels feat-eval --n 600 --seed 9003 --phase near_shadow --segmenter yolo`, with the shadow
+    # mask opened, app.perception.refine; 7.02 px before). Other weights need their own figure
+    # (models/README.md).
+    gap_excess_px = 7.3
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
                  threads: int = 1, refine_edges: bool = True) -> None:

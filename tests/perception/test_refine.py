@@ -8,7 +8,7 @@ import pytest
 
 from app.perception.extract import features_from_segmentation
 from app.perception.oracle import oracle_features
-from app.perception.refine import refine
+from app.perception.refine import RefineConfig, _redraw, refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer
@@ -86,3 +86,23 @@ def test_nothing_to_refine_and_flat_bands_change_nothing() -> None:
     out = refine(seg, img)
     assert np.array_equal(out.masks["needle"], m)
     assert not out.masks["needle_shadow"].any()
+
+
+def test_a_sliver_of_dark_steel_edge_joined_to_the_shadow_is_no_shadow() -> None:
+    """The dark edge of the steel beside a shadow reads as shadow in a 1-2 px sliver; joined to the
+    shadow's end it moved that end 22 px along the needle (yolo 1457523177). The redrawn shadow is
+    opened, which takes the sliver and leaves the shadow."""
+    h, w = 120, 200
+    bar = np.zeros((h, w), bool)
+    bar[50:80, 100:190] = True
+    sliver = np.zeros((h, w), bool)
+    sliver[48:50, 30:100] = True  # along the needle's edge, touching the shadow's end
+    darkness = np.where(bar | sliver, 220, 40).astype(np.uint8)
+    coarse = cv2.dilate((bar | sliver).astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+    outside = np.zeros((h, w), bool)
+    cfg = RefineConfig()
+    plain = _redraw(coarse, darkness, cfg, outside)
+    opened = _redraw(coarse, darkness, cfg, outside, open_radius_px=cfg.shadow_open_radius_px)
+    assert plain[48:50, 30:95].mean() > 0.9
+    assert not opened[:, 30:95].any()
+    assert opened[bar].all()
