@@ -24,6 +24,9 @@ Rules, in order, each stated in the decision's explanation:
 5. no shadow seen, the tip near the target, and the retina where its shadow must fall too dark to
    show one (:func:`~app.control.overlap.dark_near_target`): no descent (both controllers ask for the
    light there first; this holds for any other).
+6. the tip stood still in the image over the last insertions, at a floating target
+   (:mod:`app.control.hidden_tip`): the target hides it, and a descending command becomes a small
+   retreat, as in rule 1.
 A non-descending command (retreat, rotation up, a stop, the landing) always passes unchanged.
 """
 
@@ -35,6 +38,7 @@ from dataclasses import dataclass, replace
 from app.control.base import Controller, ControllerWrapper, Decision
 from app.control.config import ControllerConfig
 from app.control.gap import GapNoise, read_gap
+from app.control.hidden_tip import TipMotion
 from app.control.overlap import dark_near_target, maybe_met
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
@@ -84,11 +88,13 @@ class RetinaGuard(ControllerWrapper):
         super().__init__(inner)
         self.config = config or ControllerConfig()
         self.noise = GapNoise()
+        self.motion = TipMotion()
         self.reset()
 
     def reset(self) -> None:
         self.inner.reset()
         self.noise.reset()
+        self.motion.reset()
         self._near_lost = 0  # frames since a shadow near the floor vanished (0: none)
         self.interventions = 0
 
@@ -107,7 +113,9 @@ class RetinaGuard(ControllerWrapper):
         return (k if measured else PRIOR_K_PX_PER_MM), model, measured
 
     def decide(self, f: Features) -> Decision:
+        self.motion.update(f)
         d = self._check(f, self.inner.decide(f))
+        self.motion.sent(d.command)
         sent = getattr(self.inner, "notify_sent", None)
         if callable(sent):  # a controller that learns from its moves must know the one really sent
             sent(d.command)
@@ -118,6 +126,11 @@ class RetinaGuard(ControllerWrapper):
         reading = read_gap(f)
         sigma_px = self.noise.update(reading) if reading is not None else self.noise.sigma_px
         dr_down, dv_down = _descending(d.command)
+        if (dr_down or dv_down) and self.motion.hidden(f):
+            return self._retreat(d, {"guard_inserted_mm": self.motion.inserted_mm()},
+                                 f"the needle tip has hardly moved in the image over the last "
+                                 f"{self.motion.inserted_mm():.2f} mm of insertion, next to the floating target: the "
+                                 "target hides it, and the tip seen is where it went out of sight")
         k_hi, model, measured = self._k_high(f)
         floor_mm = c.needle_radius_mm + MARGIN_MM
         if reading is None:
@@ -148,15 +161,10 @@ class RetinaGuard(ControllerWrapper):
                    "guard_h_low_mm": h_low_mm, "guard_gap_excess_px": excess_px,
                    "guard_measured_gain": float(measured)}
         if h_low_mm <= floor_mm:
-            self.interventions += 1
-            cmd = NeedleCommand(-0.5 * c.step_r_mm, 0.0, 0.5 * c.step_v_deg)
-            return replace(d, phase="safety", situation="safety", command=cmd,
-                           numbers={**d.numbers, **numbers},
-                           explanation=(f"Retina guard: the needle may be only {h_low_mm - c.needle_radius_mm:.2f} mm "
-                                        f"clear of the retina (tip–shadow gap {reading.gap_px:.1f} px, image noise "
-                                        f"{sigma_px:.1f} px{_excess_words(excess_px)}, at most {k_hi:.0f} px per mm): "
-                                        f"backing off instead of "
-                                        f"'{d.explanation}'"))
+            return self._retreat(d, numbers,
+                                 f"the needle may be only {h_low_mm - c.needle_radius_mm:.2f} mm clear of the retina "
+                                 f"(tip–shadow gap {reading.gap_px:.1f} px, image noise {sigma_px:.1f} px"
+                                 f"{_excess_words(excess_px)}, at most {k_hi:.0f} px per mm)")
         if model is None or model.descent_per_mm_high is None:
             return d
         # Worst-case descent: the insertion at the steepest rate the controller allows for, the
@@ -169,6 +177,14 @@ class RetinaGuard(ControllerWrapper):
         return self._block(d, max(room_mm, 0.0) / drop_mm,
                            f"a full step could drop the tip {drop_mm:.2f} mm with only {room_mm:.2f} mm to spare",
                            {**numbers, "guard_drop_mm": drop_mm})
+
+    def _retreat(self, d: Decision, numbers: dict[str, float], why: str) -> Decision:
+        """A small retreat (back off and rotate up) instead of ``d``."""
+        self.interventions += 1
+        c = self.config
+        cmd = NeedleCommand(-0.5 * c.step_r_mm, 0.0, 0.5 * c.step_v_deg)
+        return replace(d, phase="safety", situation="safety", command=cmd, numbers={**d.numbers, **numbers},
+                       explanation=f"Retina guard: {why}: backing off instead of '{d.explanation}'")
 
     def _block(self, d: Decision, fraction: float, why: str, numbers: dict[str, float]) -> Decision:
         """Shrink the descending part of the command to ``fraction`` (0: none); the rest passes."""
