@@ -129,8 +129,8 @@ class RetinaGuard(ControllerWrapper):
         if (dr_down or dv_down) and self.motion.hidden(f):
             return self._retreat(d, {"guard_inserted_mm": self.motion.inserted_mm()},
                                  f"the needle tip has hardly moved in the image over the last "
-                                 f"{self.motion.inserted_mm():.2f} mm of insertion, next to the floating target: the "
-                                 "target hides it, and the tip seen is where it went out of sight")
+                                 f"{self.motion.inserted_mm():.2f} mm of insertion: the floating target may hide it, "
+                                 "and the tip seen be where it went out of sight")
         k_hi, model, measured = self._k_high(f)
         floor_mm = c.needle_radius_mm + MARGIN_MM
         if reading is None:
