@@ -3,43 +3,24 @@ floating target): the retina guard lets no descent through until it is seen movi
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-from app.control.base import Decision
 from app.control.config import ControllerConfig
-from app.control.guard import RetinaGuard
 from app.control.hidden_tip import HIDDEN_AFTER_MM
-from app.perception.features import Features, line_through
 from app.sim.state import NeedleCommand
+from tests.control.test_guard import frame, guarded
 
-CFG = ControllerConfig()
-STEP_MM = CFG.step_r_mm
+STEP_MM = ControllerConfig().step_r_mm
 RATE_PX_PER_MM = 30.0
 
 
-def frame(tip_x: float, target_type: str = "floating") -> Features:
-    """A needle pointing +x with its tip at ``tip_x``; its shadow 60 px beyond, far from the retina."""
-    tip = np.array([tip_x, 500.0])
-    shadow = tip + [60.0, 0.0]
-    return Features(np.array([900.0, 500.0]), np.array([200.0, 500.0]), np.array([960.0, 500.0]),
-                    needle_tip_px=tip, needle_line=line_through(tip - [100.0, 0.0], tip),
-                    needle_shadow_tip_px=shadow, needle_shadow_line=line_through(shadow - [100.0, 0.0], shadow),
-                    needle_trocar_px=tip - [400.0, 0.0], target_type=target_type)
-
-
-class Inserting:
-    name = "inserting"
-
-    def reset(self) -> None:
-        pass
-
-    def decide(self, f: Features) -> Decision:
-        return Decision("insertion", "d", NeedleCommand(STEP_MM, 0.0, 0.0), {}, "Inserting.")
-
-
-def _run(xs: list[float], target_type: str = "floating") -> list[Decision]:
-    guard = RetinaGuard(Inserting(), CFG)
-    return [guard.decide(frame(x, target_type)) for x in xs]
+def _run(xs: list[float], target_type: str = "floating") -> list:
+    """The guard's decisions on an inserting controller, the tip read at ``xs`` (px) in turn, its
+    shadow 60 px beyond it (far from the retina)."""
+    guard = guarded(NeedleCommand(STEP_MM, 0.0, 0.0))
+    return [guard.decide(replace(frame(60.0, tip=(x, 500.0)), target_type=target_type)) for x in xs]
 
 
 def _advancing(n: int, x0: float = 300.0) -> list[float]:
