@@ -26,7 +26,7 @@ from app.perception.mask_features import (
 )
 from app.perception.segmentation import Segmentation
 from app.perception.shadow_end import light_beyond_end
-from app.perception.window import rim_span_share, window_hull
+from app.perception.window import depth_in_hull_px, rim_span_share, window_hull
 from app.sim.observe import KeyPoint
 
 
@@ -34,6 +34,9 @@ from app.sim.observe import KeyPoint
 class ExtractConfig:
     min_confidence: float = 0.25  # detections below this are treated as not seen (= YOLO predict conf)
     needle_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=2.0, min_length_px=25.0)
+    # A needle just inside the window: the rim cuts its shaft, so a short stub shows (yolo seeds
+    # 839848226, 1927500810, 281451238: stubs 1.4-2.0 times as long as wide, lost at the start).
+    rim_stub_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=1.0, min_length_px=25.0)
     # Long enough that the dark bore at the needle's open end is not taken for a shadow.
     shadow_limits: ShapeLimits = ShapeLimits(min_area_px=1200.0, min_elongation=1.5, min_length_px=70.0)
     shadow_tip_window_px: float = 120.0  # first pass; then shadow_window_widths × its width
@@ -80,9 +83,13 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
     if seg.confidence.get("needle", 0.0) >= cfg.min_confidence:
         prior_dir = None if prior is None else prior.direction
         cands = []
+        hull: list[np.ndarray | None] = []  # the window's rim, found once and only if a stub needs it
         for c in blobs(mask, cfg.max_blobs, cfg.needle_limits.min_area_px):
             f = feature_from_contour(c, mask.shape, trocar_px, cfg.needle_limits, seg.confidence["needle"],
                                      cfg.needle_tip_window_px, cfg.needle_end_offset, prior_direction=prior_dir)
+            if f is None:
+                hull = hull or [frame_window_hull(seg, image)]
+                f = rim_stub(c, mask.shape, seg.confidence["needle"], hull[0], cfg)
             if f is not None:
                 cands.append(Candidate(f, c))
         chosen = choose_needle(cands, trocar_px, light_tip_px, prior, image, cfg.choice)
@@ -121,6 +128,22 @@ def frame_window_hull(seg: Segmentation, image: np.ndarray | None) -> np.ndarray
     if seg.window_hull is not None or image is None:
         return seg.window_hull
     return window_hull(image)
+
+
+def rim_stub(contour: np.ndarray, shape_hw: tuple[int, ...], confidence: float, hull: np.ndarray | None,
+             cfg: ExtractConfig) -> MaskFeature | None:
+    """A needle blob too stubby for ``cfg.needle_limits`` that is a shaft cut by the window's rim:
+    one end on the rim (the back: the needle enters the view there), the other inside it. None
+    otherwise. Nothing else of the needle's class ends on the rim but the light probe, which is
+    told apart at its marked tip (app.perception.candidates)."""
+    if hull is None:
+        return None
+    f = feature_from_contour(contour, shape_hw, None, cfg.rim_stub_limits, confidence, cfg.needle_tip_window_px,
+                             cfg.needle_end_offset, window_rim=(hull, cfg.rim_px))
+    if f is None:
+        return None
+    back_depth_px, tip_depth_px = depth_in_hull_px(np.stack([f.back_px, f.tip_px]), hull)
+    return f if back_depth_px <= cfg.rim_px < tip_depth_px else None
 
 
 def cut_along_rim(contour: np.ndarray, shadow: MaskFeature, rim: tuple[np.ndarray, float], max_span: float) -> bool:

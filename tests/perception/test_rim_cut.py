@@ -137,3 +137,25 @@ def test_on_a_render_the_stub_classical_found_is_dropped() -> None:
     _, kept = extract_needle_and_shadow(seg, None, ExtractConfig(max_rim_span=2.0), light, image=img)
     assert kept is not None and line_angle_deg(kept.line, truth) > 30
     assert extract_needle_and_shadow(seg, None, ExtractConfig(), light, image=img)[1] is None
+
+
+def _needle_bar(x0: int, x1: int) -> np.ndarray:
+    """A 40 px wide needle-class blob from x0 to x1 across the window's right side, in view only."""
+    bar = np.zeros((1024, 1024), bool)
+    bar[492:532, x0:x1] = True
+    return bar & WINDOW
+
+
+@pytest.mark.parametrize(("x0", "x1", "found"), [(905, 1024, True), (600, 660, False)])
+def test_a_stubby_needle_is_seen_only_where_the_rim_cuts_its_shaft(x0, x1, found) -> None:
+    """A needle just inside the window shows a stub 1.4 times as long as wide (yolo seeds
+    839848226, 1927500810: lost from the start); the same stub inside the window is no needle."""
+    mask = _needle_bar(x0, x1)
+    seg = Segmentation({"needle": mask, "needle_shadow": np.zeros_like(mask)},
+                       {"needle": 0.8, "needle_shadow": 0.0}, mask_step_px=1.0)
+    assert extract_needle_and_shadow(seg, None, ExtractConfig(rim_stub_limits=ExtractConfig().needle_limits),
+                                     image=_image())[0] is None  # too stubby for a needle's shape
+    needle, _ = extract_needle_and_shadow(seg, None, image=_image())
+    assert (needle is not None) == found
+    if found:  # the end at the rim is the back; the tip is the end in view, the line points inward
+        assert abs(needle.tip_px[0] - 905) < 25 and needle.line.direction[0] < -0.99
