@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from app.perception.classical import ClassicalSegmenter
 from app.perception.past_probe import cut_probe_from_needle
 from app.perception.refine import refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
@@ -32,7 +34,7 @@ class YoloSegmenter:
     gap_excess_px = 7.3
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
-                 threads: int = 1, refine_edges: bool = True) -> None:
+                 threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True) -> None:
         ul = ultralytics()
         set_cpu_threads(threads)
         self.weights = Path(weights)
@@ -41,6 +43,10 @@ class YoloSegmenter:
         self.imgsz = int(imgsz or train_args.get("imgsz", 320))
         self.conf = conf
         self.refine_edges = refine_edges
+        # Where the model sees no needle at all, the thresholds are asked for one: the model misses
+        # a stub seen end-on at the window's rim (yolo seed 483628757, lost from its first frame),
+        # which the grey-steel test finds (IoU 0.94). A frame with any needle pixels is the model's.
+        self.needle_fallback = ClassicalSegmenter() if needle_fallback else None
         self.device = _device()
         names = self.model.names
         self._class_of = {int(i): str(n) for i, n in names.items()}
@@ -49,6 +55,14 @@ class YoloSegmenter:
             raise ValueError(f"weights {weights} lack classes {missing} (have {sorted(self._class_of.values())})")
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
+        seg = self._model_masks(image)
+        if self.needle_fallback is None or seg.masks["needle"].any():
+            return seg
+        found = self.needle_fallback.segment(image)
+        masks = {**seg.masks, "needle": found.masks["needle"]}
+        return replace(seg, masks=masks, confidence={**seg.confidence, "needle": found.confidence["needle"]})
+
+    def _model_masks(self, image: np.ndarray) -> Segmentation:
         h, w = image.shape[:2]
         # Downscale as the training images were made (INTER_AREA), predict at that size, and
         # scale the masks back: thin needles alias less, and the model sees fewer pixels.

@@ -64,3 +64,39 @@ def test_shipped_weights_find_the_needle_in_a_fresh_render() -> None:
         iou = inter / max(np.count_nonzero(out.masks["needle"] | truth), 1)
         found += out.confidence["needle"] > 0.25 and iou > 0.5
     assert found >= 2
+
+
+def _iou(a: np.ndarray, b: np.ndarray) -> float:
+    return np.count_nonzero(a & b) / max(np.count_nonzero(a | b), 1)
+
+
+def _model_alone(seg, image: np.ndarray):
+    """The segmentation with no needle fallback."""
+    fallback, seg.needle_fallback = seg.needle_fallback, None
+    try:
+        return seg.segment(image)
+    finally:
+        seg.needle_fallback = fallback
+
+
+def test_a_needle_the_model_misses_is_asked_of_the_thresholds() -> None:
+    """Scenario 483628757 starts with a stub seen end-on at the window's rim: the model finds no
+    needle pixel (the episode was lost from its first frame); the grey-steel thresholds do."""
+    seg = make_segmenter("yolo")
+    frame = Renderer().render(reset(sample_scenario(483628757)))
+    truth = frame.masks["needle"]
+    alone = _model_alone(seg, frame.image)
+    assert not alone.masks["needle"].any()
+    helped = seg.segment(frame.image)
+    assert helped.confidence["needle"] > 0.25 and _iou(helped.masks["needle"], truth) > 0.8
+    assert np.array_equal(helped.masks["needle_shadow"], alone.masks["needle_shadow"])  # the model's
+
+
+def test_a_needle_the_model_sees_is_the_model_s() -> None:
+    seg = make_segmenter("yolo")
+    state, _ = sample_approach_state(reset(sample_scenario(HELD_OUT_SEED)), np.random.default_rng(7), phase="close")
+    image = Renderer().render(state).image
+    with_fallback = seg.segment(image)
+    alone = _model_alone(seg, image)
+    assert alone.masks["needle"].any()
+    assert all(np.array_equal(with_fallback.masks[c], alone.masks[c]) for c in alone.masks)
