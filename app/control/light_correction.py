@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from app.control.overlap import light_needle_sin
+from app.control.overlap import DARK_TIP_SHARE, light_needle_sin
 from app.perception.features import Features
 from app.sim.state import LightCommand
 
@@ -44,18 +44,23 @@ class LightCorrector:
         self._last: float | None = None  # the score before the last move
 
     def _score(self, f: Features) -> float:
-        """Target shadow lit first, then the needle shadow seen (when needed), then the separation.
+        """Target shadow lit first, then the needle shadow seen (when needed), then the retina lit
+        where the tip's shadow must fall, then the separation.
 
         A separation past the usable one scores no more: there, only the shadow still unseen is
         wanted, and a turn goes on one way to bring it out. Scored on, the sine's maximum (light
         ray square to the needle) held the light there, turning 1° back and forth for 150° (yolo
-        seed 1241873584, the shadow never seen)."""
+        seed 1241873584, the shadow never seen). Without the light share, a turn that darkened the
+        tip's spot went on for 150° (yolo seed 319577159: 0.15 → 0.05, the shadow never came out)."""
         s = light_needle_sin(f)
         seen = f.needle_shadow_tip_px is not None or not self._need_shadow
-        return 2.0 * (f.target_shadow_px is not None) + 1.0 * seen + (0.0 if s is None else min(s, self.config.usable_sin))
+        share = f.needle_tip_light_share
+        lit = 1.0 if share is None else min(share / DARK_TIP_SHARE, 1.0)
+        return (2.0 * (f.target_shadow_px is not None) + 1.0 * seen + 0.5 * lit
+                + (0.0 if s is None else min(s, self.config.usable_sin)))
 
     def satisfied(self, f: Features) -> bool:
-        return self._score(f) >= 3.0 + self.config.usable_sin
+        return self._score(f) >= 3.5 + self.config.usable_sin
 
     def exhausted(self) -> bool:
         return self.total_deg >= self.config.max_total_deg
@@ -77,7 +82,10 @@ class LightCorrector:
         if self.exhausted():
             self.active = False
             return None
-        if not self.active:  # a new request: a shadow already lit must come back into view
+        if not self.active:
+            # A new request: a shadow already lit must come back into view, from a dark spot too.
+            # Handed back once lit with no needle shadow seen, yolo seed 319577159 went on down
+            # to the retina (a needle seen almost end-on, whose shadow YOLO missed from 2 mm).
             self._need_shadow = f.target_shadow_px is not None
         score = self._score(f)
         # Refused, or worse (a shadow went dark, or closer in line): the other way round is better.

@@ -81,6 +81,23 @@ def test_corrector_keeps_turning_one_way_past_the_usable_separation():
     assert c.propose(_f(light=(445.0, 100.0))) is None  # the shadow is out: done
 
 
+def test_corrector_reverses_a_turn_that_darkens_the_tip_s_spot():
+    # The "dark" case: the retina where the tip's shadow must fall is too dark. A turn that
+    # darkens it more is reversed (yolo seed 319577159 turned one way for 150°, 0.15 → 0.05).
+    from dataclasses import replace
+
+    c = LightCorrector()
+    unseen = _f(shadow=None, light=(500.0, 100.0))  # the light across the needle: the sine is no help
+    assert c.propose(replace(unseen, needle_tip_light_share=0.14), force=True).dh_deg == CLOCKWISE
+    assert c.propose(replace(unseen, needle_tip_light_share=0.13)).dh_deg == -CLOCKWISE
+    assert c.propose(replace(unseen, needle_tip_light_share=0.14)).dh_deg == -CLOCKWISE
+    # Lit now, the needle shadow still unseen: not done (handed back then, yolo seed 319577159
+    # went on down to the retina with no shadow seen)
+    assert c.propose(replace(unseen, needle_tip_light_share=0.2)) is not None
+    assert not c.satisfied(replace(_f(light=(500.0, 100.0)), needle_tip_light_share=0.10))  # shadow seen, still dark
+    assert c.satisfied(replace(_f(light=(500.0, 100.0)), needle_tip_light_share=0.20))
+
+
 @pytest.fixture(scope="module")
 def diffcase():
     return load_scenario(DIFFCASE)
