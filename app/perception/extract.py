@@ -35,7 +35,7 @@ class ExtractConfig:
     min_confidence: float = 0.25  # detections below this are treated as not seen (= YOLO predict conf)
     needle_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=2.0, min_length_px=25.0)
     # A needle just inside the window: the rim cuts its shaft, so a short stub shows (yolo seeds
-    # 839848226, 1927500810, 281451238: stubs 1.4-2.0 times as long as wide, lost at the start).
+    # 839848226, 1927500810: stubs 1.4-2.0 times as long as wide, lost in their first frames).
     rim_stub_limits: ShapeLimits = ShapeLimits(min_area_px=150.0, min_elongation=1.0, min_length_px=25.0)
     # Long enough that the dark bore at the needle's open end is not taken for a shadow.
     shadow_limits: ShapeLimits = ShapeLimits(min_area_px=1200.0, min_elongation=1.5, min_length_px=70.0)
