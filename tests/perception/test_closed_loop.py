@@ -107,3 +107,16 @@ def test_yolo_lands_where_the_needle_shadow_meets_a_floating_targets_shadow() ->
     assert not s.state.contact
     assert s.outcome == "landed", (s.outcome, s.reason, len(s.history))
     assert s.history[-1].decision.situation == "e"  # the floating target's hand-off
+
+
+def test_yolo_finds_a_needle_that_enters_the_view_as_a_stub_at_the_rim() -> None:
+    """yolo seed 483628757 (bench seed 7, episode 7) was lost from its first frame: the needle shows
+    only a stub at the window's rim, seen almost end-on, which the model misses. The classical
+    thresholds find it where the model sees no needle (YoloSegmenter.needle_fallback), a stub on the
+    rim is the needle (extract.rim_stub), and the needle lands."""
+    seed = episode_seeds(7, 30)[7]
+    s = Session(scenario_for(seed), "paper", "yolo", max_steps=1500, auto_light=True)
+    s.run()
+    assert not s.state.contact
+    assert s.history[0].features.needle_visible
+    assert s.outcome == "landed", (s.outcome, s.reason, len(s.history))

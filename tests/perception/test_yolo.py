@@ -59,10 +59,7 @@ def test_shipped_weights_find_the_needle_in_a_fresh_render() -> None:
         state, _ = sample_approach_state(reset(sample_scenario(HELD_OUT_SEED + k)), rng, phase="close")
         frame = Renderer().render(state)
         out = seg.segment(frame.image)
-        truth = frame.masks["needle"]
-        inter = np.count_nonzero(out.masks["needle"] & truth)
-        iou = inter / max(np.count_nonzero(out.masks["needle"] | truth), 1)
-        found += out.confidence["needle"] > 0.25 and iou > 0.5
+        found += out.confidence["needle"] > 0.25 and _iou(out.masks["needle"], frame.masks["needle"]) > 0.5
     assert found >= 2
 
 
