@@ -9,7 +9,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from app.perception.classical import ClassicalSegmenter
+from app.perception.classical import ClassicalParams, ClassicalSegmenter
 from app.perception.past_probe import cut_probe_from_needle
 from app.perception.refine import refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
@@ -46,7 +46,10 @@ class YoloSegmenter:
         # Where the model sees no needle at all, the thresholds are asked for one: the model misses
         # a stub seen end-on at the window's rim (yolo seed 483628757, lost from its first frame),
         # which the grey-steel test finds (IoU 0.94). A frame with any needle pixels is the model's.
-        self.needle_fallback = ClassicalSegmenter() if needle_fallback else None
+        # Failing that, a stubbier grey blob will do (281451238: a ring round the dark bore, 1.6
+        # times as long as wide); the needle's own shape limits then want it on the window's rim.
+        self.needle_fallbacks = (ClassicalSegmenter(), ClassicalSegmenter(ClassicalParams(min_elongation=1.2))
+                                 ) if needle_fallback else ()
         self.device = _device()
         names = self.model.names
         self._class_of = {int(i): str(n) for i, n in names.items()}
@@ -56,11 +59,13 @@ class YoloSegmenter:
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         seg = self._model_masks(image)
-        if self.needle_fallback is None or seg.masks["needle"].any():
-            return seg
-        found = self.needle_fallback.segment(image)
-        masks = {**seg.masks, "needle": found.masks["needle"]}
-        return replace(seg, masks=masks, confidence={**seg.confidence, "needle": found.confidence["needle"]})
+        for fallback in self.needle_fallbacks:
+            if seg.masks["needle"].any():
+                break
+            found = fallback.segment(image)
+            seg = replace(seg, masks={**seg.masks, "needle": found.masks["needle"]},
+                          confidence={**seg.confidence, "needle": found.confidence["needle"]})
+        return seg
 
     def _model_masks(self, image: np.ndarray) -> Segmentation:
         h, w = image.shape[:2]

@@ -69,11 +69,11 @@ def _iou(a: np.ndarray, b: np.ndarray) -> float:
 
 def _model_alone(seg, image: np.ndarray):
     """The segmentation with no needle fallback."""
-    fallback, seg.needle_fallback = seg.needle_fallback, None
+    fallbacks, seg.needle_fallbacks = seg.needle_fallbacks, ()
     try:
         return seg.segment(image)
     finally:
-        seg.needle_fallback = fallback
+        seg.needle_fallbacks = fallbacks
 
 
 def test_a_needle_the_model_misses_is_asked_of_the_thresholds() -> None:
@@ -97,3 +97,19 @@ def test_a_needle_the_model_sees_is_the_model_s() -> None:
     alone = _model_alone(seg, image)
     assert alone.masks["needle"].any()
     assert all(np.array_equal(with_fallback.masks[c], alone.masks[c]) for c in alone.masks)
+
+
+def test_a_ring_shaped_stub_is_asked_of_looser_thresholds() -> None:
+    """Scenario 281451238 starts with a stub seen end-on at the rim, a grey ring round the dark
+    bore 1.6 times as long as wide: the model and the bar-shaped thresholds find nothing; a
+    stubbier blob is taken, and the needle's shape rules take it as the shaft entering the view."""
+    from app.perception.extract import frame_features
+
+    seg = make_segmenter("yolo")
+    state = reset(sample_scenario(281451238))
+    frame = Renderer().render(state)
+    assert not seg.needle_fallbacks[0].segment(frame.image).masks["needle"].any()
+    out = seg.segment(frame.image)
+    assert _iou(out.masks["needle"], frame.masks["needle"]) > 0.6
+    _, f = frame_features(out, frame.keypoints, state.target_type, None, image=frame.image)
+    assert f.needle_visible and np.hypot(*(f.needle_tip_px - frame.keypoints["needle_tip"].px)) < 20.0
