@@ -47,6 +47,11 @@ class ClassicalParams:
     min_shadow_half_width_px: float = 12.0  # full-resolution px (the needle's own is ~22)
 
 
+def _min_needle_area(width_px: int) -> int:
+    """The least needle area (150 px at full resolution) in work px, for an image this wide."""
+    return int(150 * (WORK_PX / width_px) ** 2)
+
+
 def _kernel(px: int) -> np.ndarray:
     return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (px, px))
 
@@ -81,13 +86,20 @@ class ClassicalSegmenter:
         return needle_past_probe(grey, work, self.probe, lambda m: best_bar(m, p.min_elongation, min_area_px),
                                  self.glare, self.join, covered=bright & ~steel)
 
+    def needle_mask(self, image: np.ndarray) -> tuple[np.ndarray, float]:
+        """The needle alone, at full resolution, and its confidence: what a segmenter that found
+        no needle asks for (app.perception.yolo_seg), without the shadow's work."""
+        h, w = image.shape[:2]
+        needle, conf = self._needle(WorkImage.of(image), _min_needle_area(w))
+        return upscale_mask(needle, (h, w)), conf
+
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         p = self.p
         h, w = image.shape[:2]
         scale = WORK_PX / w
         work = WorkImage.of(image)
         value, chroma = work.value, work.chroma
-        needle, needle_conf = self._needle(work, int(150 * scale**2))
+        needle, needle_conf = self._needle(work, _min_needle_area(w))
 
         # Local illumination: a grey closing at 1/8 scale with the needle painted out (8-bit:
         # cv2's uint8 morphology and resizing are several times faster than float32).

@@ -83,13 +83,13 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
     if seg.confidence.get("needle", 0.0) >= cfg.min_confidence:
         prior_dir = None if prior is None else prior.direction
         cands = []
-        hull: list[np.ndarray | None] = []  # the window's rim, found once and only if a stub needs it
+        rim_hull = None  # the window's rim, found only when a stub needs it
         for c in blobs(mask, cfg.max_blobs, cfg.needle_limits.min_area_px):
             f = feature_from_contour(c, mask.shape, trocar_px, cfg.needle_limits, seg.confidence["needle"],
                                      cfg.needle_tip_window_px, cfg.needle_end_offset, prior_direction=prior_dir)
             if f is None:
-                hull = hull or [frame_window_hull(seg, image)]
-                f = rim_stub(c, mask.shape, seg.confidence["needle"], hull[0], cfg)
+                rim_hull = rim_hull if rim_hull is not None else frame_window_hull(seg, image)
+                f = rim_stub(c, mask.shape, seg.confidence["needle"], rim_hull, cfg)
             if f is not None:
                 cands.append(Candidate(f, c))
         chosen = choose_needle(cands, trocar_px, light_tip_px, prior, image, cfg.choice)

@@ -62,9 +62,8 @@ class YoloSegmenter:
         for fallback in self.needle_fallbacks:
             if seg.masks["needle"].any():
                 break
-            found = fallback.segment(image)
-            seg = replace(seg, masks={**seg.masks, "needle": found.masks["needle"]},
-                          confidence={**seg.confidence, "needle": found.confidence["needle"]})
+            needle, conf = fallback.needle_mask(image)
+            seg = replace(seg, masks={**seg.masks, "needle": needle}, confidence={**seg.confidence, "needle": conf})
         return seg
 
     def _model_masks(self, image: np.ndarray) -> Segmentation:

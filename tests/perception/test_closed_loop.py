@@ -22,6 +22,13 @@ def _run(seed: int, perception: str) -> Session:
     return s
 
 
+def _yolo_run(seed: int) -> Session:
+    """One episode as the pooled benchmark runs it: "paper" on yolo, automatic light, 1500 steps."""
+    s = Session(scenario_for(seed), "paper", "yolo", max_steps=1500, auto_light=True)
+    s.run()
+    return s
+
+
 def test_image_kinds_are_offered() -> None:
     assert {"oracle", "classical", "yolo"} <= set(PERCEPTIONS)
     with pytest.raises(ValueError, match="allowed"):
@@ -83,8 +90,7 @@ def test_yolo_never_descends_blind_after_the_light_correction_gave_up() -> None:
     ever seen. Now the dark retina asks for the light, and when the correction gives up with the
     shadow still unseen the needle stops for the operator, far above the retina."""
     seed = episode_seeds(5, 30)[18]
-    s = Session(scenario_for(seed), "paper", "yolo", max_steps=1500, auto_light=True)
-    s.run()
+    s = _yolo_run(seed)
     phases = [r.decision.phase for r in s.history]
     assert not s.state.contact and s.min_clearance_mm > 1.0
     first = phases.index("light_correction")  # the controller's request, answered at once
@@ -102,8 +108,7 @@ def test_yolo_lands_where_the_needle_shadow_meets_a_floating_targets_shadow() ->
     shadow sliding under the tip, and the needle backed off, again and again. The marked target
     shadow is no cut (shadow_end.light_beyond_end), and the needle lands."""
     seed = episode_seeds(2, 30)[21]
-    s = Session(scenario_for(seed), "paper", "yolo", max_steps=1500, auto_light=True)
-    s.run()
+    s = _yolo_run(seed)
     assert not s.state.contact
     assert s.outcome == "landed", (s.outcome, s.reason, len(s.history))
     assert s.history[-1].decision.situation == "e"  # the floating target's hand-off
@@ -112,11 +117,10 @@ def test_yolo_lands_where_the_needle_shadow_meets_a_floating_targets_shadow() ->
 def test_yolo_finds_a_needle_that_enters_the_view_as_a_stub_at_the_rim() -> None:
     """yolo seed 483628757 (bench seed 7, episode 7) was lost from its first frame: the needle shows
     only a stub at the window's rim, seen almost end-on, which the model misses. The classical
-    thresholds find it where the model sees no needle (YoloSegmenter.needle_fallback), a stub on the
+    thresholds find it where the model sees no needle (YoloSegmenter.needle_fallbacks), a stub on the
     rim is the needle (extract.rim_stub), and the needle lands."""
     seed = episode_seeds(7, 30)[7]
-    s = Session(scenario_for(seed), "paper", "yolo", max_steps=1500, auto_light=True)
-    s.run()
+    s = _yolo_run(seed)
     assert not s.state.contact
     assert s.history[0].features.needle_visible
     assert s.outcome == "landed", (s.outcome, s.reason, len(s.history))
