@@ -48,6 +48,16 @@ MAX_HANDOFF_SCALE = 2.0
 # 669652943: a read tip-shadow gap of 24 px may hide the tip's shadow under the needle, so safety
 # fired there, with the tip 33.7 px from the target, 3.7 px outside the hand-off, for 1000 steps.
 LAST_HANDOFF_SCALE = 3.0
+# Periods of a two-frame cycle through a safety retreat that "paper" goes on with once every
+# tuning above is spent; then it stops for the surgeon. Traced on yolo seeds 1440696407, 1923481260
+# and 1927747983: two poses 1/16 step apart read the tip–shadow gap 12 / 30, 21 / 38 and 20 / 35 px
+# (the truth 23, 28 and 18), and safety and shadow alignment undid each other's step for the last
+# 950–1050 of their 1500 steps, 45–62 px from the target. So near the needle a YOLO mask's end may
+# be the shaft's shadow coming out from under it (held-out renders: 23 px read where the truth was
+# 2), which no finer step or light turn resolves (the light was already square to the needle).
+STUCK_PERIODS = 100
+# Tips this near (px) make the same frame of that cycle: its poses drift ~0.1 px in 500 steps.
+SAME_FRAME_PX = 0.5
 
 
 def _sign(x: float) -> float:
@@ -76,13 +86,24 @@ class PaperController:
         self.insert_while_rotating = False
         self._visited: set[tuple[float, ...]] = set()
         self._minimizing_sign = 0.0  # the heading error's sign while an angle correction runs (0: none)
+        # The last two frames' (key, phase, tip–shadow gap), and how many frames in a row have
+        # repeated the one two back with a safety retreat between (:meth:`_spent_cycle`).
+        self._recent: list[tuple[tuple[float, ...] | None, str, float | None]] = []
+        self._cycle_frames = 0
+
+    @staticmethod
+    def _frame_key(f: Features) -> tuple[float, ...] | None:
+        """What makes two frames the same frame for cycle detection (None without the shadow)."""
+        if f.needle_shadow_tip_px is None:
+            return None
+        return tuple(round(float(v), 2) for v in (*f.needle_tip_px, *f.needle_shadow_tip_px))
 
     def _track_cycle(self, f: Features) -> None:
         # Only frames with the shadow count: without it the tip's depth is invisible, and a tip
         # that descends while its image stands still is progress, not a cycle.
-        if f.needle_shadow_tip_px is None:
+        key = self._frame_key(f)
+        if key is None:
             return
-        key = tuple(round(float(v), 2) for v in (*f.needle_tip_px, *f.needle_shadow_tip_px))
         if key in self._visited:
             if self.step_scale == MIN_STEP_SCALE:  # finer steps did not help: tune the threshold
                 if self.insert_while_rotating:  # nor did that: widen the hand-off further
@@ -219,10 +240,41 @@ class PaperController:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         self._track_cycle(f)
         d = self.rules(f)
+        if self._spent_cycle(f, d):
+            return self.stuck_in_cycle(d)
         if self.step_scale != 1.0 and not d.command.is_zero():
             d = replace(d, command=d.command.scaled(self.step_scale),
                         numbers={**d.numbers, "step_scale": self.step_scale, "handoff_scale": self.handoff_scale})
         return d
+
+    def _spent_cycle(self, f: Features, d: Decision) -> bool:
+        """Whether this frame ends :data:`STUCK_PERIODS` periods of a two-frame cycle through a
+        safety retreat, at the last stage of the tuning (the widest hand-off, inserting while rotating)."""
+        key = self._frame_key(f)
+        prev = self._recent
+        back = prev[0][0] if len(prev) == 2 else None
+        repeats = (key is not None and back is not None and "safety" in (d.phase, prev[1][1])
+                   and max(abs(a - b) for a, b in zip(key, back, strict=True)) <= SAME_FRAME_PX
+                   and self.handoff_scale == LAST_HANDOFF_SCALE and self.insert_while_rotating)
+        self._cycle_frames = self._cycle_frames + 1 if repeats else 0
+        self._recent = [*prev[-1:], (key, d.phase, d.numbers.get("d_n_ns_px"))]
+        return self._cycle_frames >= 2 * STUCK_PERIODS
+
+    def stuck_in_cycle(self, d: Decision) -> Decision:
+        """Stop for the surgeon: the shadow cannot tell the tip's height where it is."""
+        gaps = [g for _, _, g in self._recent if g is not None]
+        read = " and ".join(f"{g:.1f}" for g in gaps) if gaps else "unseen"
+        n = d.numbers
+        where = f", the tip {n['d_n_t_px']:.0f} px from the target" if "d_n_t_px" in n else ""
+        return Decision(
+            "stuck", None, STOP, {**n, "step_scale": self.step_scale, "handoff_scale": self.handoff_scale},
+            f"{STUCK_PERIODS} times over the same two poses have come back, one 1/16 step apart, the tip's shadow "
+            f"read {read} px from the tip: safety backs off at one and shadow alignment goes down again at the "
+            f"other, with the finest steps and the widest hand-off ({self.config.sigma_app_px * self.handoff_scale:.0f} "
+            f"px) already tried. So near the needle the shadow cannot tell the tip's height: stopping for the "
+            f"surgeon{where} (move the light, or hand off to iOCT by hand).",
+            done=True,
+        )
 
     def rules(self, f: Features) -> Decision:
         c = self.config

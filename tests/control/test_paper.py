@@ -263,18 +263,23 @@ def test_a_vanished_shadow_far_from_the_target_in_the_dark_is_forgotten(d_n_t, s
     assert nxt.phase == "shadow_enabling" and not nxt.explanation.startswith(PHANTOM_WHY)
 
 
-def _held_in_a_cycle(d_n_t: float):
-    """A fresh "paper" fed in turn two frames that the safety rule holds (the shadow 10 or 12 px
-    from the tip, ``d_n_t`` px from a retinal target) until it stops: its decisions, and it."""
-    from app.control.paper import PaperController
-
-    c = PaperController()
+def _cycle_frames(d_n_t: float, gaps_px=(10.0, 12.0)) -> list[Features]:
+    """Frames with the shadow ``gaps_px`` from the tip, ``d_n_t`` px from a retinal target."""
     tip = tip_of(d_n_t=d_n_t, target_type="retinal")
     toward = _unit(TARGET - tip)
-    frames = [frame(d_n_t=d_n_t, target_type="retinal", esp_x=705.0, shadow_tip=tuple(tip + g * toward))
-              for g in (10.0, 12.0)]
+    return [frame(d_n_t=d_n_t, target_type="retinal", esp_x=705.0, shadow_tip=tuple(tip + g * toward))
+            for g in gaps_px]
+
+
+def _held_in_a_cycle(d_n_t: float, max_frames: int = 200, controller=None):
+    """A "paper" (fresh unless given) fed in turn two frames that the safety rule holds (the shadow
+    10 or 12 px from the tip) until it stops, or ``max_frames``: its decisions, and it."""
+    from app.control.paper import PaperController
+
+    c = controller or PaperController()
+    frames = _cycle_frames(d_n_t)
     decisions = []
-    for i in range(200):
+    for i in range(max_frames):
         decisions.append(c.decide(frames[i % 2]))
         if decisions[-1].done:
             break
@@ -295,3 +300,27 @@ def test_a_cycle_that_outlasts_every_tuning_widens_the_hand_off_to_the_model_tes
     (*_, last), c = _held_in_a_cycle(25.0)
     assert last.phase == "landed"
     assert c.handoff_scale <= MAX_HANDOFF_SCALE and not c.insert_while_rotating
+
+
+def test_a_cycle_that_outlasts_the_widest_hand_off_stops_for_the_surgeon():
+    # yolo seeds 1440696407, 1923481260, 1927747983: at the widest hand-off, safety and shadow
+    # alignment undid each other's step, 45-62 px from the target, until the 1500th step.
+    from app.control.paper import LAST_HANDOFF_SCALE, STUCK_PERIODS, PaperController
+
+    c = PaperController()
+    cycle = _cycle_frames(60.0)
+    spent = 0  # frames until every tuning is spent
+    while not (c.handoff_scale == LAST_HANDOFF_SCALE and c.insert_while_rotating):
+        assert not c.decide(cycle[spent % 2]).done
+        spent += 1
+    # From there, one frame that is not the cycle's starts the count again.
+    held, c = _held_in_a_cycle(60.0, 2 * STUCK_PERIODS - 1, controller=c)
+    assert not held[-1].done
+    c.decide(_cycle_frames(60.0, (11.0,))[0])
+    held, c = _held_in_a_cycle(60.0, 4 * STUCK_PERIODS, controller=c)
+    *going, last = held
+    assert {d.phase for d in going} == {"safety"} and len(going) >= 2 * STUCK_PERIODS - 1
+    assert last.phase == "stuck" and last.done and last.command.is_zero()
+    assert any(f"read {a} and {b} px" in last.explanation for a, b in (("10.0", "12.0"), ("12.0", "10.0")))
+    assert "60 px from the target" in last.explanation
+    assert "stopping for the surgeon" in last.explanation
