@@ -167,7 +167,9 @@ class Session:
             return StepResult(self.state, NeedleCommand(), False, "light must stay above the target")
         self.state = result.state
         self.robot.state = self.state
-        if self.reason == "light_correction_needed":  # the approach can resume
+        # The approach can resume after a stop for the light, or a controller's stop for the
+        # surgeon (a cycle no tuning broke): a moved light casts other shadows.
+        if self.reason in ("light_correction_needed", "stuck"):
             self.outcome = self.reason = None
         return result
 

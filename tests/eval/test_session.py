@@ -74,3 +74,33 @@ def test_set_target_validates_and_changes_nothing_on_error():
     assert np.array_equal(s.state.target_mm, target)
     s.set_target(TargetConfig(type="floating", position_mm=(0.5, 0.5, -8.0)))
     assert np.allclose(s.state.target_mm, [0.5, 0.5, -8.0]) and s.state.target_type == "floating"
+
+
+class _StopsForTheSurgeon:
+    """A controller that stops at once for the surgeon, as "paper" does in a cycle no tuning broke."""
+
+    name = "paper"
+
+    def reset(self) -> None:
+        pass
+
+    def decide(self, f):
+        from app.control.base import STOP, Decision
+
+        return Decision("stuck", None, STOP, {}, "Stopping for the surgeon.", done=True)
+
+
+def test_a_light_move_resumes_a_stop_for_the_surgeon_but_not_the_step_limit():
+    from app.sim.state import LightCommand
+
+    s = Session(sample_scenario(0), "paper")
+    real, s.controller = s.controller, _StopsForTheSurgeon()
+    s.step()
+    assert s.done and (s.outcome, s.reason) == ("stuck", "stuck")
+    s.controller = real
+    assert s.move_light(LightCommand(0.0, 2.0, 0.0)).clipped is None
+    assert not s.done and s.step().decision.phase != "stuck" and len(s.history) == 2
+    t = Session(sample_scenario(0), "paper", max_steps=1)
+    assert t.run() == "stuck"
+    t.move_light(LightCommand(0.0, 2.0, 0.0))
+    assert t.done and t.reason == "no landing in 1 steps"
