@@ -39,6 +39,8 @@ def status_markdown(session: Session, rec: StepRecord | None, n_steps: int, runn
     sc = state_now.scene
     if session.outcome == "landed":
         state = "**LANDED** — handed off to iOCT"
+    elif session.outcome == "stuck" and session.reason == "stuck":  # the controller's own stop
+        state = "**STOPPED FOR THE SURGEON** — move the light probe, then Run (or hand off to iOCT by hand)"
     elif session.outcome is not None:
         state = f"**{session.outcome.upper()}** ({session.reason})"
     elif stopped:

@@ -92,11 +92,13 @@ class _StopsForTheSurgeon:
 
 def test_a_light_move_resumes_a_stop_for_the_surgeon_but_not_the_step_limit():
     from app.sim.state import LightCommand
+    from app.ui.status import status_markdown
 
     s = Session(sample_scenario(0), "paper")
     real, s.controller = s.controller, _StopsForTheSurgeon()
     s.step()
     assert s.done and (s.outcome, s.reason) == ("stuck", "stuck")
+    assert "STOPPED FOR THE SURGEON" in status_markdown(s, s.history[-1], 1, running=False, stopped=False)
     s.controller = real
     assert s.move_light(LightCommand(0.0, 2.0, 0.0)).clipped is None
     assert not s.done and s.step().decision.phase != "stuck" and len(s.history) == 2
@@ -104,3 +106,4 @@ def test_a_light_move_resumes_a_stop_for_the_surgeon_but_not_the_step_limit():
     assert t.run() == "stuck"
     t.move_light(LightCommand(0.0, 2.0, 0.0))
     assert t.done and t.reason == "no landing in 1 steps"
+    assert "**STUCK** (no landing in 1 steps)" in status_markdown(t, t.history[-1], 1, running=False, stopped=False)
