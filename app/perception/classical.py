@@ -86,11 +86,12 @@ class ClassicalSegmenter:
         return needle_past_probe(grey, work, self.probe, lambda m: best_bar(m, p.min_elongation, min_area_px),
                                  self.glare, self.join, covered=bright & ~steel)
 
-    def needle_mask(self, image: np.ndarray) -> tuple[np.ndarray, float]:
+    def needle_mask(self, image: np.ndarray, work: WorkImage | None = None) -> tuple[np.ndarray, float]:
         """The needle alone, at full resolution, and its confidence: what a segmenter that found
-        no needle asks for (app.perception.yolo_seg), without the shadow's work."""
+        no needle asks for (app.perception.yolo_seg), without the shadow's work. ``work``: the
+        image's :class:`WorkImage` where the caller already has it (several fallbacks, one frame)."""
         h, w = image.shape[:2]
-        needle, conf = self._needle(WorkImage.of(image), _min_needle_area(w))
+        needle, conf = self._needle(WorkImage.of(image) if work is None else work, _min_needle_area(w))
         return upscale_mask(needle, (h, w)), conf
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:

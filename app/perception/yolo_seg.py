@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 
 from app.perception.classical import ClassicalParams, ClassicalSegmenter
-from app.perception.past_probe import cut_probe_from_needle
+from app.perception.past_probe import WorkImage, cut_probe_from_needle
 from app.perception.refine import refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
 from app.perception.yolo_env import set_cpu_threads, ultralytics
@@ -59,10 +59,12 @@ class YoloSegmenter:
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         seg = self._model_masks(image)
+        work = None  # built once, for the first fallback that is asked
         for fallback in self.needle_fallbacks:
             if seg.masks["needle"].any():
                 break
-            needle, conf = fallback.needle_mask(image)
+            work = WorkImage.of(image) if work is None else work
+            needle, conf = fallback.needle_mask(image, work)
             seg = replace(seg, masks={**seg.masks, "needle": needle}, confidence={**seg.confidence, "needle": conf})
         return seg
 
