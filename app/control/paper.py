@@ -268,8 +268,8 @@ class PaperController:
         where = f", the tip {n['d_n_t_px']:.0f} px from the target" if "d_n_t_px" in n else ""
         return Decision(
             "stuck", None, STOP, {**n, "step_scale": self.step_scale, "handoff_scale": self.handoff_scale},
-            f"{STUCK_PERIODS} times over the same two poses have come back, one 1/16 step apart, the tip's shadow "
-            f"read {read} px from the tip: safety backs off at one and shadow alignment goes down again at the "
+            f"{STUCK_PERIODS} times over the same two poses have come back, one 1/{1 / MIN_STEP_SCALE:.0f} step "
+            f"apart, the tip's shadow read {read} px from the tip: safety backs off at one and shadow alignment goes down again at the "
             f"other, with the finest steps and the widest hand-off ({self.config.sigma_app_px * self.handoff_scale:.0f} "
             f"px) already tried. So near the needle the shadow cannot tell the tip's height: stopping for the "
             f"surgeon{where} (move the light, or hand off to iOCT by hand).",
