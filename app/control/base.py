@@ -9,6 +9,11 @@ from app.control.config import ControllerConfig
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
+# The phases the rest of the system acts on (the session, the light corrector, the dashboard).
+LIGHT_NEEDED = "light_correction_needed"  # the controller stops for the light to be moved
+CORRECTING = "light_correction"  # the light probe is being moved (issue 7), the needle holds
+STUCK = "stuck"  # the controller's own stop for the surgeon (done)
+
 # Phases a decision can report (the paper's major steps plus the ways an approach can stop).
 PHASES = (
     "horizontal_alignment",
@@ -17,12 +22,12 @@ PHASES = (
     "insertion",
     "safety",
     "landed",
-    "light_correction_needed",
-    "light_correction",  # the light probe is being moved (issue 7), the needle holds
+    LIGHT_NEEDED,
+    CORRECTING,
     "perception_lost",  # the watchdog holds, then retracts
     "awaiting_frame",  # the watchdog holds until a frame shows the last motion (latency)
     "no_needle",
-    "stuck",
+    STUCK,
 )
 STOP = NeedleCommand()
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from app.control.base import STOP, Decision
+from app.control.base import STOP, STUCK, Decision
 from app.control.config import ControllerConfig
 from app.control.guard import gain_measurable
 from app.control.measure import Measures, measure
@@ -93,7 +93,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             self.step_scale = min(1.0, 2 * self.step_scale)
             self._visited.clear()
         d = self._escape_or_rules(f, m)
-        if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != "stuck" and not self._probing_now:
+        if self.step_scale != 1.0 and not d.command.is_zero() and d.phase != STUCK and not self._probing_now:
             d = replace(d, command=d.command.scaled(self.step_scale))
         k = self.gap_px_per_mm_height(m)
         extra = {"step_scale": self.step_scale, "tip_px_per_mm": self.tip_px_per_mm,
@@ -125,7 +125,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
                             "No progress: backing off to retry the approach.")
         if self._since_best > c.stuck_steps:
             if self.escapes >= c.max_escapes:
-                return Decision("stuck", None, STOP, m.numbers(),
+                return Decision(STUCK, None, STOP, m.numbers(),
                                 "No progress after several retries: stopping for the surgeon.", done=True)
             self.escapes += 1
             self._escaping = ESCAPE_RETRACT_STEPS

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from app.control.base import STOP, Decision
+from app.control.base import LIGHT_NEEDED, STOP, STUCK, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
 from app.control.overlap import (
@@ -205,7 +205,7 @@ class PaperController:
 
     def light_correction(self, m: Measures, why: str) -> Decision:
         # Hook for issue 7: a manual or automatic light move resumes the approach from here.
-        return Decision("light_correction_needed", None, STOP, m.numbers(), why)
+        return Decision(LIGHT_NEEDED, None, STOP, m.numbers(), why)
 
     def shadow_alignment(self, f: Features, m: Measures) -> Decision:
         c = self.config
@@ -267,7 +267,7 @@ class PaperController:
         n = d.numbers
         where = f", the tip {n['d_n_t_px']:.0f} px from the target" if "d_n_t_px" in n else ""
         return Decision(
-            "stuck", None, STOP, {**n, "step_scale": self.step_scale, "handoff_scale": self.handoff_scale},
+            STUCK, None, STOP, {**n, "step_scale": self.step_scale, "handoff_scale": self.handoff_scale},
             f"{STUCK_PERIODS} times over the same two poses have come back, one 1/{1 / MIN_STEP_SCALE:.0f} step "
             f"apart, the tip's shadow read {read} px from the tip: safety backs off at one and shadow alignment goes down again at the "
             f"other, with the finest steps and the widest hand-off ({self.config.sigma_app_px * self.handoff_scale:.0f} "

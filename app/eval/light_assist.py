@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from app.control.base import STOP, Decision
+from app.control.base import CORRECTING, LIGHT_NEEDED, STOP, Decision
 from app.control.light_correction import LightCorrector
 from app.errors import UserError
 from app.perception.features import Features
@@ -21,8 +21,6 @@ from app.sim.state import LightCommand
 if TYPE_CHECKING:
     from app.eval.session import Session
 
-LIGHT_NEEDED = "light_correction_needed"
-CORRECTING = "light_correction"
 MOVE_KEYS = ("step", "dh_deg", "dv_deg", "dr_mm")
 MAX_MOVE = {"dh_deg": 180.0, "dv_deg": 90.0, "dr_mm": 20.0}
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from app.config import InstrumentPose, ScenarioConfig, ScenarioError, TargetConfig, parse_scenario
-from app.control.base import Decision
+from app.control.base import LIGHT_NEEDED, STUCK, Decision
 from app.control.config import ControllerConfig
 from app.control.light_correction import LightCorrector
 from app.control.watchdog import WatchdogConfig, make_supervised
@@ -145,9 +145,9 @@ class Session:
         elif decision.phase == "landed":
             self._finish("landed")
         elif decision.done:
-            self._finish("stuck" if decision.phase == "stuck" else "failed", decision.phase)
-        elif decision.phase == "light_correction_needed" and self.stop_on_light_correction:
-            self._finish("failed", "light_correction_needed")
+            self._finish("stuck" if decision.phase == STUCK else "failed", decision.phase)
+        elif decision.phase == LIGHT_NEEDED and self.stop_on_light_correction:
+            self._finish("failed", LIGHT_NEEDED)
         elif len(self.history) >= self.max_steps:
             self._finish("stuck", f"no landing in {self.max_steps} steps")
         return rec
@@ -169,7 +169,7 @@ class Session:
         self.robot.state = self.state
         # The approach can resume after a stop for the light, or a controller's stop for the
         # surgeon (a cycle no tuning broke): a moved light casts other shadows.
-        if self.reason in ("light_correction_needed", "stuck"):
+        if self.reason in (LIGHT_NEEDED, STUCK):
             self.outcome = self.reason = None
         return result
 
@@ -196,13 +196,13 @@ class Session:
             self.controller = make_supervised(name, self.controller_config, self.watchdog_config)
         except ValueError as e:
             raise _user_error(e) from None
-        if self.reason in ("light_correction_needed", "stuck") or self.outcome == "stuck":
+        if self.reason in (LIGHT_NEEDED, STUCK) or self.outcome == "stuck":
             self.outcome = self.reason = None
 
     def set_auto_light(self, on: bool) -> None:
         """Switch the automatic light correction (the dashboard's toggle); a stop for the light resumes."""
         self.light_corrector = LightCorrector() if on else None
-        if on and self.reason == "light_correction_needed":
+        if on and self.reason == LIGHT_NEEDED:
             self.outcome = self.reason = None
 
     def set_perception(self, name: str) -> None:

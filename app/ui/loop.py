@@ -12,13 +12,13 @@ import time
 from collections.abc import Callable
 
 from app.config import ScenarioConfig, TargetConfig
+from app.control.base import LIGHT_NEEDED
 from app.errors import UserError
 from app.eval.session import Session, StepRecord
 from app.sim.state import LightCommand
 from app.sim.step import StepResult
 
 MIN_SPEED_STEPS_PER_S, MAX_SPEED_STEPS_PER_S = 1.0, 1000.0
-LIGHT_NEEDED = "light_correction_needed"  # the controller asks the surgeon to move the light
 
 Listener = Callable[[str], None]  # called with what happened: "step", "reset", "light", ...
 

@@ -6,6 +6,7 @@ import numpy as np
 import viser
 import viser.uplot as uplot
 
+from app.control.base import LIGHT_NEEDED, STUCK
 from app.eval.session import Session, StepRecord
 
 SITUATIONS = {  # the paper's Fig. case_analysis, as app.control.paper uses the letters
@@ -39,13 +40,13 @@ def status_markdown(session: Session, rec: StepRecord | None, n_steps: int, runn
     sc = state_now.scene
     if session.outcome == "landed":
         state = "**LANDED** — handed off to iOCT"
-    elif session.outcome == "stuck" and session.reason == "stuck":  # the controller's own stop
+    elif session.outcome == "stuck" and session.reason == STUCK:  # the controller's own stop
         state = "**STOPPED FOR THE SURGEON** — move the light probe, then Run (or hand off to iOCT by hand)"
     elif session.outcome is not None:
         state = f"**{session.outcome.upper()}** ({session.reason})"
     elif stopped:
         state = "**STOPPED**"
-    elif rec is not None and rec.decision.phase == "light_correction_needed" and not running:
+    elif rec is not None and rec.decision.phase == LIGHT_NEEDED and not running:
         state = "**WAITING** — move the light probe (needle and shadow overlap), then Run"
     else:
         state = "running" if running else "paused"
