@@ -20,6 +20,11 @@ from app.perception.segmentation import Segmenter
 NEAR_GAP_PX = 40.0  # a true tip–shadow gap this small: the last ~1.5 mm, where the retina guard acts
 
 
+def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
+    """Intersection over union of two boolean masks (0 where both are empty)."""
+    return np.count_nonzero(a & b) / max(np.count_nonzero(a | b), 1)
+
+
 def _q(a: list[float], p: float) -> float:
     return float(np.percentile(a, p)) if a else float("nan")
 
@@ -55,7 +60,7 @@ class FeatureEvaluator:
         self.segmenter = segmenter
         self.cfg = cfg or ExtractConfig()  # the closed loop's settings unless told otherwise
         self.stats = {"needle": StreamStats(), "needle_shadow": StreamStats()}
-        self.mask_iou: dict[str, list[float]] = {"needle": [], "needle_shadow": []}
+        self.mask_ious: dict[str, list[float]] = {"needle": [], "needle_shadow": []}
         self.gap_excess_px: list[float] = []  # measured − true tip–shadow gap, true gap ≤ NEAR_GAP_PX
         self.hidden_gap_excess_px: list[float] = []  # ... with the shadow tip under the needle
         # Features.needle_shadow_maybe_hidden over the same frames, shadow tip in view / hidden
@@ -63,11 +68,10 @@ class FeatureEvaluator:
 
     def add(self, smp: HeldOut) -> None:
         seg = self.segmenter.segment(smp.frame.image, smp.frame.masks)
-        for name, ious in self.mask_iou.items():
+        for name, ious in self.mask_ious.items():
             truth_mask = smp.frame.masks[name]
             if truth_mask.any():
-                union = np.count_nonzero(truth_mask | seg.masks[name])
-                ious.append(np.count_nonzero(truth_mask & seg.masks[name]) / union)
+                ious.append(mask_iou(truth_mask, seg.masks[name]))
         kps = smp.frame.keypoints
         f = features_from_segmentation(seg, kps, smp.state.target_type, cfg=self.cfg, image=smp.frame.image,
                                        gap_excess_px=self.segmenter.gap_excess_px)
@@ -119,7 +123,7 @@ class FeatureEvaluator:
                 f"{'recall':>7} {'false':>6} {'mask IoU':>8} | {'hidden':>6} {'said so':>7} {'tip med':>8}"]
         for name, st in self.stats.items():
             s = st.summary()
-            iou = float(np.median(self.mask_iou[name])) if self.mask_iou[name] else float("nan")
+            iou = float(np.median(self.mask_ious[name])) if self.mask_ious[name] else float("nan")
             hidden = (f"{st.hidden:>6} {s['hidden_said_so']:7.3f} {s['hidden_tip_median_px']:8.2f}" if st.hidden
                       else f"{0:>6} {'-':>7} {'-':>8}")
             rows.append(f"{name:<14} {int(s['n']):>4} {s['tip_median_px']:8.2f} {s['tip_p95_px']:8.2f} "

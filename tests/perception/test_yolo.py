@@ -9,6 +9,7 @@ import textwrap
 
 import numpy as np
 
+from app.perception.feat_eval import mask_iou
 from app.perception.segmentation import DEFAULT_WEIGHTS, make_segmenter
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer
@@ -59,12 +60,8 @@ def test_shipped_weights_find_the_needle_in_a_fresh_render() -> None:
         state, _ = sample_approach_state(reset(sample_scenario(HELD_OUT_SEED + k)), rng, phase="close")
         frame = Renderer().render(state)
         out = seg.segment(frame.image)
-        found += out.confidence["needle"] > 0.25 and _iou(out.masks["needle"], frame.masks["needle"]) > 0.5
+        found += out.confidence["needle"] > 0.25 and mask_iou(out.masks["needle"], frame.masks["needle"]) > 0.5
     assert found >= 2
-
-
-def _iou(a: np.ndarray, b: np.ndarray) -> float:
-    return np.count_nonzero(a & b) / max(np.count_nonzero(a | b), 1)
 
 
 def _model_alone(seg, image: np.ndarray):
@@ -85,7 +82,7 @@ def test_a_needle_the_model_misses_is_asked_of_the_thresholds() -> None:
     alone = _model_alone(seg, frame.image)
     assert not alone.masks["needle"].any()
     helped = seg.segment(frame.image)
-    assert helped.confidence["needle"] > 0.25 and _iou(helped.masks["needle"], truth) > 0.8
+    assert helped.confidence["needle"] > 0.25 and mask_iou(helped.masks["needle"], truth) > 0.8
     assert np.array_equal(helped.masks["needle_shadow"], alone.masks["needle_shadow"])  # the model's
 
 
@@ -110,6 +107,6 @@ def test_a_ring_shaped_stub_is_asked_of_looser_thresholds() -> None:
     frame = Renderer().render(state)
     assert not seg.needle_fallbacks[0].segment(frame.image).masks["needle"].any()
     out = seg.segment(frame.image)
-    assert _iou(out.masks["needle"], frame.masks["needle"]) > 0.6
+    assert mask_iou(out.masks["needle"], frame.masks["needle"]) > 0.6
     _, f = frame_features(out, frame.keypoints, state.target_type, None, image=frame.image)
     assert f.needle_visible and np.hypot(*(f.needle_tip_px - frame.keypoints["needle_tip"].px)) < 20.0
