@@ -3,6 +3,11 @@
 The needle-shadow tip can be lit and in view and still not be in the image: the needle shaft
 covers it (the paper's overlap case). Such frames are counted apart ("hidden"): there, saying
 "not visible" is the right answer, and a tip that is reported is an inference, not a measurement.
+
+One height cue needs no shadow tip: the point where the needle's axis meets the retina is its own
+shadow, so the needle's image line and its shadow's cross there. The insertion left to that point
+is read from the lines (the crossing's distance from the tip over the tip's image motion per mm of
+insertion, here the true one, so that only the lines' error shows) and set against the truth.
 """
 
 from __future__ import annotations
@@ -11,13 +16,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from app.geometry.shadow import ray_sphere_far
 from app.perception.extract import ExtractConfig, features_from_segmentation, line_angle_deg
 from app.perception.features import Features
 from app.perception.heldout import HeldOut
 from app.perception.oracle import oracle_features
 from app.perception.segmentation import Segmenter
+from app.sim.state import SimState
 
 NEAR_GAP_PX = 40.0  # a true tip–shadow gap this small: the last ~1.5 mm, where the retina guard acts
+MIN_CROSSING_SIN = 0.3  # lines crossing at a shallower angle put their crossing anywhere
 
 
 def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
@@ -65,6 +73,7 @@ class FeatureEvaluator:
         self.hidden_gap_excess_px: list[float] = []  # ... with the shadow tip under the needle
         # Features.needle_shadow_maybe_hidden over the same frames, shadow tip in view / hidden
         self.flagged: dict[bool, list[bool]] = {True: [], False: []}
+        self.axis_meet_err_mm: list[float] = []  # insertion left to the retina: from the lines − true
 
     def add(self, smp: HeldOut) -> None:
         seg = self.segmenter.segment(smp.frame.image, smp.frame.masks)
@@ -77,6 +86,7 @@ class FeatureEvaluator:
                                        gap_excess_px=self.segmenter.gap_excess_px)
         truth = oracle_features(smp.state)
         self._add_gap(f, truth, kps["needle_shadow_tip"].visible)
+        self._add_axis_meet(f, smp.state)
         for name, tip, line, tip_t, line_t, in_image in (
             ("needle", f.needle_tip_px, f.needle_line, truth.needle_tip_px, truth.needle_line, True),
             ("needle_shadow", f.needle_shadow_tip_px, f.needle_shadow_line, truth.needle_shadow_tip_px,
@@ -113,6 +123,21 @@ class FeatureEvaluator:
             (self.gap_excess_px if shadow_in_image else self.hidden_gap_excess_px).append(excess)
             self.flagged[shadow_in_image].append(f.needle_shadow_maybe_hidden)
 
+    def _add_axis_meet(self, f: Features, state: SimState) -> None:
+        """The insertion left until the needle's axis meets the retina, read from where its line and
+        its shadow's cross (:data:`MIN_CROSSING_SIN` or steeper), against the truth."""
+        if f.needle_tip_px is None or f.needle_line is None or f.needle_shadow_line is None:
+            return
+        crossing_px, sin = f.needle_line.intersect(f.needle_shadow_line)
+        if crossing_px is None or abs(sin) < MIN_CROSSING_SIN:
+            return
+        tip_mm, axis = state.needle_tip_mm, state.needle.axis()
+        left_mm = float(ray_sphere_far(tip_mm, axis, state.scene.eye_radius_mm))
+        (tip_px, ahead_px), _ = state.scene.camera.project(np.stack([tip_mm, tip_mm + axis]))
+        px_per_mm = float(np.linalg.norm(ahead_px - tip_px))
+        read_mm = float(np.dot(crossing_px - f.needle_tip_px, f.needle_line.direction)) / px_per_mm
+        self.axis_meet_err_mm.append(read_mm - left_mm)
+
     @staticmethod
     def gap_summary(a: list[float]) -> dict[str, float]:
         return {"n": float(len(a)), "median_px": _q(a, 50), "p95_px": _q(a, 95), "p99_px": _q(a, 99),
@@ -136,6 +161,11 @@ class FeatureEvaluator:
             rows.append(f"gap excess, shadow tip {what} (measured − true, true gap ≤ {NEAR_GAP_PX:.0f} px): "
                         f"n {int(g['n'])}, median {g['median_px']:.2f}, p95 {g['p95_px']:.2f}, "
                         f"p99 {g['p99_px']:.2f}, max {g['max_px']:.2f} px; flagged 'may be under the needle' {share}")
+        e = self.axis_meet_err_mm
+        if e:
+            rows.append(f"insertion left to the retina from the lines' crossing (read − true, |sin| ≥ {MIN_CROSSING_SIN:g}): "
+                        f"n {len(e)}, median {_q(e, 50):+.3f}, p5 {_q(e, 5):+.3f}, p95 {_q(e, 95):+.3f} mm; "
+                        f"|error| p95 {_q([abs(v) for v in e], 95):.3f} mm")
         return "\n".join(rows) + (
             "\n(tip errors px at full resolution, angles deg, over frames whose tip is in the image; recall: found"
             " when it is; false: found when there is no tip in view; mask IoU median over frames with the class;"

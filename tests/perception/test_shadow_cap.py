@@ -51,6 +51,12 @@ def test_gap_excess_near_the_retina_is_measured_and_covered() -> None:
     seen = classical.gap_summary(classical.gap_excess_px)
     assert seen["n"] >= 30 and np.percentile(classical.gap_excess_px, 90) <= ClassicalSegmenter.gap_excess_px
     assert OracleSegmenter.gap_excess_px == 0.0
+    # Where the needle's line and its shadow's cross, its axis meets the retina: with true masks the
+    # insertion left to it reads to a few tenths of a mm (the shadow's line, fitted to a mask cut
+    # short near the tip, sets the spread: 0.13 mm median, 0.49 mm p90 here).
+    err = np.abs(oracle.axis_meet_err_mm)
+    assert len(err) >= 30 and np.median(err) < 0.25
+    assert "lines' crossing" in oracle.report()
 
 
 def test_unknown_phase_is_refused() -> None:
