@@ -28,9 +28,9 @@ Rules, in order, each stated in the decision's explanation:
    (:mod:`app.control.hidden_tip`): the target hides it, and a descending command becomes a small
    retreat, as in rule 1.
 7. no shadow seen, the tip near the target, and the needle covering so much of the light ray past
-   its tip (:func:`~app.control.overlap.hidden_cover_share`) that the tip's shadow is under it
-   whenever the tip is low: the tip may be down there already, with nothing to warn of the retina,
-   and a descending command becomes a stop for the light, as in the paper's overlap case. Image perception only (the oracle sees a shadow under the needle).
+   its tip (:func:`~app.control.overlap.hidden_cover_share`) that the tip's shadow would stay under
+   it until the tip is near the retina: a descending command becomes a stop for the light, as in
+   the paper's overlap case. Image perception only (the oracle sees a shadow under the needle).
    Farther from the target the light, aimed at the target, says little: the tip may even be above
    it (yolo seed 483628757, a stub at the window's rim, 6 mm above the light tip).
 A non-descending command (retreat, rotation up, a stop, the landing) always passes unchanged.
@@ -203,10 +203,9 @@ class RetinaGuard(ControllerWrapper):
                        numbers={**d.numbers, "guard_cover_share": min(share, 1e6)},
                        explanation=f"Retina guard: no needle shadow seen, and the needle covers the light ray past "
                        f"its tip for {f.needle_cover_px:.0f} px, {min(share, 9.99):.2f} of the light's distance from "
-                       f"the tip in the image: the tip's shadow is under the needle whenever the tip is lower than "
-                       f"{below:.0f} % of the light's height above the retina, so the tip may be that low already, with "
-                       f"nothing to warn of the retina. Move the light away from the needle tip or across the needle; "
-                       f"stopping instead of '{d.explanation}'")
+                       f"the tip in the image: the tip's shadow would stay under the needle until the tip is within "
+                       f"{below:.0f} % of the light's height above the retina, so nothing would warn of it. Move the "
+                       f"light away from the needle tip or across the needle; stopping instead of '{d.explanation}'")
 
     def _retreat(self, d: Decision, numbers: dict[str, float], why: str) -> Decision:
         """A small retreat (back off and rotate up) instead of ``d``."""

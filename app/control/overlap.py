@@ -27,11 +27,10 @@ MAYBE_HIDDEN_REACH = 2.0
 DARK_TIP_SHARE = 0.15
 # The needle covers at least this share of the light ray past its tip (:func:`hidden_cover_share`).
 # The tip's shadow lies on that ray at ρ = h/(H − h) of the light's distance from the tip (h the
-# tip's height above the retina, H the light's), so it is under the needle whenever the tip is lower
-# than share/(1 + share) of the light's height: a fifth here. With no shadow seen the tip may be
-# that low already, and nothing warns of the retina on the way down. Yolo seed 319577159 (a needle
-# seen almost end-on, the light nearly over its tip) read 0.52–2.1 there, and went down blind to
-# the retina once the light correction stopped asking for its shadow.
+# tip's height above the retina, H the light's), so it stays under the needle until the tip is
+# within ρ/(1 + ρ) of the light's height: a fifth here, and nothing warns of the retina on the way
+# down. Yolo seed 319577159 went down blind at shares of 0.42–0.92; the steep needles of --seed 0
+# that landed (161576974, 1752032165), seen end-on too, read about 0.06.
 HIDDEN_COVER_SHARE = 0.25
 OVERLAP_WHY = {
     "hidden": "The needle shadow hides under the needle: move the light to separate them.",

@@ -1,6 +1,6 @@
 """Guard rule 7: with no shadow seen near the target, a descent (an insertion or a turn down) while
-the needle covers so much of the light ray past its tip that the tip's shadow is under it whenever
-the tip is low is a blind descent: the guard stops and asks for the light instead."""
+the needle covers so much of the light ray past its tip that the tip's shadow would stay under it
+until near the retina is a blind descent: the guard stops and asks for the light instead."""
 
 from __future__ import annotations
 
@@ -38,7 +38,7 @@ def test_an_insertion_with_the_shadow_under_the_needle_stops_for_the_light() -> 
     d = _decide(_frame(light))
     assert d.phase == LIGHT_NEEDED and d.command.is_zero() and not d.done
     assert d.numbers["guard_cover_share"] > HIDDEN_COVER_SHARE
-    assert "is under the needle whenever the tip is lower than" in d.explanation and "Move the light" in d.explanation
+    assert "would stay under the needle" in d.explanation and "Move the light" in d.explanation
     assert "Inserting." in d.explanation  # what it stopped instead of
 
 
@@ -66,4 +66,4 @@ def test_far_from_the_target_the_light_says_too_little_to_stop() -> None:
 
 def test_a_light_over_the_tip_stops_for_the_light() -> None:
     d = _decide(_frame(TIP.copy()))
-    assert d.phase == LIGHT_NEEDED and "lower than 100 %" in d.explanation
+    assert d.phase == LIGHT_NEEDED and "within 100 %" in d.explanation
