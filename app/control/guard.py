@@ -27,12 +27,6 @@ Rules, in order, each stated in the decision's explanation:
 6. the tip stood still in the image over the last insertions, at a floating target
    (:mod:`app.control.hidden_tip`): the target hides it, and a descending command becomes a small
    retreat, as in rule 1.
-7. no shadow seen, the tip near the target, and the needle covering so much of the light ray past
-   its tip (:func:`~app.control.overlap.hidden_cover_share`) that the tip's shadow would stay under
-   it until the tip is near the retina: a descending command becomes a stop for the light, as in
-   the paper's overlap case. Image perception only (the oracle sees a shadow under the needle).
-   Farther from the target the light, aimed at the target, says little: the tip may even be above
-   it (yolo seed 483628757, a stub at the window's rim, 6 mm above the light tip).
 A non-descending command (retreat, rotation up, a stop, the landing) always passes unchanged.
 """
 
@@ -41,17 +35,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from app.control.base import LIGHT_NEEDED, STOP, Controller, ControllerWrapper, Decision
+from app.control.base import Controller, ControllerWrapper, Decision
 from app.control.config import ControllerConfig
 from app.control.gap import GapNoise, read_gap
 from app.control.hidden_tip import TipMotion
-from app.control.overlap import (
-    HIDDEN_COVER_SHARE,
-    dark_near_target,
-    hidden_cover_share,
-    maybe_met,
-    near_target,
-)
+from app.control.overlap import dark_near_target, maybe_met
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -155,8 +143,6 @@ class RetinaGuard(ControllerWrapper):
             if (dr_down or dv_down) and dark_near_target(f, c.sigma_close_px):
                 return self._block(d, 0.0, "no needle shadow seen, and the retina where it must fall is too dark "
                                    "to show one", {})
-            if dr_down or dv_down:
-                return self._blind_descent(f, d)
             return d
         # A measured gain is the gain and its error bars, with no slack for a gap that reads long:
         # the perception's calibrated excess comes off the gap. The prior has that slack built in
@@ -191,21 +177,6 @@ class RetinaGuard(ControllerWrapper):
         return self._block(d, max(room_mm, 0.0) / drop_mm,
                            f"a full step could drop the tip {drop_mm:.2f} mm with only {room_mm:.2f} mm to spare",
                            {**numbers, "guard_drop_mm": drop_mm})
-
-    def _blind_descent(self, f: Features, d: Decision) -> Decision:
-        """Rule 7 on a descending command with no shadow reading: ``d``, or a stop for the light."""
-        share = hidden_cover_share(f)
-        if share is None or share < HIDDEN_COVER_SHARE or not near_target(f, self.config.sigma_close_px):
-            return d
-        self.interventions += 1
-        below = 100.0 * share / (1.0 + share) if math.isfinite(share) else 100.0
-        return replace(d, phase=LIGHT_NEEDED, situation=None, command=STOP,
-                       numbers={**d.numbers, "guard_cover_share": min(share, 1e6)},
-                       explanation=f"Retina guard: no needle shadow seen, and the needle covers the light ray past "
-                       f"its tip for {f.needle_cover_px:.0f} px, {min(share, 9.99):.2f} of the light's distance from "
-                       f"the tip in the image: the tip's shadow would stay under the needle until the tip is within "
-                       f"{below:.0f} % of the light's height above the retina, so nothing would warn of it. Move the "
-                       f"light away from the needle tip or across the needle; stopping instead of '{d.explanation}'")
 
     def _retreat(self, d: Decision, numbers: dict[str, float], why: str) -> Decision:
         """A small retreat (back off and rotate up) instead of ``d``."""

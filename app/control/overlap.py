@@ -25,13 +25,6 @@ MAYBE_HIDDEN_REACH = 2.0
 # with the shipped YOLO weights: 23 frames below it, 21 with no shadow found; the contact of yolo
 # seed 319577159 came down at shares of 0.08-0.12.
 DARK_TIP_SHARE = 0.15
-# The needle covers at least this share of the light ray past its tip (:func:`hidden_cover_share`).
-# The tip's shadow lies on that ray at ρ = h/(H − h) of the light's distance from the tip (h the
-# tip's height above the retina, H the light's), so it stays under the needle until the tip is
-# within ρ/(1 + ρ) of the light's height: a fifth here, and nothing warns of the retina on the way
-# down. Yolo seed 319577159 went down blind at shares of 0.42–0.92; the steep needles of --seed 0
-# that landed (161576974, 1752032165), seen end-on too, read about 0.06.
-HIDDEN_COVER_SHARE = 0.25
 OVERLAP_WHY = {
     "hidden": "The needle shadow hides under the needle: move the light to separate them.",
     "collinear": "Light, needle and its shadow are almost in line: move the light to separate them.",
@@ -56,15 +49,6 @@ def light_needle_sin(f: Features) -> float | None:
     return abs((nx - lx) * float(d[1]) - (ny - ly) * float(d[0])) / dist
 
 
-def hidden_cover_share(f: Features) -> float | None:
-    """How much of the light ray, from the needle tip back to the light tip in the image, the
-    needle covers past its tip (``Features.needle_cover_px`` over that distance; None unmeasured)."""
-    if f.needle_cover_px is None or f.needle_tip_px is None:
-        return None
-    lp_px = math.hypot(*(f.needle_tip_px - f.light_tip_px))
-    return math.inf if lp_px < 1e-9 else f.needle_cover_px / lp_px
-
-
 def shadow_hidden_by_needle(f: Features, collinear_sin: float) -> bool:
     """Light tip, needle tip and needle line almost collinear: the shadow falls under the needle."""
     s = light_needle_sin(f)
@@ -84,15 +68,10 @@ def tip_in_dark(f: Features) -> bool:
     return share is not None and share < DARK_TIP_SHARE and f.needle_tip_px is not None
 
 
-def near_target(f: Features, near_px: float) -> bool:
-    """The needle tip seen within ``near_px`` of the target."""
-    return f.needle_tip_px is not None and math.hypot(*(f.needle_tip_px - f.target_px)) <= near_px
-
-
 def dark_near_target(f: Features, near_px: float) -> bool:
     """The tip within ``near_px`` of the target, in the dark (:func:`tip_in_dark`): the one test of
     the "dark" case, for controllers and guard."""
-    return tip_in_dark(f) and near_target(f, near_px)
+    return tip_in_dark(f) and math.hypot(*(f.needle_tip_px - f.target_px)) <= near_px
 
 
 def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:

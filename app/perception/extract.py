@@ -221,13 +221,12 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
         shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px, pull_px,
                                   cfg.max_behind_px)
     maybe_hidden = False
-    cover_px = None if needle is None else needle_cover_px(needle, kps["light_tip"].px)
     if shadow_tip is not None and needle is not None:
         # Read that much shorter, the tip's shadow may lie under the needle, out of sight: then the
         # end seen is where the shaft's shadow comes out from under the needle, and the true gap is
         # shorter (measured with YOLO near the retina: 18-21 px read where it was 5-9 px).
         gap_px = float(np.hypot(*(shadow_tip - needle.tip_px)))
-        maybe_hidden = gap_px - gap_excess_px <= cover_px
+        maybe_hidden = gap_px - gap_excess_px <= needle_cover_px(needle, kps["light_tip"].px)
     if shadow_tip is None:
         shadow = None
     ts = kps["target_shadow"]
@@ -243,7 +242,6 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
         confidence={"needle": 0.0 if needle is None else needle.confidence,
                     "needle_shadow": 0.0 if shadow is None else shadow.confidence},
         needle_shadow_maybe_hidden=maybe_hidden,
-        needle_cover_px=cover_px,
         gap_excess_px=gap_excess_px,
     )
 

@@ -76,10 +76,6 @@ class Features:
     # shadow may lie under the needle, out of sight: the end seen may be where the shaft's shadow
     # comes out from under the needle, and the true gap anything down to 0.
     needle_shadow_maybe_hidden: bool = False
-    # How far past the tip, along the ray from the light, the needle's silhouette covers the fundus
-    # (px, app.perception.extract.needle_cover_px): the tip's shadow nearer than that is out of
-    # sight. None where not measured (ground truth sees a shadow under the needle).
-    needle_cover_px: float | None = None
     # The retina's brightness where the tip's shadow must fall, as a share of the light spot's
     # (app.perception.lit); None where not measured (ground truth sees every shadow that is lit).
     needle_tip_light_share: float | None = None
@@ -123,7 +119,6 @@ class Features:
             "confidence": {k: round(v, 4) for k, v in self.confidence.items()},
             "gap_excess_px": self.gap_excess_px,
             "needle_shadow_maybe_hidden": self.needle_shadow_maybe_hidden,
-            "needle_cover_px": None if self.needle_cover_px is None else round(self.needle_cover_px, 3),
             "needle_tip_light_share": (None if self.needle_tip_light_share is None
                                        else round(self.needle_tip_light_share, 4)),
         }

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.control.overlap import DARK_TIP_SHARE, HIDDEN_COVER_SHARE, hidden_cover_share
+from app.control.overlap import DARK_TIP_SHARE
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
 from app.eval.session import Session
@@ -87,16 +87,14 @@ def test_closed_loop_on_images_never_touches_the_retina(perception: str) -> None
 def test_yolo_never_descends_blind_after_the_light_correction_gave_up() -> None:
     """yolo seed 319577159 (bench seed 5, episode 18) touched the retina: its tip's shadow fell in
     the dark rim of the light's cone, shadow enabling rotated down and inserted with no shadow
-    ever seen. Now the light is asked for, by the dark retina or, first, by the needle covering its
-    tip's shadow (guard rule 7: the light almost over a needle seen end-on), and when the correction
-    gives up with the shadow still unseen the needle stops for the operator, far above the retina."""
+    ever seen. Now the dark retina asks for the light, and when the correction gives up with the
+    shadow still unseen the needle stops for the operator, far above the retina."""
     seed = episode_seeds(5, 30)[18]
     s = _yolo_run(seed)
     phases = [r.decision.phase for r in s.history]
     assert not s.state.contact and s.min_clearance_mm > 1.0
-    first = phases.index("light_correction")  # the request, answered at once
-    asked = s.history[first].features
-    assert asked.needle_tip_light_share < DARK_TIP_SHARE or hidden_cover_share(asked) >= HIDDEN_COVER_SHARE
+    first = phases.index("light_correction")  # the controller's request, answered at once
+    assert s.history[first].features.needle_tip_light_share < DARK_TIP_SHARE
     assert all(r.features.needle_shadow_tip_px is None for r in s.history[:first + 1])
     if s.outcome != "landed":
         assert (s.outcome, s.reason) == ("failed", "light_correction_needed")
