@@ -6,6 +6,12 @@ ray crosses the needle line at a usable angle: the shadow is then cast beside th
 target's shadow, which moves with the light, is re-observed. The direction starts clockwise as
 seen in the microscope (the paper's suggestion) and is chosen by what the image shows: a step
 that brings the light closer in line with the needle is reversed. Everything is image-based.
+
+The same turns serve a second goal (:meth:`LightCorrector.propose` with ``lengthen=True``): when a
+controller stops for the surgeon because, near the needle, the tip's shadow cannot tell the tip's
+height, the light is turned until it is ``lengthen_factor`` times as far from the needle tip in
+the image. The tip–shadow gap is that distance times h/(H − h) (h the tip's height, H the light's),
+so it grows in proportion, and the shadow comes out from under the needle where it can be read.
 """
 
 from __future__ import annotations
@@ -17,6 +23,12 @@ from app.control.overlap import DARK_TIP_SHARE, light_needle_sin
 from app.perception.features import Features
 from app.sim.state import LightCommand
 
+
+def light_tip_distance_px(f: Features) -> float:
+    """The light tip's distance from the needle tip in the image (0 without a needle tip)."""
+    return 0.0 if f.needle_tip_px is None else math.hypot(*(f.needle_tip_px - f.light_tip_px))
+
+
 CLOCKWISE = -1.0  # ΔH is counter-clockwise about +z (image y up); the paper turns the light clockwise
 
 
@@ -25,6 +37,11 @@ class LightCorrectionConfig:
     step_deg: float = 1.0  # one horizontal light rotation per frame
     usable_sin: float = math.sin(math.radians(12.0))  # light ray vs needle line once separated
     max_total_deg: float = 150.0  # total rotation before giving up (the operator takes over)
+    # How much farther from the needle tip (image) a lengthening turn takes the light: 1.5 brings
+    # gaps read 20–30 px, inside the "may be under the needle" reach (2 σ_app, 30 px), to 30–45 px.
+    # Traced on yolo seeds 1440696407 and 1923481260, stopped for the surgeon: light turns of ±15°
+    # or ±30° that lengthened it 1.03–2.1× all landed; the moves that shortened it stayed stuck.
+    lengthen_factor: float = 1.5
 
 
 class LightCorrector:
@@ -42,8 +59,24 @@ class LightCorrector:
         self.moved = True  # whether the last proposal was carried out in full
         self._need_shadow = False  # the needle shadow was enabled: it must be seen again, beside the needle
         self._last: float | None = None  # the score before the last move
+        self._lengthen_to_px: float | None = None  # the light-to-tip distance a lengthening aims at
+
+    @property
+    def lengthening(self) -> bool:
+        """The correction under way lengthens the tip's shadow (rather than separating it)."""
+        return self._lengthen_to_px is not None
+
+    @property
+    def lengthen_to_px(self) -> float | None:
+        """The light-to-tip distance (image) a lengthening aims at; None when none is under way."""
+        return self._lengthen_to_px
 
     def _score(self, f: Features) -> float:
+        if self.lengthening:  # the target's shadow lit first, then the light's distance from the tip
+            return 2.0 * (f.target_shadow_px is not None) + min(light_tip_distance_px(f) / self._lengthen_to_px, 1.0)
+        return self._separation_score(f)
+
+    def _separation_score(self, f: Features) -> float:
         """Target shadow lit first, then the needle shadow seen (when needed), then the retina lit
         where the tip's shadow must fall, then the separation.
 
@@ -60,6 +93,8 @@ class LightCorrector:
                 + (0.0 if s is None else min(s, self.config.usable_sin)))
 
     def satisfied(self, f: Features) -> bool:
+        if self.lengthening:
+            return self._score(f) >= 3.0
         return self._score(f) >= 3.5 + self.config.usable_sin
 
     def exhausted(self) -> bool:
@@ -69,18 +104,22 @@ class LightCorrector:
         """The needle shadow this correction had to bring back into view is still not seen."""
         return self._need_shadow and f.needle_shadow_tip_px is None
 
-    def propose(self, f: Features, moved: bool = True, force: bool = False) -> LightCommand | None:
+    def propose(self, f: Features, moved: bool = True, force: bool = False,
+                lengthen: bool = False) -> LightCommand | None:
         """The next light step for this frame, or None when done (satisfied) or given up.
 
         ``moved`` is False when the last proposal was refused or clipped (a joint limit, the
         retina, the target depth): the direction is reversed then. ``force`` goes on past the
-        usable angle (the controller still asks for the light).
+        usable angle (the controller still asks for the light). ``lengthen`` starts a lengthening
+        of the tip's shadow (see the module) unless a correction is already under way.
         """
+        if lengthen and not self.active and f.needle_tip_px is not None:
+            self._lengthen_to_px = self.config.lengthen_factor * light_tip_distance_px(f)
         if self.satisfied(f) and not force:
-            self.active, self._last = False, None
+            self.active, self._last, self._lengthen_to_px = False, None, None
             return None
         if self.exhausted():
-            self.active = False
+            self.active, self._lengthen_to_px = False, None
             return None
         if not self.active:
             # A new request: a shadow already lit must come back into view, from a dark spot too.

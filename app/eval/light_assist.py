@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from app.control.base import CORRECTING, LIGHT_NEEDED, STOP, Decision
-from app.control.light_correction import LightCorrector
+from app.control.base import CORRECTING, LIGHT_NEEDED, STOP, STUCK, Decision
+from app.control.light_correction import LightCorrector, light_tip_distance_px
 from app.errors import UserError
 from app.perception.features import Features
 from app.sim.state import LightCommand
@@ -80,12 +80,17 @@ def auto_light_decision(session: Session, corrector: LightCorrector, f: Features
     not asked then, so it learns nothing from frames where it did not move). Returns the decision
     to carry out, or None when the correction is over and the controller should decide. A request
     the corrector cannot satisfy within its bound is handed back (the session stops for the operator).
+    A controller's stop for the surgeon (``STUCK``: near the needle the shadow cannot tell the
+    tip's height) is answered by lengthening the tip's shadow first; it stands once the bound is spent.
     """
     asked = decision is not None and decision.phase == LIGHT_NEEDED
-    if decision is not None and not asked:
+    stuck = decision is not None and decision.phase == STUCK
+    if decision is not None and not (asked or stuck):
         return decision
     was_active = corrector.active
-    cmd = corrector.propose(f, corrector.moved, force=asked)
+    cmd = corrector.propose(f, corrector.moved, force=asked, lengthen=stuck)
+    if cmd is None and stuck:
+        return decision
     if cmd is None:
         # Given up in the middle of a correction with the needle shadow still unseen: the
         # controller would go on blind, for the moved light need not show why it asked (yolo seed
@@ -102,9 +107,14 @@ def auto_light_decision(session: Session, corrector: LightCorrector, f: Features
     result = session.move_light(cmd)
     corrector.moved = result.clipped is None and bool((session.state.light_tip_mm != before).any())
     turn = "clockwise" if cmd.dh_deg < 0 else "counter-clockwise"
+    why = "to separate the needle from its shadow"
+    if corrector.lengthening:
+        why = (f"to lengthen the tip's shadow, which grows with the light's distance from the tip in the image "
+               f"({light_tip_distance_px(f):.0f} px, aiming at {corrector.lengthen_to_px:.0f}): near the needle it "
+               "could not tell the tip's height")
     return Decision(CORRECTING, None, STOP, {"light_rotated_deg": corrector.total_deg},
                     f"Automatic light correction: rotating the light {abs(cmd.dh_deg):g}° {turn} about its "
-                    "trocar (depth kept) to separate the needle from its shadow.")
+                    f"trocar (depth kept) {why}.")
 
 
 def apply_due_moves(session: Session, moves: list[LightMove], report=print) -> bool:
