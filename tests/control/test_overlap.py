@@ -179,3 +179,27 @@ def test_auto_light_giving_up_mid_correction_stops_for_the_operator(diffcase):
     assert auto_light_decision(s, c, in_view, None) is None and c.exhausted()  # the controller goes on
     done = LightCorrector()
     assert auto_light_decision(s, done, _f(light=(500.0, 100.0)), None) is None  # satisfied: the controller goes on
+
+
+def test_corrector_lengthens_the_tips_shadow_until_the_light_is_farther_from_the_tip():
+    # A stop for the surgeon: the light 100 px from the tip, to be taken to 150 px.
+    c = LightCorrector(LightCorrectionConfig(step_deg=1.0))
+    assert c.propose(_f(light=(500.0, 400.0)), lengthen=True) == LightCommand(0.0, CLOCKWISE, 0.0)
+    assert c.lengthening and c.lengthen_to_px == pytest.approx(150.0)
+    nearer = c.propose(_f(light=(500.0, 410.0)))  # the light came nearer the tip: turn the other way
+    assert nearer.dh_deg == -CLOCKWISE
+    assert c.propose(_f(light=(500.0, 380.0))).dh_deg == -CLOCKWISE  # farther: go on
+    unlit = c.propose(_f(light=(500.0, 340.0), target_shadow=None))  # the target's shadow went dark
+    assert unlit.dh_deg == CLOCKWISE
+    assert c.propose(_f(light=(500.0, 345.0))) is None  # lit, and 155 px away: done
+    assert not c.lengthening and not c.active
+    # Separating again afterwards is the separation goal, with the light far from the needle line.
+    assert c.propose(_f(light=(500.0, 100.0))) is None
+
+
+def test_a_lengthening_stops_where_the_bound_is_spent():
+    c = LightCorrector(LightCorrectionConfig(step_deg=2.0, max_total_deg=4.0))
+    f = _f(light=(500.0, 400.0))
+    assert c.propose(f, lengthen=True) is not None and c.propose(f) is not None
+    assert c.propose(f) is None and c.exhausted() and not c.lengthening
+    assert c.propose(f, lengthen=True) is None  # a later stop for the surgeon stands

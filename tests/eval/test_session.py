@@ -107,3 +107,23 @@ def test_a_light_move_resumes_a_stop_for_the_surgeon_but_not_the_step_limit():
     t.move_light(LightCommand(0.0, 2.0, 0.0))
     assert t.done and t.reason == "no landing in 1 steps"
     assert "**STUCK** (no landing in 1 steps)" in status_markdown(t, t.history[-1], 1, running=False, stopped=False)
+
+
+def test_with_the_automatic_light_a_stop_for_the_surgeon_first_lengthens_the_tips_shadow():
+    from app.control.base import CORRECTING
+    from app.control.light_correction import LightCorrectionConfig, LightCorrector
+
+    s = Session(sample_scenario(0), "paper", auto_light=True)
+    s.controller = _StopsForTheSurgeon()
+    light_before = s.state.light_tip_mm.copy()
+    rec = s.step()
+    assert not s.done and rec.decision.phase == CORRECTING and "lengthen the tip's shadow" in rec.decision.explanation
+    assert not np.allclose(s.state.light_tip_mm, light_before)
+    assert s.light_corrector.lengthening  # it goes on turning the light next frame, the controller not asked
+    rec = s.step()
+    assert rec.decision.phase == CORRECTING and len(s.history) == 2
+    # With the corrector's bound spent, the stop stands, for the surgeon.
+    s = Session(sample_scenario(0), "paper", auto_light=True)
+    s.controller, s.light_corrector = _StopsForTheSurgeon(), LightCorrector(LightCorrectionConfig(max_total_deg=0.0))
+    s.step()
+    assert s.done and (s.outcome, s.reason) == ("stuck", "stuck")
