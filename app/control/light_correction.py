@@ -39,8 +39,8 @@ class LightCorrectionConfig:
     max_total_deg: float = 150.0  # total rotation before giving up (the operator takes over)
     # How much farther from the needle tip (image) a lengthening turn takes the light: 1.5 brings
     # gaps read 20–30 px, inside the "may be under the needle" reach (2 σ_app, 30 px), to 30–45 px.
-    # Traced on yolo seeds 1440696407 and 1923481260, stopped for the surgeon: light turns of ±15°
-    # or ±30° that lengthened it 1.03–2.1× all landed; the moves that shortened it stayed stuck.
+    # Tried from the stops of yolo seeds 1440696407 and 1923481260, 8 light moves each: the 12 that
+    # took the light 1.03–2.1× as far all landed; of the 4 that brought it nearer, 3 stayed stuck.
     lengthen_factor: float = 1.5
 
 
@@ -114,7 +114,8 @@ class LightCorrector:
         of the tip's shadow (see the module) unless a correction is already under way.
         """
         if lengthen and not self.active and f.needle_tip_px is not None:
-            self._lengthen_to_px = self.config.lengthen_factor * light_tip_distance_px(f)
+            # (at least 1 px: a light right over the tip must still be turned away from it)
+            self._lengthen_to_px = self.config.lengthen_factor * max(light_tip_distance_px(f), 1.0)
         if self.satisfied(f) and not force:
             self.active, self._last, self._lengthen_to_px = False, None, None
             return None

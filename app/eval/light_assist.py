@@ -84,7 +84,8 @@ def auto_light_decision(session: Session, corrector: LightCorrector, f: Features
     tip's height) is answered by lengthening the tip's shadow first; it stands once the bound is spent.
     """
     asked = decision is not None and decision.phase == LIGHT_NEEDED
-    stuck = decision is not None and decision.phase == STUCK
+    # (with no needle tip in view there is no distance to lengthen: the stop stands)
+    stuck = decision is not None and decision.phase == STUCK and f.needle_tip_px is not None
     if decision is not None and not (asked or stuck):
         return decision
     was_active = corrector.active

@@ -203,3 +203,9 @@ def test_a_lengthening_stops_where_the_bound_is_spent():
     assert c.propose(f, lengthen=True) is not None and c.propose(f) is not None
     assert c.propose(f) is None and c.exhausted() and not c.lengthening
     assert c.propose(f, lengthen=True) is None  # a later stop for the surgeon stands
+
+
+def test_a_light_right_over_the_tip_is_turned_away_from_it():
+    c = LightCorrector()
+    assert c.propose(_f(light=(500.0, 500.0)), lengthen=True) is not None
+    assert c.lengthen_to_px == pytest.approx(1.5)
