@@ -19,15 +19,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from app.control.overlap import DARK_TIP_SHARE, light_needle_sin
+from app.control.overlap import DARK_TIP_SHARE, light_needle_sin, light_tip_distance_px
 from app.perception.features import Features
 from app.sim.state import LightCommand
-
-
-def light_tip_distance_px(f: Features) -> float:
-    """The light tip's distance from the needle tip in the image (0 without a needle tip)."""
-    return 0.0 if f.needle_tip_px is None else math.hypot(*(f.needle_tip_px - f.light_tip_px))
-
 
 CLOCKWISE = -1.0  # ΔH is counter-clockwise about +z (image y up); the paper turns the light clockwise
 

@@ -36,6 +36,11 @@ OVERLAP_WHY = {
 }
 
 
+def light_tip_distance_px(f: Features) -> float:
+    """The light tip's distance from the needle tip in the image (0 without a needle tip)."""
+    return 0.0 if f.needle_tip_px is None else math.hypot(*(f.needle_tip_px - f.light_tip_px))
+
+
 def light_needle_sin(f: Features) -> float | None:
     """|sin| between the ray light tip → needle tip and the needle line (0 = in line), None if unseen."""
     if f.needle_tip_px is None or f.needle_line is None:

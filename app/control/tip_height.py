@@ -25,6 +25,7 @@ from app.control.height import (
     rate_bounds,
     trusted,
 )
+from app.control.overlap import light_tip_distance_px
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -73,7 +74,7 @@ class TipHeight:
         r = read_gap(f)
         prev, self._last_reading = self._last_reading, r
         self._prev_lp_px = self._lp_px
-        self._lp_px = None if f.needle_tip_px is None else max(math.hypot(*(f.needle_tip_px - f.light_tip_px)), 1.0)
+        self._lp_px = None if f.needle_tip_px is None else max(light_tip_distance_px(f), 1.0)
         self._tip_px = None if f.needle_tip_px is None else (float(f.needle_tip_px[0]), float(f.needle_tip_px[1]))
         self.reading = r
         self.motion_rel_sd = motion_rel_sd

@@ -13,7 +13,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from app.control.base import CORRECTING, LIGHT_NEEDED, STOP, STUCK, Decision
-from app.control.light_correction import LightCorrector, light_tip_distance_px
+from app.control.light_correction import LightCorrector
+from app.control.overlap import light_tip_distance_px
 from app.errors import UserError
 from app.perception.features import Features
 from app.sim.state import LightCommand
