@@ -88,7 +88,7 @@ class PaperController:
         self._minimizing_sign = 0.0  # the heading error's sign while an angle correction runs (0: none)
         # The last two frames' (key, phase, tip–shadow gap), and how many frames in a row have
         # repeated the one two back with a safety retreat between (:meth:`_spent_cycle`).
-        self._recent: list[tuple[tuple[float, ...] | None, str, float | None]] = []
+        self._recent: list[tuple[tuple[float, ...], str, float | None]] = []
         self._cycle_frames = 0
 
     @staticmethod
@@ -249,27 +249,38 @@ class PaperController:
 
     def _spent_cycle(self, f: Features, d: Decision) -> bool:
         """Whether this frame ends :data:`STUCK_PERIODS` periods of a two-frame cycle through a
-        safety retreat, at the last stage of the tuning (the widest hand-off, inserting while rotating)."""
-        key = self._frame_key(f)
+        safety retreat, at the last stage of the tuning (the widest hand-off, inserting while rotating).
+
+        A frame without the shadow is the same frame by its tip alone: in yolo seed 1927747983 the
+        shadow, read 42.9 px from the tip at one pose, was gone at the other (taken as under the tip),
+        with the tip at one pixel, for its last 400 steps."""
+        key = self._frame_key(f) or tuple(round(float(v), 2) for v in f.needle_tip_px)
         prev = self._recent
         back = prev[0][0] if len(prev) == 2 else None
-        repeats = (key is not None and back is not None and "safety" in (d.phase, prev[1][1])
+        repeats = (back is not None and len(key) == len(back) and "safety" in (d.phase, prev[1][1])
                    and max(abs(a - b) for a, b in zip(key, back, strict=True)) <= SAME_FRAME_PX
                    and self.handoff_scale == LAST_HANDOFF_SCALE and self.insert_while_rotating)
         self._cycle_frames = self._cycle_frames + 1 if repeats else 0
-        self._recent = [*prev[-1:], (key, d.phase, d.numbers.get("d_n_ns_px"))]
+        gap = d.numbers.get("d_n_ns_px") if f.needle_shadow_tip_px is not None else None  # 0 if inferred
+        self._recent = [*prev[-1:], (key, d.phase, gap)]
         return self._cycle_frames >= 2 * STUCK_PERIODS
 
     def stuck_in_cycle(self, d: Decision) -> Decision:
         """Stop for the surgeon: the shadow cannot tell the tip's height where it is."""
-        gaps = [g for _, _, g in self._recent if g is not None]
-        read = " and ".join(f"{g:.1f}" for g in gaps) if gaps else "unseen"
+        gaps = [g for _, _, g in self._recent]
+        seen = [g for g in gaps if g is not None]
+        if seen and len(seen) == len(gaps):
+            read = "read " + " and ".join(f"{g:.1f}" for g in seen) + " px from the tip"
+        elif seen:
+            read = f"read {seen[0]:.1f} px from the tip at one and was gone at the other"
+        else:
+            read = "was not seen"
         n = d.numbers
         where = f", the tip {n['d_n_t_px']:.0f} px from the target" if "d_n_t_px" in n else ""
         return Decision(
             STUCK, None, STOP, {**n, "step_scale": self.step_scale, "handoff_scale": self.handoff_scale},
             f"{STUCK_PERIODS} times over the same two poses have come back, one 1/{1 / MIN_STEP_SCALE:.0f} step "
-            f"apart, the tip's shadow read {read} px from the tip: safety backs off at one and shadow alignment goes down again at the "
+            f"apart, the tip's shadow {read}: safety backs off at one and shadow alignment goes down again at the "
             f"other, with the finest steps and the widest hand-off ({self.config.sigma_app_px * self.handoff_scale:.0f} "
             f"px) already tried. So near the needle the shadow cannot tell the tip's height: stopping for the "
             f"surgeon{where} (move the light, or hand off to iOCT by hand).",

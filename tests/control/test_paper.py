@@ -324,3 +324,27 @@ def test_a_cycle_that_outlasts_the_widest_hand_off_stops_for_the_surgeon():
     assert any(f"read {a} and {b} px" in last.explanation for a, b in (("10.0", "12.0"), ("12.0", "10.0")))
     assert "60 px from the target" in last.explanation
     assert "stopping for the surgeon" in last.explanation
+
+
+def test_a_cycle_with_the_shadow_gone_at_one_pose_stops_for_the_surgeon_too():
+    # yolo seed 1927747983: at one pose the shadow read 42.9 px from the tip, at the other it was
+    # gone (taken as under the tip: safety), the tip at one pixel, for its last 400 steps.
+    from app.control.paper import LAST_HANDOFF_SCALE, STUCK_PERIODS, PaperController
+
+    c = PaperController()
+    seen = _cycle_frames(60.0)
+    spent = 0
+    while not (c.handoff_scale == LAST_HANDOFF_SCALE and c.insert_while_rotating):
+        assert not c.decide(seen[spent % 2]).done
+        spent += 1
+    gone = replace(seen[0], needle_shadow_tip_px=None, needle_shadow_line=None)
+    cycle = [seen[0], gone]
+    decisions = []
+    for i in range(4 * STUCK_PERIODS):
+        decisions.append(c.decide(cycle[i % 2]))
+        if decisions[-1].done:
+            break
+    *going, last = decisions
+    assert "safety" in {d.phase for d in going} and len(going) >= 2 * STUCK_PERIODS - 1
+    assert last.phase == "stuck" and last.done
+    assert "read 10.0 px from the tip at one and was gone at the other" in last.explanation
