@@ -60,6 +60,11 @@ STUCK_PERIODS = 100
 SAME_FRAME_PX = 0.5
 
 
+def _rounded_px(*points_px) -> tuple[float, ...]:
+    """Image points as one key, to 0.01 px."""
+    return tuple(round(float(v), 2) for p in points_px for v in p)
+
+
 def _sign(x: float) -> float:
     return 1.0 if x >= 0 else -1.0
 
@@ -96,7 +101,7 @@ class PaperController:
         """What makes two frames the same frame for cycle detection (None without the shadow)."""
         if f.needle_shadow_tip_px is None:
             return None
-        return tuple(round(float(v), 2) for v in (*f.needle_tip_px, *f.needle_shadow_tip_px))
+        return _rounded_px(f.needle_tip_px, f.needle_shadow_tip_px)
 
     def _track_cycle(self, f: Features) -> None:
         # Only frames with the shadow count: without it the tip's depth is invisible, and a tip
@@ -254,7 +259,7 @@ class PaperController:
         A frame without the shadow is the same frame by its tip alone: in yolo seed 1927747983 the
         shadow, read 42.9 px from the tip at one pose, was gone at the other (taken as under the tip),
         with the tip at one pixel, for its last 400 steps."""
-        key = self._frame_key(f) or tuple(round(float(v), 2) for v in f.needle_tip_px)
+        key = self._frame_key(f) or _rounded_px(f.needle_tip_px)
         prev = self._recent
         back = prev[0][0] if len(prev) == 2 else None
         repeats = (back is not None and len(key) == len(back) and "safety" in (d.phase, prev[1][1])

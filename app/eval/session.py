@@ -196,7 +196,7 @@ class Session:
             self.controller = make_supervised(name, self.controller_config, self.watchdog_config)
         except ValueError as e:
             raise _user_error(e) from None
-        if self.reason in (LIGHT_NEEDED, STUCK) or self.outcome == "stuck":
+        if self.reason == LIGHT_NEEDED or self.outcome == "stuck":  # a STUCK reason is a "stuck" outcome
             self.outcome = self.reason = None
 
     def set_auto_light(self, on: bool) -> None:

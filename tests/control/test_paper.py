@@ -286,6 +286,19 @@ def _held_in_a_cycle(d_n_t: float, max_frames: int = 200, controller=None):
     return decisions, c
 
 
+def _all_tuning_spent(cycle: list[Features]):
+    """A fresh "paper" fed the two frames of ``cycle`` in turn until every tuning is spent (the
+    widest hand-off, inserting while rotating), none of them stopping it."""
+    from app.control.paper import LAST_HANDOFF_SCALE, PaperController
+
+    c = PaperController()
+    spent = 0
+    while not (c.handoff_scale == LAST_HANDOFF_SCALE and c.insert_while_rotating):
+        assert not c.decide(cycle[spent % 2]).done
+        spent += 1
+    return c
+
+
 def test_a_cycle_that_outlasts_every_tuning_widens_the_hand_off_to_the_model_tests_sigma():
     # yolo seed 669652943: held by the safety rule with the tip 33.7 px from the target, the step
     # tuning, a hand-off of 2 σ_app (30 px) and inserting while rotating all left it in one cycle.
@@ -305,14 +318,9 @@ def test_a_cycle_that_outlasts_every_tuning_widens_the_hand_off_to_the_model_tes
 def test_a_cycle_that_outlasts_the_widest_hand_off_stops_for_the_surgeon():
     # yolo seeds 1440696407, 1923481260, 1927747983: at the widest hand-off, safety and shadow
     # alignment undid each other's step, 45-62 px from the target, until the 1500th step.
-    from app.control.paper import LAST_HANDOFF_SCALE, STUCK_PERIODS, PaperController
+    from app.control.paper import STUCK_PERIODS
 
-    c = PaperController()
-    cycle = _cycle_frames(60.0)
-    spent = 0  # frames until every tuning is spent
-    while not (c.handoff_scale == LAST_HANDOFF_SCALE and c.insert_while_rotating):
-        assert not c.decide(cycle[spent % 2]).done
-        spent += 1
+    c = _all_tuning_spent(_cycle_frames(60.0))
     # From there, one frame that is not the cycle's starts the count again.
     held, c = _held_in_a_cycle(60.0, 2 * STUCK_PERIODS - 1, controller=c)
     assert not held[-1].done
@@ -329,14 +337,10 @@ def test_a_cycle_that_outlasts_the_widest_hand_off_stops_for_the_surgeon():
 def test_a_cycle_with_the_shadow_gone_at_one_pose_stops_for_the_surgeon_too():
     # yolo seed 1927747983: at one pose the shadow read 42.9 px from the tip, at the other it was
     # gone (taken as under the tip: safety), the tip at one pixel, for its last 400 steps.
-    from app.control.paper import LAST_HANDOFF_SCALE, STUCK_PERIODS, PaperController
+    from app.control.paper import STUCK_PERIODS
 
-    c = PaperController()
     seen = _cycle_frames(60.0)
-    spent = 0
-    while not (c.handoff_scale == LAST_HANDOFF_SCALE and c.insert_while_rotating):
-        assert not c.decide(seen[spent % 2]).done
-        spent += 1
+    c = _all_tuning_spent(seen)
     gone = replace(seen[0], needle_shadow_tip_px=None, needle_shadow_line=None)
     cycle = [seen[0], gone]
     decisions = []
