@@ -26,6 +26,7 @@ from app.perception.mask_features import (
 )
 from app.perception.segmentation import Segmentation
 from app.perception.shadow_end import light_beyond_end
+from app.perception.target_shadow import apart_from_target_shadow
 from app.perception.window import depth_in_hull_px, rim_span_share, window_hull
 from app.sim.observe import KeyPoint
 
@@ -59,6 +60,7 @@ class ExtractConfig:
     # 270-325 px behind the tip as tips, which the ray then put on the needle tip: gap 0, safety)
     max_behind_px: float = 12.0
     check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip
+    target_shadow_apart: bool = True  # a floating target's shadow cut out of the needle's (target_shadow)
     # A shadow blob whose outline runs on the window's rim (within rim_px) over more than
     # max_rim_span of its length is a cut stub (cut_along_rim).
     rim_px: float = 8.0
@@ -172,6 +174,9 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
     (:attr:`~app.perception.segmentation.Segmenter.gap_excess_px`)."""
     cfg = config_for(seg, cfg)
     ts = kps["target_shadow"]
+    if image is not None and ts.visible and target_type == "floating" and cfg.target_shadow_apart:
+        shadow = apart_from_target_shadow(seg.masks["needle_shadow"], seg.masks["needle"], image, ts.px)
+        seg = replace(seg, masks={**seg.masks, "needle_shadow": shadow})
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image,
                                                ts.px if ts.visible else None)
     f = assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg), gap_excess_px)

@@ -47,7 +47,7 @@ def _kernel(radius_px: int) -> np.ndarray:
     return cv2.getStructuringElement(cv2.MORPH_RECT, (2 * radius_px + 1, 2 * radius_px + 1))
 
 
-def _split(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.ndarray | None:
+def split_band(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.ndarray | None:
     """Pixels of ``band`` whose uint8 ``score`` is above half-way between the medians of the two
     classes Otsu splits the band into; None if they are not clearly different."""
     values = score[band]
@@ -74,7 +74,7 @@ def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: n
     band = cv2.dilate(coarse.astype(np.uint8), _kernel(cfg.band_px)).astype(bool) & ~core & ~outside
     if exclude is not None:
         band &= ~exclude
-    edge = _split(score, band, cfg)
+    edge = split_band(score, band, cfg)
     if edge is None:
         return coarse
     out = core | edge
