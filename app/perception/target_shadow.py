@@ -30,13 +30,33 @@ def _window(shape_hw: tuple[int, ...], centre_px: np.ndarray) -> tuple[slice, sl
     return None if u0 >= u1 or v0 >= v1 else (slice(v0, v1), slice(u0, u1))
 
 
+def _piece_at(mask: np.ndarray, near: np.ndarray) -> tuple[np.ndarray, int, bool] | None:
+    """``mask``'s 8-connected pieces, the one piece holding the ``near`` pixels, and whether it is
+    the biggest (None where no piece or two hold them)."""
+    _, labels = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+    held = np.unique(labels[near & mask])
+    held = held[held > 0]
+    if held.size != 1:
+        return None
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    return labels, int(held[0]), int(np.argmax(sizes)) == int(held[0])
+
+
 def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.ndarray,
                              target_shadow_px: np.ndarray | None) -> np.ndarray:
-    """``shadow`` (bool mask) without the target's shadow where the image shows the two apart."""
+    """``shadow`` (bool mask) without the target's shadow where the mask joins it to the needle's
+    shadow and the image shows the two apart."""
     if target_shadow_px is None or not np.all(np.isfinite(target_shadow_px)):
         return shadow
     box = _window(shadow.shape, target_shadow_px)
     if box is None or not shadow[box].any():
+        return shadow
+    vv, uu = np.mgrid[box]
+    near = np.zeros_like(shadow)
+    near[box] = (uu - float(target_shadow_px[0])) ** 2 + (vv - float(target_shadow_px[1])) ** 2 <= NEAR_PX**2
+    joined = _piece_at(shadow, near)
+    if joined is None or not joined[2]:  # the target's shadow is a piece of its own: the needle's is chosen without it
         return shadow
     coarse = shadow[box]
     band = cv2.dilate(coarse.astype(np.uint8), cv2.getStructuringElement(
@@ -46,20 +66,8 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
         return shadow
     out = shadow.copy()
     out[box] = coarse & dark
-    n, labels = cv2.connectedComponents(out.astype(np.uint8), connectivity=8)
-    if n <= 2:  # one piece (or none): nothing to tell apart
+    apart = _piece_at(out, near)
+    if apart is None or apart[2]:  # one dark blob still: the needle's shadow does reach the target's
         return shadow
-    v0, u0 = box[0].start, box[1].start
-    cu, cv = float(target_shadow_px[0]) - u0, float(target_shadow_px[1]) - v0
-    vv, uu = np.mgrid[0:coarse.shape[0], 0:coarse.shape[1]]
-    near = (uu - cu) ** 2 + (vv - cv) ** 2 <= NEAR_PX**2
-    held = np.unique(labels[box][near & out[box]])
-    held = held[held > 0]
-    if held.size != 1:
-        return shadow
-    sizes = np.bincount(labels.ravel())
-    sizes[0] = 0
-    if int(np.argmax(sizes)) == int(held[0]):  # the target's piece is the biggest: not a disk apart
-        return shadow
-    out[labels == held[0]] = False
+    out[apart[0] == apart[1]] = False
     return out
