@@ -33,14 +33,14 @@ def _window(shape_hw: tuple[int, ...], centre_px: np.ndarray) -> tuple[slice, sl
 def _piece_at(mask: np.ndarray, near: np.ndarray) -> tuple[np.ndarray, int, bool] | None:
     """``mask``'s 8-connected pieces, the one piece holding the ``near`` pixels, and whether it is
     the biggest (None where no piece or two hold them)."""
-    _, labels = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+    _, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     held = np.unique(labels[near & mask])
     held = held[held > 0]
     if held.size != 1:
         return None
-    sizes = np.bincount(labels.ravel())
-    sizes[0] = 0
-    return labels, int(held[0]), int(np.argmax(sizes)) == int(held[0])
+    area = stats[:, cv2.CC_STAT_AREA].copy()
+    area[0] = 0
+    return labels, int(held[0]), int(np.argmax(area)) == int(held[0])
 
 
 def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.ndarray,
@@ -49,25 +49,31 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
     shadow and the image shows the two apart."""
     if target_shadow_px is None or not np.all(np.isfinite(target_shadow_px)):
         return shadow
-    box = _window(shadow.shape, target_shadow_px)
-    if box is None or not shadow[box].any():
+    x, y, w, h = cv2.boundingRect(shadow.astype(np.uint8))
+    cu, cv = float(target_shadow_px[0]), float(target_shadow_px[1])
+    if w == 0 or not (x - NEAR_PX <= cu <= x + w + NEAR_PX and y - NEAR_PX <= cv <= y + h + NEAR_PX):
         return shadow
-    vv, uu = np.mgrid[box]
-    near = np.zeros_like(shadow)
-    near[box] = (uu - float(target_shadow_px[0])) ** 2 + (vv - float(target_shadow_px[1])) ** 2 <= NEAR_PX**2
-    joined = _piece_at(shadow, near)
+    # Every piece of the mask lies in its bounding box: the pieces are found there (a tenth of the frame).
+    box = (slice(y, y + h), slice(x, x + w))
+    sub = shadow[box]
+    vv, uu = np.mgrid[0:h, 0:w]
+    near = (uu + x - cu) ** 2 + (vv + y - cv) ** 2 <= NEAR_PX**2
+    joined = _piece_at(sub, near)
     if joined is None or not joined[2]:  # the target's shadow is a piece of its own: the needle's is chosen without it
         return shadow
-    coarse = shadow[box]
+    win = _window(shadow.shape, target_shadow_px)
+    if win is None:
+        return shadow
+    coarse = shadow[win]
     band = cv2.dilate(coarse.astype(np.uint8), cv2.getStructuringElement(
-        cv2.MORPH_ELLIPSE, (2 * LIT_PX + 1, 2 * LIT_PX + 1))).astype(bool) & ~needle[box]
-    dark = split_band(255 - image[box].max(axis=2), band, RefineConfig())
+        cv2.MORPH_ELLIPSE, (2 * LIT_PX + 1, 2 * LIT_PX + 1))).astype(bool) & ~needle[win]
+    dark = split_band(255 - image[win].max(axis=2), band, RefineConfig())
     if dark is None:
         return shadow
-    out = shadow.copy()
-    out[box] = coarse & dark
-    apart = _piece_at(out, near)
+    redone = shadow.copy()
+    redone[win] = coarse & dark
+    apart = _piece_at(redone[box], near)
     if apart is None or apart[2]:  # one dark blob still: the needle's shadow does reach the target's
         return shadow
-    out[apart[0] == apart[1]] = False
-    return out
+    redone[box][apart[0] == apart[1]] = False
+    return redone
