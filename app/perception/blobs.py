@@ -36,6 +36,15 @@ def any_near(mask: np.ndarray, centre_px: np.ndarray, reach_px: float) -> bool:
     return bool(mask[max(y - r, 0): y + r + 1, max(x - r, 0): x + r + 1].any())
 
 
+def square_around(shape_hw: tuple[int, ...], centre_px: np.ndarray, half_px: int) -> tuple[slice, slice] | None:
+    """Rows and columns of the square of half-side ``half_px`` around a point (rounded to a pixel),
+    clipped to the frame; None where none of it is in the frame."""
+    h, w = shape_hw[:2]
+    cu, cv = int(round(float(centre_px[0]))), int(round(float(centre_px[1])))
+    u0, u1, v0, v1 = max(cu - half_px, 0), min(cu + half_px + 1, w), max(cv - half_px, 0), min(cv + half_px + 1, h)
+    return None if u0 >= u1 or v0 >= v1 else (slice(v0, v1), slice(u0, u1))
+
+
 def inscribed_radius(filled: np.ndarray, contour: np.ndarray) -> float:
     """The largest disc inside a filled blob (px), from the distance transform in its box."""
     x, y, w, h = cv2.boundingRect(contour)

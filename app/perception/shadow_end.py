@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.perception.blobs import square_around
 from app.perception.mask_features import MaskFeature
 
 MIN_WIDTH_PX = 6.0  # sample spacing floor for thin (far) shadows
@@ -24,17 +25,14 @@ TARGET_SHADOW_REACH = 1.0
 
 def _mean_value(image: np.ndarray, centre_px: np.ndarray, radius_px: float, exclude: np.ndarray) -> float | None:
     """Mean brightness (max over RGB) in a disk, leaving out ``exclude``d pixels; None if too few."""
-    h, w = exclude.shape
-    r = max(int(np.ceil(radius_px)), 1)
-    cu, cv = int(round(centre_px[0])), int(round(centre_px[1]))
-    u0, u1, v0, v1 = max(cu - r, 0), min(cu + r + 1, w), max(cv - r, 0), min(cv + r + 1, h)
-    if u0 >= u1 or v0 >= v1:
+    box = square_around(exclude.shape, centre_px, max(int(np.ceil(radius_px)), 1))
+    if box is None:
         return None
-    vv, uu = np.mgrid[v0:v1, u0:u1]
-    keep = ((uu - centre_px[0]) ** 2 + (vv - centre_px[1]) ** 2 <= radius_px**2) & ~exclude[v0:v1, u0:u1]
+    vv, uu = np.mgrid[box]
+    keep = ((uu - centre_px[0]) ** 2 + (vv - centre_px[1]) ** 2 <= radius_px**2) & ~exclude[box]
     if np.count_nonzero(keep) < MIN_PIXELS:
         return None
-    return float(image[v0:v1, u0:u1].max(axis=2)[keep].mean())
+    return float(image[box].max(axis=2)[keep].mean())
 
 
 def light_beyond_end(image: np.ndarray, shadow: MaskFeature, occupied: np.ndarray,

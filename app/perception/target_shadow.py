@@ -16,18 +16,12 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from app.perception.blobs import square_around
 from app.perception.refine import RefineConfig, split_band
 
 WINDOW_PX = 90  # half-size of the square around the marked point that is re-decided
 LIT_PX = 10  # how far around the mask the lit fundus is sampled for the split
 NEAR_PX = 4  # a piece within this of the marked point holds it
-
-
-def _window(shape_hw: tuple[int, ...], centre_px: np.ndarray) -> tuple[slice, slice] | None:
-    h, w = shape_hw[:2]
-    cu, cv = int(round(float(centre_px[0]))), int(round(float(centre_px[1])))
-    u0, u1, v0, v1 = max(cu - WINDOW_PX, 0), min(cu + WINDOW_PX + 1, w), max(cv - WINDOW_PX, 0), min(cv + WINDOW_PX + 1, h)
-    return None if u0 >= u1 or v0 >= v1 else (slice(v0, v1), slice(u0, u1))
 
 
 def _piece_at(mask: np.ndarray, near: np.ndarray) -> tuple[np.ndarray, int, bool] | None:
@@ -61,7 +55,7 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
     joined = _piece_at(sub, near)
     if joined is None or not joined[2]:  # the target's shadow is a piece of its own: the needle's is chosen without it
         return shadow
-    win = _window(shadow.shape, target_shadow_px)
+    win = square_around(shadow.shape, target_shadow_px, WINDOW_PX)
     if win is None:
         return shadow
     coarse = shadow[win]
