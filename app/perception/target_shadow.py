@@ -4,7 +4,7 @@ A floating target casts a small dark disk on the retina, which the operator mark
 shadow closes in on it, YOLO's shadow mask takes the disk in too, with the paler penumbra between
 (traced on yolo seeds 299455047, 503606822, 651105937 and 1720723810, where the mask's end lay on
 the disk 40-70 px short of the needle shadow's true end). The shadow's tip then reads at the
-target's shadow and "paper" hands off 1.5-2 mm above the target. So near the marked point the mask
+target's shadow and "paper" handed off 1.4-2.0 mm above the target. So near the marked point the mask
 is re-decided on the image: shadow only where it is darker than half-way between the shadow and
 the lit fundus beside it. A piece that then holds the marked point, apart from the needle's
 shadow, is the target's shadow and is dropped. Where the two stay one dark blob, the needle's
