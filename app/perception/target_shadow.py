@@ -24,11 +24,16 @@ LIT_PX = 10  # how far around the mask the lit fundus is sampled for the split
 NEAR_PX = 4  # a piece within this of the marked point holds it
 
 
-def _piece_at(mask: np.ndarray, near: np.ndarray) -> tuple[np.ndarray, int, bool] | None:
-    """``mask``'s 8-connected pieces, the one piece holding the ``near`` pixels, and whether it is
-    the biggest (None where no piece or two hold them)."""
+def _piece_at(mask: np.ndarray, point_px: np.ndarray) -> tuple[np.ndarray, int, bool] | None:
+    """``mask``'s 8-connected pieces, the one piece within :data:`NEAR_PX` of a point (in the
+    mask's pixels), and whether it is the biggest (None where no piece or two are that near)."""
     _, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
-    held = np.unique(labels[near & mask])
+    box = square_around(mask.shape, point_px, NEAR_PX)
+    if box is None:
+        return None
+    vv, uu = np.mgrid[box]
+    near = (uu - point_px[0]) ** 2 + (vv - point_px[1]) ** 2 <= NEAR_PX**2
+    held = np.unique(labels[box][near & mask[box]])
     held = held[held > 0]
     if held.size != 1:
         return None
@@ -49,10 +54,8 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
         return shadow
     # Every piece of the mask lies in its bounding box: the pieces are found there (a tenth of the frame).
     box = (slice(y, y + h), slice(x, x + w))
-    sub = shadow[box]
-    vv, uu = np.mgrid[0:h, 0:w]
-    near = (uu + x - cu) ** 2 + (vv + y - cv) ** 2 <= NEAR_PX**2
-    joined = _piece_at(sub, near)
+    point = np.array([cu - x, cv - y])  # the marked point in the box's pixels
+    joined = _piece_at(shadow[box], point)
     if joined is None or not joined[2]:  # the target's shadow is a piece of its own: the needle's is chosen without it
         return shadow
     win = square_around(shadow.shape, target_shadow_px, WINDOW_PX)
@@ -66,7 +69,7 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
         return shadow
     redone = shadow.copy()
     redone[win] = coarse & dark
-    apart = _piece_at(redone[box], near)
+    apart = _piece_at(redone[box], point)
     if apart is None or apart[2]:  # one dark blob still: the needle's shadow does reach the target's
         return shadow
     redone[box][apart[0] == apart[1]] = False
