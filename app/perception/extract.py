@@ -26,6 +26,7 @@ from app.perception.mask_features import (
 )
 from app.perception.segmentation import Segmentation
 from app.perception.shadow_end import light_beyond_end
+from app.perception.target_rim import apart_from_target_rim
 from app.perception.target_shadow import apart_from_target_shadow
 from app.perception.window import depth_in_hull_px, rim_span_share, window_hull
 from app.sim.observe import KeyPoint
@@ -61,6 +62,7 @@ class ExtractConfig:
     max_behind_px: float = 12.0
     check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip
     target_shadow_apart: bool = True  # a floating target's shadow cut out of the needle's (target_shadow)
+    target_rim_apart: bool = True  # a retinal target's dark rim cut out of the needle's shadow (target_rim)
     # A shadow blob whose outline runs on the window's rim (within rim_px) over more than
     # max_rim_span of its length is a cut stub (cut_along_rim).
     rim_px: float = 8.0
@@ -176,6 +178,10 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
     ts = kps["target_shadow"]
     if image is not None and ts.visible and target_type == "floating" and cfg.target_shadow_apart:
         shadow = apart_from_target_shadow(seg.masks["needle_shadow"], seg.masks["needle"], image, ts.px)
+        seg = replace(seg, masks={**seg.masks, "needle_shadow": shadow})
+    target = kps["target"]
+    if target.visible and target_type == "retinal" and cfg.target_rim_apart:
+        shadow = apart_from_target_rim(seg.masks["needle_shadow"], target.px)
         seg = replace(seg, masks={**seg.masks, "needle_shadow": shadow})
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image,
                                                ts.px if ts.visible else None)
