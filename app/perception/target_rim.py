@@ -27,6 +27,10 @@ WINDOW_PX = 40
 # The opening disc's diameter (px): wider than the rim's arc (2-4 px), much narrower than a shadow.
 OPEN_PX = 7
 _DISC = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (OPEN_PX, OPEN_PX))
+# Of what the opening takes, only pieces this big (px) go: it also nibbles 1-3 px corners off a
+# ragged outline, and those alone moved a shadow tip read beside a hidden mark by 7 px, the gap then
+# longer than the truth (held-out frame 220 of seed 9001). The rim's arc is ~100 px (1826701614).
+MIN_PIECE_PX = 20
 
 
 def apart_from_target_rim(shadow: np.ndarray, target_px: np.ndarray | None) -> np.ndarray:
@@ -36,6 +40,13 @@ def apart_from_target_rim(shadow: np.ndarray, target_px: np.ndarray | None) -> n
     win = square_around(shadow.shape, target_px, WINDOW_PX)
     if win is None or not shadow[win].any():
         return shadow
+    coarse = shadow[win]
+    opened = cv2.morphologyEx(coarse.astype(np.uint8), cv2.MORPH_OPEN, _DISC).astype(bool)
+    _, labels, stats, _ = cv2.connectedComponentsWithStats((coarse & ~opened).astype(np.uint8), connectivity=8)
+    big = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] >= MIN_PIECE_PX)
+    big = big[big > 0]
+    if big.size == 0:
+        return shadow
     out = shadow.copy()
-    out[win] = cv2.morphologyEx(shadow[win].astype(np.uint8), cv2.MORPH_OPEN, _DISC).astype(bool)
+    out[win] = coarse & ~np.isin(labels, big)
     return out

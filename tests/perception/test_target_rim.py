@@ -53,9 +53,17 @@ def test_the_rim_arc_joined_to_the_shadows_end_is_opened_away() -> None:
 
 def test_a_shadow_whose_end_lies_over_the_mark_is_kept() -> None:
     shadow = _shadow(270)  # the cap covers the mark's centre
-    out = apart_from_target_rim(shadow, np.array(TARGET_PX, float))
-    assert (shadow ^ out).sum() <= 2
-    assert np.linalg.norm(_tip(out) - _tip(shadow)) <= 1.5
+    assert apart_from_target_rim(shadow, np.array(TARGET_PX, float)) is shadow
+
+
+def test_corners_nibbled_off_a_ragged_outline_stay() -> None:
+    # An opening takes 1-3 px corners off a ragged outline too; those alone moved a shadow tip read
+    # beside a hidden mark by 7 px (held-out frame 220 of seed 9001).
+    shadow = _shadow(300)
+    rng = np.random.default_rng(0)
+    edge = cv2.dilate(shadow.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool) & ~shadow
+    ragged = shadow | (edge & (rng.random(shadow.shape) < 0.3))
+    assert apart_from_target_rim(ragged, np.array(TARGET_PX, float)) is ragged
 
 
 def test_without_a_mark_or_one_far_from_the_mask_nothing_changes() -> None:
