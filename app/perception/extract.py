@@ -175,13 +175,13 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
     line is what the trocar estimator needs). ``gap_excess_px``: the segmenter's
     (:attr:`~app.perception.segmentation.Segmenter.gap_excess_px`)."""
     cfg = config_for(seg, cfg)
-    ts = kps["target_shadow"]
+    ts, target = kps["target_shadow"], kps["target"]
+    shadow = seg.masks["needle_shadow"]  # what the marked target itself put in it is taken out
     if image is not None and ts.visible and target_type == "floating" and cfg.target_shadow_apart:
-        shadow = apart_from_target_shadow(seg.masks["needle_shadow"], seg.masks["needle"], image, ts.px)
-        seg = replace(seg, masks={**seg.masks, "needle_shadow": shadow})
-    target = kps["target"]
+        shadow = apart_from_target_shadow(shadow, seg.masks["needle"], image, ts.px)
     if target.visible and target_type == "retinal" and cfg.target_rim_apart:
-        shadow = apart_from_target_rim(seg.masks["needle_shadow"], target.px)
+        shadow = apart_from_target_rim(shadow, target.px)
+    if shadow is not seg.masks["needle_shadow"]:
         seg = replace(seg, masks={**seg.masks, "needle_shadow": shadow})
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image,
                                                ts.px if ts.visible else None)
