@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import cv2
 import numpy as np
 
@@ -34,6 +36,12 @@ def any_near(mask: np.ndarray, centre_px: np.ndarray, reach_px: float) -> bool:
     """Whether ``mask`` has a pixel in the square of half-side ``reach_px`` around a point."""
     x, y, r = int(centre_px[0]), int(centre_px[1]), int(reach_px)
     return bool(mask[max(y - r, 0): y + r + 1, max(x - r, 0): x + r + 1].any())
+
+
+@lru_cache(maxsize=16)
+def disc(radius_px: int) -> np.ndarray:
+    """The elliptic structuring element 2·``radius_px`` + 1 wide (one per radius: do not write to it)."""
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius_px + 1, 2 * radius_px + 1))
 
 
 def square_around(shape_hw: tuple[int, ...], centre_px: np.ndarray, half_px: int) -> tuple[slice, slice] | None:

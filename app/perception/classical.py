@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from app.perception.blobs import best_bar, upscale_mask
+from app.perception.blobs import best_bar, disc, upscale_mask
 from app.perception.glare import GlareParams, ProbeEnd
 from app.perception.occluded import JoinParams
 from app.perception.past_probe import (
@@ -52,10 +52,6 @@ def _min_needle_area(width_px: int) -> int:
     return int(150 * (WORK_PX / width_px) ** 2)
 
 
-def _kernel(px: int) -> np.ndarray:
-    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (px, px))
-
-
 class ClassicalSegmenter:
     name = "classical"
     # p95 of the near-retina gap excess with the shadow tip in view: 2.81 px (n 349;
@@ -79,8 +75,8 @@ class ClassicalSegmenter:
         b32 = b.astype(np.float32)
         steel = (b32 >= p.min_needle_blue * cv2.max(r, g).astype(np.float32)) & (b32 >= p.min_needle_blue_green * g)
         grey = bright & steel
-        grey = cv2.morphologyEx(grey.astype(np.uint8), cv2.MORPH_OPEN, _kernel(3))
-        grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, _kernel(7))
+        grey = cv2.morphologyEx(grey.astype(np.uint8), cv2.MORPH_OPEN, disc(1))
+        grey = cv2.morphologyEx(grey, cv2.MORPH_CLOSE, disc(3))
         self.probe = find_probe(grey, work, self.glare)
         # What may hide part of the needle besides the probe: a pale target floating in front.
         return needle_past_probe(grey, work, self.probe, lambda m: best_bar(m, p.min_elongation, min_area_px),
@@ -108,14 +104,14 @@ class ClassicalSegmenter:
         v8[needle] = 0
         tiny_hw = (round(h * scale) // TINY_DIV, WORK_PX // TINY_DIV)
         tiny = cv2.resize(v8, tiny_hw[::-1], interpolation=cv2.INTER_AREA)
-        lit_tiny = cv2.GaussianBlur(cv2.morphologyEx(tiny, cv2.MORPH_CLOSE, _kernel(31)), (0, 0), 2.0)
+        lit_tiny = cv2.GaussianBlur(cv2.morphologyEx(tiny, cv2.MORPH_CLOSE, disc(15)), (0, 0), 2.0)
         lit = cv2.resize(lit_tiny, value.shape[::-1], interpolation=cv2.INTER_LINEAR).astype(np.float32)
         window, hull = self._window(tiny, value.shape)
         dark = (value < p.max_shadow_ratio * lit) & (lit > p.min_lit_value) & window
         dark &= chroma >= p.min_shadow_chroma * value
         dark &= ~needle
-        dark = cv2.morphologyEx(dark.astype(np.uint8), cv2.MORPH_OPEN, _kernel(5))
-        dark = cv2.morphologyEx(dark, cv2.MORPH_CLOSE, _kernel(5))
+        dark = cv2.morphologyEx(dark.astype(np.uint8), cv2.MORPH_OPEN, disc(2))
+        dark = cv2.morphologyEx(dark, cv2.MORPH_CLOSE, disc(2))
         # A shadow is at least as wide as the needle; the window's dark rim is a thin crescent.
         shadow, shadow_conf = best_bar(dark, 1.5, int(800 * scale**2), p.min_shadow_half_width_px * scale)
         up = {"needle": upscale_mask(needle, (h, w)), "needle_shadow": upscale_mask(shadow, (h, w))}
@@ -132,5 +128,5 @@ class ClassicalSegmenter:
         if hull is not None:
             cv2.fillConvexPoly(window, hull, 1)
         window = cv2.resize(window, shape_hw[::-1], interpolation=cv2.INTER_NEAREST)
-        return cv2.erode(window, _kernel(9)).astype(bool), hull
+        return cv2.erode(window, disc(4)).astype(bool), hull
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, replace
 import cv2
 import numpy as np
 
+from app.perception.blobs import disc
 from app.perception.candidates import Candidate, ChoiceConfig, angle_deg, choose_needle
 from app.perception.features import Features, Line2D
 from app.perception.lit import tip_light_share
@@ -307,6 +308,5 @@ def near_mask(mask: np.ndarray, region: np.ndarray, px: int) -> np.ndarray:
     if w == 0 or h == 0:
         return out
     y0, y1, x0, x1 = max(y - px, 0), y + h + px, max(x - px, 0), x + w + px
-    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * px + 1, 2 * px + 1))
-    out[y0:y1, x0:x1] = cv2.dilate(mask[y0:y1, x0:x1].astype(np.uint8), k).astype(bool)
+    out[y0:y1, x0:x1] = cv2.dilate(mask[y0:y1, x0:x1].astype(np.uint8), disc(px)).astype(bool)
     return out

@@ -19,14 +19,13 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from app.perception.blobs import square_around
+from app.perception.blobs import disc, square_around
 
 # Half-size of the square around the marked target that is opened: the default mark (0.25 mm) is
 # ~12 px in radius, its rim and blur reach ~16 px, and the shadow's end beside it a few px more.
 WINDOW_PX = 40
-# The opening disc's diameter (px): wider than the rim's arc (2-4 px), much narrower than a shadow.
-OPEN_PX = 7
-_DISC = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (OPEN_PX, OPEN_PX))
+# The opening disc's radius (px): 7 px across, wider than the rim's arc (2-4 px), much narrower than a shadow.
+OPEN_RADIUS_PX = 3
 # Of what the opening takes, only pieces this big (px) go: it also nibbles 1-3 px corners off a
 # ragged outline, and those alone moved a shadow tip read beside a hidden mark by 7 px, the gap then
 # longer than the truth (held-out frame 220 of seed 9001). The rim's arc is ~100 px (1826701614).
@@ -41,7 +40,7 @@ def apart_from_target_rim(shadow: np.ndarray, target_px: np.ndarray | None) -> n
     if win is None or not shadow[win].any():
         return shadow
     coarse = shadow[win]
-    opened = cv2.morphologyEx(coarse.astype(np.uint8), cv2.MORPH_OPEN, _DISC).astype(bool)
+    opened = cv2.morphologyEx(coarse.astype(np.uint8), cv2.MORPH_OPEN, disc(OPEN_RADIUS_PX)).astype(bool)
     _, labels, stats, _ = cv2.connectedComponentsWithStats((coarse & ~opened).astype(np.uint8), connectivity=8)
     big = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] >= MIN_PIECE_PX)
     big = big[big > 0]

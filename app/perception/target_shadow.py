@@ -16,7 +16,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from app.perception.blobs import square_around
+from app.perception.blobs import disc, square_around
 from app.perception.refine import RefineConfig, split_band
 
 WINDOW_PX = 90  # half-size of the square around the marked point that is re-decided
@@ -62,8 +62,7 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
     if win is None:
         return shadow
     coarse = shadow[win]
-    band = cv2.dilate(coarse.astype(np.uint8), cv2.getStructuringElement(
-        cv2.MORPH_ELLIPSE, (2 * LIT_PX + 1, 2 * LIT_PX + 1))).astype(bool) & ~needle[win]
+    band = cv2.dilate(coarse.astype(np.uint8), disc(LIT_PX)).astype(bool) & ~needle[win]
     dark = split_band(255 - image[win].max(axis=2), band, RefineConfig())
     if dark is None:
         return shadow

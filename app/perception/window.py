@@ -10,6 +10,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from app.perception.blobs import disc
+
 SMALL_PX = 256  # width of the copy the window is found on
 BLACK = 12  # 8-bit value (averaged over a small-copy pixel) below which a pixel shows nothing
 
@@ -50,8 +52,7 @@ def hull_mask(hull: np.ndarray | None, shape_hw: tuple[int, int], erode_px: int 
     out = np.zeros((h, w), np.uint8)
     cv2.fillConvexPoly(out, np.round(hull).astype(np.int32), 1)
     if erode_px > 0:
-        k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * erode_px + 1, 2 * erode_px + 1))
-        out = cv2.erode(out, k)
+        out = cv2.erode(out, disc(erode_px))
     return out.astype(bool)
 
 
