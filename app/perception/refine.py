@@ -47,9 +47,10 @@ def _kernel(radius_px: int) -> np.ndarray:
     return cv2.getStructuringElement(cv2.MORPH_RECT, (2 * radius_px + 1, 2 * radius_px + 1))
 
 
-def split_band(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.ndarray | None:
-    """Pixels of ``band`` whose uint8 ``score`` is above half-way between the medians of the two
-    classes Otsu splits the band into; None if they are not clearly different."""
+def split_band(score: np.ndarray, band: np.ndarray, cfg: RefineConfig, level: float = 0.5) -> np.ndarray | None:
+    """Pixels of ``band`` whose uint8 ``score`` is above ``level`` of the way from the median of the
+    lower of the two classes Otsu splits the band into to the higher's (default half-way); None if
+    they are not clearly different."""
     values = score[band]
     if values.size < cfg.min_band_pixels:
         return None
@@ -62,7 +63,7 @@ def split_band(score: np.ndarray, band: np.ndarray, cfg: RefineConfig) -> np.nda
         return None
     # The edge of a blurred boundary is where it is half-way between its two sides (the middle of
     # a shadow's penumbra); Otsu's threshold leans toward the wider class.
-    return band & (score > 0.5 * (hi_mid + lo_mid))
+    return band & (score > lo_mid + level * (hi_mid - lo_mid))
 
 
 def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: np.ndarray,

@@ -8,7 +8,11 @@ target's shadow and "paper" handed off 1.4-2.0 mm above the target. So near the 
 is re-decided on the image: shadow only where it is darker than half-way between the shadow and
 the lit fundus beside it. A piece that then holds the marked point, apart from the needle's
 shadow, is the target's shadow and is dropped. Where the two stay one dark blob, the needle's
-shadow does reach the target's, and the mask is left as it was.
+shadow does reach the target's, and the mask is left as it was. A neck paler than the two
+shadows between them is penumbra where their blurred edges meet, not a reach (traced on yolo seeds
+1380032418, 503606822 and 1155699143: the half-way split kept a ~10 px wide neck, the shadow's tip
+read on the target's shadow 35-40 px short of its true end, and "paper" handed off 1.2-1.4 mm above
+the target).
 """
 
 from __future__ import annotations
@@ -22,6 +26,10 @@ from app.perception.refine import RefineConfig, split_band
 WINDOW_PX = 90  # half-size of the square around the marked point that is re-decided
 LIT_PX = 10  # how far around the mask the lit fundus is sampled for the split
 NEAR_PX = 4  # a piece within this of the marked point holds it
+# Where the half-way split leaves the two shadows one blob, the window is split again this far
+# toward the shadows' darkness: a neck of penumbra between two blurred edges is paler than that,
+# while a needle shadow whose end lies over the target's is darker still where they overlap.
+NECK_LEVEL = 0.85
 
 
 def _piece_at(mask: np.ndarray, point_px: np.ndarray) -> tuple[np.ndarray, int, bool] | None:
@@ -63,13 +71,39 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
         return shadow
     coarse = shadow[win]
     band = cv2.dilate(coarse.astype(np.uint8), disc(LIT_PX)).astype(bool) & ~needle[win]
-    dark = split_band(255 - image[win].max(axis=2), band, RefineConfig())
+    score = 255 - image[win].max(axis=2)
+    dark = split_band(score, band, RefineConfig())
     if dark is None:
         return shadow
     redone = shadow.copy()
     redone[win] = coarse & dark
     apart = _piece_at(redone[box], point)
-    if apart is None or apart[2]:  # one dark blob still: the needle's shadow does reach the target's
+    if apart is None:
         return shadow
-    redone[box][apart[0] == apart[1]] = False
+    if not apart[2]:
+        redone[box][apart[0] == apart[1]] = False
+        return redone
+    darker = split_band(score, band, RefineConfig(), NECK_LEVEL)
+    cut = None if darker is None else _apart_at_neck(redone[win], coarse & darker, target_shadow_px - [win[1].start, win[0].start])
+    if cut is None:
+        return shadow
+    redone[win] = cut
     return redone
+
+
+def _apart_at_neck(redone: np.ndarray, darker: np.ndarray, point: np.ndarray) -> np.ndarray | None:
+    """The window's ``redone`` mask without the target's shadow where its ``darker`` split holds
+    the target's shadow apart from the needle's (the neck between them paler than the shadows);
+    None where it does not."""
+    apart = _piece_at(darker, point)
+    if apart is None or apart[2]:
+        return None
+    labels, held, _ = apart
+    to_target = cv2.distanceTransform((labels != held).astype(np.uint8), cv2.DIST_L2, 3)
+    to_other = cv2.distanceTransform(((labels == 0) | (labels == held)).astype(np.uint8), cv2.DIST_L2, 3)
+    own = redone & (to_other <= to_target)
+    # The needle shadow's half-way edge lies about this far out of its darker core all round; the
+    # neck's half nearer to it reaches farther, and would read as the shadow's end.
+    outline = own & ~cv2.erode(own.astype(np.uint8), disc(1)).astype(bool)
+    reach_px = float(np.median(to_other[outline])) + 1.0
+    return own & (to_other <= reach_px)

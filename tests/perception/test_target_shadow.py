@@ -14,11 +14,14 @@ from app.sim.observe import KeyPoint
 
 TARGET_SHADOW_PX = np.array([240.0, 200.0])
 LIT, DARK, PALE = (170, 70, 40), (25, 10, 6), (120, 50, 28)
+# Penumbra where the two blurred edges meet: darker than half-way between lit and shadow, paler than the shadows.
+NECK = (60, 25, 14)
 
 
-def _scene(gap_px: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _scene(gap_px: int, neck: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A needle shadow (bar from the right edge ending in a cap at x = 300 + gap) and a target's
-    shadow (a disk at x = 240); a mask that covers both and the pale penumbra between them."""
+    shadow (a disk at x = 240); a mask that covers both and the pale penumbra between them (with
+    ``neck``, a darker band 8 px wide joins them across it)."""
     img = np.zeros((400, 600, 3), np.uint8)
     img[:] = LIT
     dark = np.zeros((400, 600), np.uint8)
@@ -26,6 +29,8 @@ def _scene(gap_px: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     cv2.circle(dark, (300 + gap_px, 200), 15, 1, cv2.FILLED)
     cv2.circle(dark, (240, 200), 12, 1, cv2.FILLED)
     img[:, 250:300 + gap_px][cv2.dilate(dark, np.ones((9, 9), np.uint8))[:, 250:300 + gap_px] > 0] = PALE
+    if neck:
+        cv2.rectangle(img, (240, 196), (300 + gap_px, 204), NECK, cv2.FILLED)
     img[dark > 0] = DARK
     img = cv2.GaussianBlur(img, (0, 0), 2.0)
     mask = dark.copy()
@@ -47,6 +52,19 @@ def test_a_target_shadow_bridged_to_the_needles_is_cut_out() -> None:
     assert out[200, 500]  # the needle's shadow stays
     assert abs(_tip_x(out) - (350 - 15)) <= 6  # its end is its own cap again
     assert mask[200, 240]  # the given mask is not changed in place
+
+
+def test_a_target_shadow_joined_by_a_neck_of_penumbra_is_cut_out() -> None:
+    # Traced on yolo seed 1380032418: the half-way split kept the neck, and the shadow's tip read
+    # on the target's shadow, 35 px short of its true end.
+    img, mask, needle = _scene(gap_px=0, neck=True)  # the needle shadow's cap 33 px from the disk's edge
+    score = 255 - img.max(axis=2).astype(int)
+    assert score[200, 268] > (score[200, 500] + score[150, 268]) / 2  # the neck is dark enough to stay at half-way
+    out = apart_from_target_shadow(mask, needle, img, TARGET_SHADOW_PX)
+    assert not out[200, 240] and out[200, 500]
+    assert abs(_tip_x(out) - (300 - 15)) <= 6
+    _, without_neck, _ = _scene(gap_px=0)
+    assert not np.array_equal(apart_from_target_shadow(without_neck, needle, _scene(gap_px=0)[0], TARGET_SHADOW_PX), without_neck)
 
 
 def test_shadows_that_are_one_dark_blob_are_left_as_they_are() -> None:
