@@ -26,7 +26,11 @@ MIN_SAMPLES = 3  # before that many, no rate: nothing is judged
 MIN_EXPECTED_PX = 2.0  # insertions expected to move the tip less than this say nothing (noise)
 STILL_SHARE = 0.3  # over the last insertions, less than this share of the expected motion: lost
 HIDDEN_AFTER_MM = 0.4  # the insertion those last ones add up to
-SEEN_MOVING_MM = 0.1  # any other command moving the tip this much (at the rate) shows it again
+# Other commands moving the tip this much (at the rate), from where they took over, show it again.
+# From there, not frame by frame: a guard retreat at 1/5 of the step moved the tip 3-5 px a frame,
+# under the 10 px of one frame, so the hold never ended and the needle backed out of view (yolo
+# seeds 708093468 and 613753789: 170 and 240 retreats, the tip 350 px back, reading it all along).
+SEEN_MOVING_MM = 0.1
 
 
 class TipMotion:
@@ -40,6 +44,7 @@ class TipMotion:
         self.recent: deque[tuple[float, float]] = deque()  # (insertion mm, tip motion px), newest last
         self._tip: np.ndarray | None = None
         self._sent: NeedleCommand | None = None
+        self._other_from: np.ndarray | None = None  # the tip where commands other than insertion took over
 
     def rate_px_per_mm(self) -> float | None:
         return float(np.median(self.rates)) if len(self.rates) >= MIN_SAMPLES else None
@@ -57,9 +62,12 @@ class TipMotion:
         moved_px = float(np.hypot(*(tip - last)))
         rate = self.rate_px_per_mm()
         if cmd.dr_mm <= 0 or cmd.dh_deg or cmd.dv_deg:  # not a pure insertion: only a clear move counts
-            if rate is not None and moved_px >= SEEN_MOVING_MM * rate:
+            if self._other_from is None:
+                self._other_from = last
+            if rate is not None and float(np.hypot(*(tip - self._other_from))) >= SEEN_MOVING_MM * rate:
                 self.recent.clear()
             return
+        self._other_from = None
         if rate is None or rate * cmd.dr_mm >= MIN_EXPECTED_PX:
             if rate is None or moved_px >= STILL_SHARE * rate * cmd.dr_mm:
                 self.rates.append(moved_px / cmd.dr_mm)

@@ -55,3 +55,17 @@ def test_a_retinal_target_hides_nothing() -> None:
     seen = _advancing(6)
     decisions = _run(seen + [seen[-1]] * 6, "retinal")
     assert all(d.command.dr_mm > 0 for d in decisions)
+
+
+def test_a_slow_retreat_that_shows_the_tip_moving_ends_the_hold_too() -> None:
+    # Traced on yolo seed 708093468: retreats at 1/5 of the step moved the tip 3-5 px a frame, under
+    # what one frame must show, and the hold went on until the needle left the view.
+    seen = _advancing(6)
+    stands = [seen[-1]] * 5
+    per_frame_px = 0.5 * 0.1 * RATE_PX_PER_MM  # under SEEN_MOVING_MM of the rate, a frame
+    back = [seen[-1] - per_frame_px * (k + 1) for k in range(6)]
+    decisions = _run(seen + stands + back)
+    assert decisions[len(seen) + len(stands) - 1].phase == "safety"
+    after = decisions[len(seen) + len(stands):]
+    assert after[0].phase == "safety"  # moved too little yet
+    assert any(d.command.dr_mm > 0 for d in after)  # moved enough in all: seen again
