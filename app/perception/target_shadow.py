@@ -84,7 +84,8 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
         redone[box][apart[0] == apart[1]] = False
         return redone
     darker = split_band(score, band, RefineConfig(), NECK_LEVEL)
-    cut = None if darker is None else _apart_at_neck(redone[win], coarse & darker, target_shadow_px - [win[1].start, win[0].start])
+    corner = np.array([win[1].start, win[0].start])  # the window's top left, in the frame's pixels
+    cut = None if darker is None else _apart_at_neck(redone[win], coarse & darker, target_shadow_px - corner)
     if cut is None:
         return shadow
     redone[win] = cut
