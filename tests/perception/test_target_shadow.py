@@ -63,8 +63,9 @@ def test_a_target_shadow_joined_by_a_neck_of_penumbra_is_cut_out() -> None:
     out = apart_from_target_shadow(mask, needle, img, TARGET_SHADOW_PX)
     assert not out[200, 240] and out[200, 500]
     assert abs(_tip_x(out) - (300 - 15)) <= 6
-    _, without_neck, _ = _scene(gap_px=0)
-    assert not np.array_equal(apart_from_target_shadow(without_neck, needle, _scene(gap_px=0)[0], TARGET_SHADOW_PX), without_neck)
+    # The same shadows with pale penumbra between them are cut by the half-way split alone.
+    pale_img, pale_mask, _ = _scene(gap_px=0)
+    assert not np.array_equal(apart_from_target_shadow(pale_mask, needle, pale_img, TARGET_SHADOW_PX), pale_mask)
 
 
 def test_shadows_that_are_one_dark_blob_are_left_as_they_are() -> None:
