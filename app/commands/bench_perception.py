@@ -57,7 +57,7 @@ def run_kind(kind: str, seeds: list[int], controller: str, max_steps: int, weigh
         while not s.done:
             s.step()
             img = s.perceiver.image
-            if img is not None and img.segmenter.reused:
+            if img is not None and img.reused:
                 reused += 1  # a frame seen before (a limit cycle) is not segmented again: no model latency
             elif img is not None:
                 for k in ("render", "segment", "features", "perceive"):

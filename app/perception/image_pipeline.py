@@ -1,6 +1,8 @@
 """Image-based perception of one frame: render → segment → masks to features → smoothing.
 
-Used by :class:`app.perception.pipeline.Perceiver` for the ``classical`` and ``yolo`` kinds. The
+Used by :class:`app.perception.pipeline.Perceiver` for the ``classical``, ``yolo`` and ``oracle-masks``
+kinds (the last segments with the renderer's own masks: what a perfect segmentation model would give
+through the same features, smoothing and controller — the ceiling of any model). The
 static points (target, its shadow, the light tip) are what an operator marks in the image, so
 they come from the frame's key points; needle and shadow only from the segmentation.
 """
@@ -17,6 +19,7 @@ import numpy as np
 from app.perception.extract import ExtractConfig, frame_features
 from app.perception.features import Features, Line2D
 from app.perception.memo import MemoSegmenter
+from app.perception.pipeline import MASKS_KIND
 from app.perception.segmentation import Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
 from app.sim.render import MicroscopeFrame, Renderer
@@ -63,8 +66,13 @@ class ImagePerception:
     def __init__(self, kind: str, weights: str | Path | None = None, smooth: bool = True,
                  cfg: ExtractConfig | None = None) -> None:
         # The model is shared by every episode; the frames it has just segmented are this one's.
-        self.segmenter = MemoSegmenter(cached_segmenter(kind, None if weights is None else str(weights)))
-        self.kind = self.segmenter.name  # "classical" when yolo fell back for lack of weights
+        # The oracle segmenter reads the frame's truth masks, not only its image: it is not memoised.
+        if kind == MASKS_KIND:
+            self.segmenter: Segmenter | MemoSegmenter = cached_segmenter("oracle", None)
+            self.kind = MASKS_KIND
+        else:
+            self.segmenter = MemoSegmenter(cached_segmenter(kind, None if weights is None else str(weights)))
+            self.kind = self.segmenter.name  # "classical" when yolo fell back for lack of weights
         self.smooth = smooth
         self.cfg = cfg or ExtractConfig()
         self.needle, self.shadow = _Track(), _Track()
@@ -72,6 +80,11 @@ class ImagePerception:
         self.last_frame: MicroscopeFrame | None = None
         self.last_masks: dict[str, np.ndarray] | None = None  # the segmenter's, for the dashboard
         self.free_needle_line: Line2D | None = None  # this frame's, unsmoothed and unconstrained
+
+    @property
+    def reused(self) -> bool:
+        """Whether the last frame's segmentation was kept from a frame identical to it."""
+        return isinstance(self.segmenter, MemoSegmenter) and self.segmenter.reused
 
     def reset(self) -> None:
         self.needle.reset()

@@ -11,14 +11,17 @@ from app.perception.oracle import oracle_features
 from app.perception.trocar import TrocarEstimator
 from app.sim.state import SimState
 
-PERCEPTIONS = ("oracle", "classical", "yolo")
+# The image kind that segments with the renderer's own masks (the ceiling of any segmentation model).
+MASKS_KIND = "oracle-masks"
+PERCEPTIONS = ("oracle", "classical", "yolo", MASKS_KIND)
 
 
 class Perceiver:
     """Turns simulator states (through images, for image-based kinds) into :class:`Features`.
 
     ``classical`` and ``yolo`` render every frame and segment it (:mod:`app.perception.image_pipeline`);
-    ``weights`` picks the YOLO model (default: the shipped one; without any, classical is used).
+    ``oracle-masks`` renders it too but takes the renderer's masks for the segmentation, so that
+    only the masks → features step and the controller stand between it and ``oracle``; ``weights`` picks the YOLO model (default: the shipped one; without any, classical is used).
     """
 
     def __init__(self, kind: str = "oracle", weights: str | None = None) -> None:

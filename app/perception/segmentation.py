@@ -57,7 +57,12 @@ class OracleSegmenter:
     """The renderer's own masks: an upper bound for the mask → feature step."""
 
     name = "oracle"
-    gap_excess_px = 0.0
+    # Its masks are the truth, but the features taken from them are not: the shadow's tip, fitted to
+    # an end cap half covered by the needle, reads long too. p95 of the near-retina gap excess with
+    # the shadow tip in view: 4.06 px (n 358, median -1.17; `eyels feat-eval --n 1000 --seed 9003
+    # --phase near_shadow --segmenter oracle`). Declared like any segmenter's, for the
+    # ``oracle-masks`` perception's closed loop.
+    gap_excess_px = 4.1
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         if truth is None:

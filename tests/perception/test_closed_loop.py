@@ -9,7 +9,9 @@ from app.control.overlap import DARK_TIP_SHARE
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
 from app.eval.session import Session
+from app.perception.oracle import oracle_features
 from app.perception.pipeline import PERCEPTIONS, Perceiver
+from app.perception.segmentation import OracleSegmenter
 from app.sim import reset
 
 MAX_STEPS = 700
@@ -30,7 +32,7 @@ def _yolo_run(seed: int) -> Session:
 
 
 def test_image_kinds_are_offered() -> None:
-    assert {"oracle", "classical", "yolo"} <= set(PERCEPTIONS)
+    assert {"oracle", "classical", "yolo", "oracle-masks"} <= set(PERCEPTIONS)
     with pytest.raises(ValueError, match="allowed"):
         Perceiver("sonar")
 
@@ -44,6 +46,20 @@ def test_classical_perceiver_sees_what_the_oracle_sees() -> None:
     assert f.needle_visible and g.needle_visible
     assert np.linalg.norm(f.needle_tip_px - g.needle_tip_px) < 5.0
     assert np.allclose(f.target_px, g.target_px)  # operator-marked static points
+
+
+def test_oracle_masks_perceiver_takes_features_from_the_renderers_masks() -> None:
+    # The ceiling of any segmentation model: the frame is rendered and its features are taken from
+    # masks as for classical and yolo, but the masks are the renderer's own.
+    state = reset(scenario_for(episode_seeds(0, 1)[0]))
+    p = Perceiver("oracle-masks")
+    f, g = p.perceive(state), oracle_features(state)
+    frame = p.image.last_frame
+    for name in ("needle", "needle_shadow"):
+        assert np.array_equal(p.image.last_masks[name], frame.masks[name])
+    assert not p.image.reused  # truth masks are never taken from another frame's
+    assert f.gap_excess_px == OracleSegmenter.gap_excess_px > 0.0  # the features' own excess, declared
+    assert f.needle_visible and np.linalg.norm(f.needle_tip_px - g.needle_tip_px) < 2.0
 
 
 # yolo: the two seeds whose episodes once touched the retina: 1826701614 (the light probe's tip was
@@ -69,9 +85,9 @@ def _landed_close(s: Session, oracle: Session) -> bool:
     return bool(xy_ok and abs(d[2]) < 1.5 * abs(d_oracle[2]) + 0.2)
 
 
-@pytest.mark.parametrize("perception", ["classical", "yolo"])
+@pytest.mark.parametrize("perception", ["classical", "yolo", "oracle-masks"])
 def test_closed_loop_on_images_never_touches_the_retina(perception: str) -> None:
-    seeds = episode_seeds(0, 2) if perception == "classical" else YOLO_SEEDS
+    seeds = YOLO_SEEDS if perception == "yolo" else episode_seeds(0, 2)
     landed = 0
     for seed in seeds:
         oracle = _run(seed, "oracle")

@@ -49,8 +49,9 @@ def test_gap_excess_near_the_retina_is_measured_and_covered() -> None:
     truth = oracle.gap_summary(oracle.gap_excess_px)
     assert truth["n"] >= 30 and abs(truth["median_px"]) < 1.5
     seen = classical.gap_summary(classical.gap_excess_px)
-    assert seen["n"] >= 30 and np.percentile(classical.gap_excess_px, 90) <= ClassicalSegmenter.gap_excess_px
-    assert OracleSegmenter.gap_excess_px == 0.0
+    for evaluator, declared in ((oracle, OracleSegmenter.gap_excess_px), (classical, ClassicalSegmenter.gap_excess_px)):
+        assert np.percentile(evaluator.gap_excess_px, 90) <= declared
+    assert seen["n"] >= 30
     # Where the needle's line and its shadow's cross, its axis meets the retina: with true masks the
     # insertion left to it reads to a few tenths of a mm (the shadow's line, fitted to a mask cut
     # short near the tip, sets the spread: 0.13 mm median, 0.49 mm p90 here).
