@@ -32,6 +32,10 @@ from app.perception.target_shadow import apart_from_target_shadow
 from app.perception.window import depth_in_hull_px, rim_span_share, window_hull
 from app.sim.observe import KeyPoint
 
+# The shadow's axis crosses the light ray at no shallower angle than this (sine) to place the tip
+# there: nearer parallel, a px of error across the axis moves the crossing by more than two.
+MIN_AXIS_SIN = 0.5
+
 
 @dataclass(frozen=True)
 class ExtractConfig:
@@ -61,6 +65,7 @@ class ExtractConfig:
     # ... nor one this far on the light's side of the needle tip (classical read shaft shadows
     # 270-325 px behind the tip as tips, which the ray then put on the needle tip: gap 0, safety)
     max_behind_px: float = 12.0
+    shadow_axis_tip: bool = True  # the shadow tip where the shadow's axis crosses the light ray (on_light_ray)
     check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip
     target_shadow_apart: bool = True  # a floating target's shadow cut out of the needle's (target_shadow)
     target_rim_apart: bool = True  # a retinal target's dark rim cut out of the needle's shadow (target_rim)
@@ -115,11 +120,15 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
         contour = largest_blob(shadow_mask)
         hull = None if contour is None else frame_window_hull(seg, image)
         rim = None if hull is None else (hull, cfg.rim_px)
+        full_res = (seg.mask_step_px or np.inf) <= 1.0
         shadow = None if contour is None else feature_from_contour(
             contour, shadow_mask.shape, hint, cfg.shadow_limits, seg.confidence["needle_shadow"],
             cfg.shadow_tip_window_px, cfg.shadow_end_offset, occluder, cfg.shadow_window_widths,
-            cap_fit=cfg.shadow_cap_fit and (seg.mask_step_px or np.inf) <= 1.0,
-            tip_ray=light_ray(needle, light_tip_px), window_rim=rim)
+            cap_fit=cfg.shadow_cap_fit and full_res, tip_ray=light_ray(needle, light_tip_px), window_rim=rim)
+        if shadow is not None and not (cfg.shadow_axis_tip and full_res):
+            # Like the cap, the axis just behind the end is read from full-resolution masks only (the
+            # classical thresholds' upscaled ends put its crossing up to 9 px long at p95, near the retina).
+            shadow = replace(shadow, axis=None)
         if shadow is not None and rim is not None and cut_along_rim(contour, shadow, rim, cfg.max_rim_span):
             shadow = None
         if shadow is not None and image is not None and cfg.check_light_beyond:
@@ -231,7 +240,7 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
         shadow_tip = None  # an end in plain view that is no round cap: cut by the light's cone, not the tip
     if shadow_tip is not None and needle is not None:
         shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px, pull_px,
-                                  cfg.max_behind_px)
+                                  cfg.max_behind_px, shadow.axis, 0.5 * shadow.width_px)
     maybe_hidden = False
     if shadow_tip is not None and needle is not None:
         # Read that much shorter, the tip's shadow may lie under the needle, out of sight: then the
@@ -278,13 +287,21 @@ def needle_cover_px(needle: MaskFeature, light_tip_px: np.ndarray) -> float:
 
 
 def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip_px: np.ndarray,
-                 max_offset_px: float, pull_px: float = 0.0, max_behind_px: float = np.inf) -> np.ndarray | None:
+                 max_offset_px: float, pull_px: float = 0.0, max_behind_px: float = np.inf,
+                 axis: Line2D | None = None, max_shift_px: float = 0.0) -> np.ndarray | None:
     """The shadow tip moved onto the image ray light tip → needle tip, where it must lie.
 
     The shadow of the tip is on the 3D ray from the light through the tip, and a ray stays a ray
     in the image (the paper's prior for the target and its shadow). A mask estimate off the ray
     by more than ``max_offset_px``, or more than ``max_behind_px`` on the light's side of the tip,
     is not the needle's shadow (None); one nearer behind it is taken as at the tip (met).
+
+    The shadow's ``axis`` (the centre line just behind its end) is the cast of the needle's axis, so
+    it crosses the ray at the tip's shadow too, with no end cap needed: where the needle covers half
+    the cap (near the retina) the cap's fit reads long. Where the axis crosses at a clear angle and
+    within ``max_shift_px`` of the estimate, the nearer of the two is the tip: near the retina, with
+    YOLO's masks, the gap then reads p95 3.1 px long instead of 6.8, and a tip hidden under the
+    needle is read no farther than before (the safe side).
     """
     ray = np.asarray(needle_tip_px, float) - np.asarray(light_tip_px, float)
     n = float(np.hypot(*ray))
@@ -295,6 +312,11 @@ def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip
     along = float(rel @ u)
     if abs(float(rel[0] * u[1] - rel[1] * u[0])) > max_offset_px or along < -max_behind_px:
         return None
+    if axis is not None:
+        crossing, sin = Line2D(np.asarray(needle_tip_px, float), u).intersect(axis)
+        if crossing is not None and abs(sin) >= MIN_AXIS_SIN:
+            at = float((crossing - needle_tip_px) @ u)
+            along = min(at, along) if abs(at - along) <= max_shift_px else along
     return needle_tip_px + max(along - pull_px, 0.0) * u  # beyond the tip, never on the light's side
 
 

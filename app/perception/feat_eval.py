@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from app.control.config import ControllerConfig
 from app.geometry.shadow import ray_sphere_far
 from app.perception.extract import ExtractConfig, features_from_segmentation, line_angle_deg
 from app.perception.features import Features
@@ -24,6 +25,7 @@ from app.perception.oracle import oracle_features
 from app.perception.segmentation import Segmenter
 from app.sim.state import SimState
 
+SAFETY_REACH_PX = ControllerConfig().sigma_app_px  # a gap read within this, the paper's safety rule backs off
 NEAR_GAP_PX = 40.0  # a true tip–shadow gap this small: the last ~1.5 mm, where the retina guard acts
 MIN_CROSSING_SIN = 0.3  # lines crossing at a shallower angle put their crossing anywhere
 
@@ -73,6 +75,9 @@ class FeatureEvaluator:
         self.hidden_gap_excess_px: list[float] = []  # ... with the shadow tip under the needle
         # Features.needle_shadow_maybe_hidden over the same frames, shadow tip in view / hidden
         self.flagged: dict[bool, list[bool]] = {True: [], False: []}
+        # Hidden shadow tips reported unflagged and farther than the safety rule's reach: the ones
+        # the paper's rules would let the needle descend on (the flag's misses that matter).
+        self.hidden_unflagged_far = 0
         self.axis_meet_err_mm: list[float] = []  # insertion left to the retina: from the lines − true
 
     def add(self, smp: HeldOut) -> None:
@@ -122,6 +127,8 @@ class FeatureEvaluator:
             excess = float(np.linalg.norm(tips[0] - tips[1])) - true_px
             (self.gap_excess_px if shadow_in_image else self.hidden_gap_excess_px).append(excess)
             self.flagged[shadow_in_image].append(f.needle_shadow_maybe_hidden)
+            if not shadow_in_image and not f.needle_shadow_maybe_hidden:
+                self.hidden_unflagged_far += excess + true_px > SAFETY_REACH_PX
 
     def _add_axis_meet(self, f: Features, state: SimState) -> None:
         """The insertion left until the needle's axis meets the retina, read from where its line and
@@ -158,9 +165,11 @@ class FeatureEvaluator:
                                ("hidden", self.hidden_gap_excess_px, self.flagged[False])):
             g = self.gap_summary(a)
             share = f"{np.mean(flags):.3f}" if flags else "-"
+            far = (f"; unflagged and read beyond σ_app ({SAFETY_REACH_PX:.0f} px) {self.hidden_unflagged_far}"
+                   if what == "hidden" else "")
             rows.append(f"gap excess, shadow tip {what} (measured − true, true gap ≤ {NEAR_GAP_PX:.0f} px): "
                         f"n {int(g['n'])}, median {g['median_px']:.2f}, p95 {g['p95_px']:.2f}, "
-                        f"p99 {g['p99_px']:.2f}, max {g['max_px']:.2f} px; flagged 'may be under the needle' {share}")
+                        f"p99 {g['p99_px']:.2f}, max {g['max_px']:.2f} px; flagged 'may be under the needle' {share}{far}")
         e = self.axis_meet_err_mm
         if e:
             rows.append(f"insertion left to the retina from the lines' crossing (read − true, |sin| ≥ {MIN_CROSSING_SIN:g}): "

@@ -42,6 +42,9 @@ class MaskFeature:
     free_line: Line2D | None = None  # before a constraint through the trocar (None: unconstrained)
     cap_seen: bool | None = None  # the end is a round cap (None: not looked for)
     end_occluded: float = 0.0  # share of the end's outline bordering an occluder
+    # The centre line fitted over the short stretch just behind the end (shadows, with window
+    # widths): the shadow of the needle's axis near its tip, which passes through the tip's shadow.
+    axis: Line2D | None = None
 
 
 def blobs(mask: np.ndarray, max_blobs: int = 4, min_area_px: float = 0.0) -> list[np.ndarray]:
@@ -273,6 +276,7 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
         v = np.clip(np.round(contour[:, 1]).astype(int), 0, h - 1)
         occluded = occluder[v, u]
     refined = _midline(contour, tip, direction, window, occluded)
+    axis = None
     if refined is not None and window_widths is not None:
         # Second passes over stretches proportional to the blob's width near the tip (a shadow's
         # size scales with its magnification, so this is a fixed stretch of shaft): a longer one
@@ -283,6 +287,7 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
         refined = for_tip or refined
         if for_dir is not None:
             refined = (refined[0], for_dir[1], refined[2])
+            axis = Line2D(for_dir[0], for_dir[1])
     # Without clean cross-sections (an occluder along one edge) the whole-blob line and mean
     # width stand in: the end cap may still be in plain view.
     end_px, direction, half_width = refined if refined is not None else (tip, direction, 0.5 * width)
@@ -299,4 +304,4 @@ def feature_from_contour(contour: np.ndarray, shape_hw: tuple[int, ...], back_hi
     if cap is not None:
         tip = cap
     return MaskFeature(tip, Line2D(tip, direction), back, length, width, conf,
-                       cap_seen=None if not cap_fit else cap is not None, end_occluded=cut)
+                       cap_seen=None if not cap_fit else cap is not None, end_occluded=cut, axis=axis)

@@ -57,12 +57,11 @@ class OracleSegmenter:
     """The renderer's own masks: an upper bound for the mask → feature step."""
 
     name = "oracle"
-    # Its masks are the truth, but the features taken from them are not: the shadow's tip, fitted to
-    # an end cap half covered by the needle, reads long too. p95 of the near-retina gap excess with
-    # the shadow tip in view: 4.06 px (n 358, median -1.17; `eyels feat-eval --n 1000 --seed 9003
-    # --phase near_shadow --segmenter oracle`). Declared like any segmenter's, for the
-    # ``oracle-masks`` perception's closed loop.
-    gap_excess_px = 4.1
+    # Its masks are the truth, but the features taken from them are not. `eyels feat-eval --n 1000
+    # --seed 9003 --phase near_shadow --segmenter oracle`: in view, p95 1.79 px (n 358, median -1.17);
+    # hidden under the needle, 10 of 525 reported tips read unflagged beyond σ_app at 4.0 px (14 at 3.0),
+    # so 4.0, by the rule of YoloSegmenter.gap_excess_px. For the ``oracle-masks`` perception's loop.
+    gap_excess_px = 4.0
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
         if truth is None:

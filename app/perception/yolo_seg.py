@@ -27,11 +27,13 @@ def _device() -> str:
 
 class YoloSegmenter:
     name = "yolo"
-    # p95 of the near-retina gap excess with the shadow tip in view, shipped weights: 7.28 px (n 212;
-    # `eyels feat-eval --n 600 --seed 9003 --phase near_shadow --segmenter yolo`, with the shadow
-    # mask opened, app.perception.refine; 7.02 px before). Other weights need their own figure
-    # (models/README.md).
-    gap_excess_px = 7.3
+    # Shipped weights, `eyels feat-eval --n 600 --seed 9003 --phase near_shadow --segmenter yolo`: the
+    # near-retina gap excess with the shadow tip in view reads p95 3.12 px (n 212, median -1.67), but a
+    # shadow tip hidden under the needle needs more: at 6.0 px, 7 of the 314 reported read unflagged
+    # beyond σ_app (9 at 5.5 px; 8 at 7.3 px with the tip estimate before the shadow's axis,
+    # app.perception.extract.on_light_ray, whose in-view p95 was 7.28 px). The figure is the larger of
+    # the two (models/README.md); other weights need their own.
+    gap_excess_px = 6.0
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
                  threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True) -> None:

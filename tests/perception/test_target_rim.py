@@ -97,9 +97,10 @@ def test_features_read_the_shadows_own_end_at_a_retinal_target_only() -> None:
     bent = _features("retinal", replace(ExtractConfig(), target_rim_apart=False))
     assert own is not None and retinal.needle_shadow_tip_px is not None and bent.needle_shadow_tip_px is not None
     assert np.linalg.norm(retinal.needle_shadow_tip_px - own) <= 4.0
-    # The bent end reads nearer the needle tip: a gap shorter than it is.
+    # The bent end reads nearer the needle tip: a gap shorter than it is (6 px here, where the shadow's
+    # axis crossing the light ray places the tip; 10+ px with the end cap's fit alone).
     tip = retinal.needle_tip_px
-    assert np.linalg.norm(bent.needle_shadow_tip_px - tip) < np.linalg.norm(own - tip) - 10
+    assert np.linalg.norm(bent.needle_shadow_tip_px - tip) < np.linalg.norm(own - tip) - 5
     # A floating target is a body above the retina, drawn with no rim: its mask is not opened.
     floating = _features("floating", replace(ExtractConfig(), target_shadow_apart=False))
     assert np.allclose(floating.needle_shadow_tip_px, bent.needle_shadow_tip_px)
