@@ -45,8 +45,9 @@ from app.sim.state import NeedleCommand
 
 # Gap px per mm of tip height, above what the light geometry gives (the light is placed at an
 # incidence tan ≤ 0.45 at the target, app.sim.sampling; 19–30 px/mm seen near the retina). At a true
-# gain k it leaves 14 − 0.35·k px at the floor for a gap that image perception reads too long
-# (Features.gap_excess_px): classical's 3.0 always fits, YOLO's 7.3 only at the flattest lights.
+# gain k it leaves 14 − 0.35·k px at the floor for a gap that image perception reads too long in view:
+# classical's and YOLO's (p95 2.5 and 3.1 px, `eyels feat-eval --phase near_shadow`) fit at every gain
+# seen. (Features.gap_excess_px, what they declare, is larger: it also covers tips under the needle.)
 PRIOR_K_PX_PER_MM = 40.0
 MAX_EXCESS_FOR_GAIN_PX = 1.0  # a perception's gap excess (px) above which no measured gain is used
 MARGIN_MM = 0.03  # kept between the needle's surface and the retina by the guard alone
