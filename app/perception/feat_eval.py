@@ -124,11 +124,11 @@ class FeatureEvaluator:
             return
         true_px = float(np.linalg.norm(tips[2] - tips[3]))
         if true_px <= NEAR_GAP_PX:
-            excess = float(np.linalg.norm(tips[0] - tips[1])) - true_px
-            (self.gap_excess_px if shadow_in_image else self.hidden_gap_excess_px).append(excess)
+            read_px = float(np.linalg.norm(tips[0] - tips[1]))
+            (self.gap_excess_px if shadow_in_image else self.hidden_gap_excess_px).append(read_px - true_px)
             self.flagged[shadow_in_image].append(f.needle_shadow_maybe_hidden)
             if not shadow_in_image and not f.needle_shadow_maybe_hidden:
-                self.hidden_unflagged_far += excess + true_px > SAFETY_REACH_PX
+                self.hidden_unflagged_far += read_px > SAFETY_REACH_PX
 
     def _add_axis_meet(self, f: Features, state: SimState) -> None:
         """The insertion left until the needle's axis meets the retina, read from where its line and

@@ -21,7 +21,8 @@ class Perceiver:
 
     ``classical`` and ``yolo`` render every frame and segment it (:mod:`app.perception.image_pipeline`);
     ``oracle-masks`` renders it too but takes the renderer's masks for the segmentation, so that
-    only the masks → features step and the controller stand between it and ``oracle``; ``weights`` picks the YOLO model (default: the shipped one; without any, classical is used).
+    only the masks → features step and the controller stand between it and ``oracle``. ``weights``
+    picks the YOLO model (default: the shipped one; without any, classical is used).
     """
 
     def __init__(self, kind: str = "oracle", weights: str | None = None) -> None:
