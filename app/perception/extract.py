@@ -35,6 +35,11 @@ from app.sim.observe import KeyPoint
 # The shadow's axis crosses the light ray at no shallower angle than this (sine) to place the tip
 # there: nearer parallel, a px of error across the axis moves the crossing by more than two.
 MIN_AXIS_SIN = 0.5
+# A shadow tip read by both its end and the axis crossing, the two within AXIS_AGREE_PX of each other
+# and both AXIS_CLEAR_PX or more beyond the needle's cover, is in view: no tip lies under the needle
+# (`eyels feat-eval --phase near_shadow`: YOLO's hidden tips never read so; see tip_clear_of_cover).
+AXIS_AGREE_PX = 8.0
+AXIS_CLEAR_PX = 3.0
 
 
 @dataclass(frozen=True)
@@ -238,6 +243,7 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
     shadow_tip = None if shadow is None else shadow.tip_px
     if shadow is not None and shadow.cap_seen is False and shadow.end_occluded < cfg.cut_end_share:
         shadow_tip = None  # an end in plain view that is no round cap: cut by the light's cone, not the tip
+    end_px = shadow_tip
     if shadow_tip is not None and needle is not None:
         shadow_tip = on_light_ray(shadow_tip, kps["light_tip"].px, needle.tip_px, cfg.max_ray_offset_px, pull_px,
                                   cfg.max_behind_px, shadow.axis, 0.5 * shadow.width_px)
@@ -247,7 +253,9 @@ def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mappin
         # end seen is where the shaft's shadow comes out from under the needle, and the true gap is
         # shorter (measured with YOLO near the retina: 18-21 px read where it was 5-9 px).
         gap_px = float(np.hypot(*(shadow_tip - needle.tip_px)))
-        maybe_hidden = gap_px - gap_excess_px <= needle_cover_px(needle, kps["light_tip"].px)
+        cover_px = needle_cover_px(needle, kps["light_tip"].px)
+        maybe_hidden = (gap_px - gap_excess_px <= cover_px
+                        and not tip_clear_of_cover(end_px, kps["light_tip"].px, needle.tip_px, shadow.axis, cover_px))
     if shadow_tip is None:
         shadow = None
     ts = kps["target_shadow"]
@@ -303,21 +311,55 @@ def on_light_ray(shadow_tip_px: np.ndarray, light_tip_px: np.ndarray, needle_tip
     YOLO's masks, the gap then reads p95 3.1 px long instead of 6.8, and a tip hidden under the
     needle is read no farther than before (the safe side).
     """
-    ray = np.asarray(needle_tip_px, float) - np.asarray(light_tip_px, float)
-    n = float(np.hypot(*ray))
-    if n < 1e-6:
+    u = _ray_direction(light_tip_px, needle_tip_px)
+    if u is None:
         return shadow_tip_px
-    u = ray / n
     rel = np.asarray(shadow_tip_px, float) - needle_tip_px
     along = float(rel @ u)
     if abs(float(rel[0] * u[1] - rel[1] * u[0])) > max_offset_px or along < -max_behind_px:
         return None
-    if axis is not None:
-        crossing, sin = Line2D(np.asarray(needle_tip_px, float), u).intersect(axis)
-        if crossing is not None and abs(sin) >= MIN_AXIS_SIN:
-            at = float((crossing - needle_tip_px) @ u)
-            along = min(at, along) if abs(at - along) <= max_shift_px else along
+    at = _axis_crossing_px(needle_tip_px, u, axis)
+    if at is not None and abs(at - along) <= max_shift_px:
+        along = min(at, along)
     return needle_tip_px + max(along - pull_px, 0.0) * u  # beyond the tip, never on the light's side
+
+
+def tip_clear_of_cover(end_px: np.ndarray, light_tip_px: np.ndarray, needle_tip_px: np.ndarray,
+                       axis: Line2D | None, cover_px: float) -> bool:
+    """The shadow's end (``end_px``, off the ray) and its axis crossing both put the tip's shadow
+    ``AXIS_CLEAR_PX`` or more beyond the needle's cover (``cover_px`` along the light ray) and agree
+    within ``AXIS_AGREE_PX``: it is in view, not under the needle.
+
+    Where the tip is under the needle, the end seen is where the shaft's shadow comes out from under
+    it, while the axis still crosses the ray at the hidden tip's shadow, inside the cover: the two
+    part. Measured near the retina (``eyels feat-eval --phase near_shadow``): with YOLO's masks this
+    clears 41 of the 135 in-view tips the gap alone flags and no hidden tip read beyond σ_app;
+    with true masks 19 of 212, and again none.
+    """
+    u = _ray_direction(light_tip_px, needle_tip_px)
+    at = None if u is None else _axis_crossing_px(needle_tip_px, u, axis)
+    if at is None:
+        return False
+    along = float((np.asarray(end_px, float) - needle_tip_px) @ u)
+    return min(at, along) >= cover_px + AXIS_CLEAR_PX and abs(at - along) <= AXIS_AGREE_PX
+
+
+def _ray_direction(light_tip_px: np.ndarray, needle_tip_px: np.ndarray) -> np.ndarray | None:
+    """Unit direction of the image ray light tip → needle tip (None where the two coincide)."""
+    ray = np.asarray(needle_tip_px, float) - np.asarray(light_tip_px, float)
+    n = float(np.hypot(*ray))
+    return None if n < 1e-6 else ray / n
+
+
+def _axis_crossing_px(needle_tip_px: np.ndarray, u: np.ndarray, axis: Line2D | None) -> float | None:
+    """How far beyond the needle tip (px, along the ray ``u``) the shadow's axis crosses the light
+    ray; None without an axis or where it crosses at a sine below ``MIN_AXIS_SIN``."""
+    if axis is None:
+        return None
+    crossing, sin = Line2D(np.asarray(needle_tip_px, float), u).intersect(axis)
+    if crossing is None or abs(sin) < MIN_AXIS_SIN:
+        return None
+    return float((crossing - needle_tip_px) @ u)
 
 
 line_angle_deg = angle_deg  # the name feat-eval and the tests use

@@ -34,9 +34,9 @@ def _light_for(ray: np.ndarray) -> np.ndarray:
     return TIP - 200.0 * np.asarray(ray, float) / np.linalg.norm(ray)
 
 
-def _shadow(tip_px: np.ndarray) -> MaskFeature:
+def _shadow(tip_px: np.ndarray, axis: Line2D | None = None) -> MaskFeature:
     d = np.array([1.0, 0.0])
-    return MaskFeature(tip_px, Line2D(tip_px, d), tip_px - 200 * d, 200.0, 40.0, 0.9)
+    return MaskFeature(tip_px, Line2D(tip_px, d), tip_px - 200 * d, 200.0, 40.0, 0.9, axis=axis)
 
 
 def _kps(light_px: np.ndarray) -> dict[str, KeyPoint]:
@@ -67,6 +67,26 @@ def test_a_shadow_tip_that_may_be_under_the_needle_is_flagged() -> None:
         # What was seen is still reported: the landing rule may use it, the safety rule may not.
         assert f.shadow_visible and np.hypot(*(f.needle_shadow_tip_px - TIP)) == pytest.approx(gap_px, abs=1e-6)
     assert not assemble(_needle(), None, _kps(light), "retinal", gap_excess_px=7.0).needle_shadow_maybe_hidden
+
+
+@pytest.mark.parametrize(("crossing_px", "gap_px", "maybe_hidden"), [
+    (None, 35.0, True),  # no axis: the gap alone (35 − 7 px of excess within the 30-px cover)
+    (34.0, 34.0, False),  # end and crossing agree, both 3 px or more beyond the cover: in view
+    (32.0, 32.0, True),  # they agree, but the crossing is within 3 px of the cover
+    (20.0, 20.0, True),  # the crossing under the needle (a hidden tip's): nearer, so the tip read there
+    (44.0, 35.0, True),  # the crossing 9 px beyond the end: the two reads part
+])
+def test_a_tip_whose_end_and_axis_agree_beyond_the_cover_is_not_flagged(crossing_px, gap_px, maybe_hidden) -> None:
+    """Both the shadow's end and where its axis crosses the light ray say where the tip's shadow is;
+    under the needle the end seen is where the shaft's shadow comes out, and the two part."""
+    ray = np.array([-np.cos(np.radians(30)), np.sin(np.radians(30))])  # the needle covers 30 px of it
+    axis = None
+    if crossing_px is not None:  # the shadow's axis, crossing the ray at 60°
+        a = np.arctan2(ray[1], ray[0]) + np.radians(60)
+        axis = Line2D(TIP + crossing_px * ray, np.array([np.cos(a), np.sin(a)]))
+    f = assemble(_needle(), _shadow(TIP + 35.0 * ray, axis), _kps(_light_for(ray)), "retinal", gap_excess_px=7.0)
+    assert np.hypot(*(f.needle_shadow_tip_px - TIP)) == pytest.approx(gap_px, abs=1e-6)
+    assert f.needle_shadow_maybe_hidden is maybe_hidden
 
 
 def test_a_shadow_tip_behind_the_needle_tip_is_no_tip() -> None:

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from app.errors import UserError
+from app.perception import extract
 from app.perception.classical import ClassicalSegmenter
 from app.perception.feat_eval import FeatureEvaluator
 from app.perception.heldout import heldout_frames
@@ -58,6 +59,22 @@ def test_gap_excess_near_the_retina_is_measured_and_covered() -> None:
     err = np.abs(oracle.axis_meet_err_mm)
     assert len(err) >= 30 and np.median(err) < 0.25
     assert "lines' crossing" in oracle.report()
+
+
+def test_the_axis_clears_tips_in_view_not_hidden_ones(monkeypatch) -> None:
+    """Where the shadow's axis crosses the light ray and its end agree beyond the needle's cover, the
+    tip is in view: with true masks near the retina that clears tips in view the gap alone flags,
+    and no hidden one."""
+    frames = list(heldout_frames(150, 4243, phase="near_shadow"))
+    with_axis = FeatureEvaluator(OracleSegmenter())
+    for smp in frames:
+        with_axis.add(smp)
+    monkeypatch.setattr(extract, "tip_clear_of_cover", lambda *a: False)
+    gap_alone = FeatureEvaluator(OracleSegmenter())
+    for smp in frames:
+        gap_alone.add(smp)
+    assert sum(with_axis.flagged[True]) < sum(gap_alone.flagged[True])
+    assert sum(with_axis.flagged[False]) == sum(gap_alone.flagged[False]) > 0.9 * len(gap_alone.flagged[False])
 
 
 def test_unknown_phase_is_refused() -> None:
