@@ -74,7 +74,8 @@ class Features:
     gap_excess_px: float = 0.0
     # The shadow tip seen is so near the needle tip (allowing for gap_excess_px) that the tip's own
     # shadow may lie under the needle, out of sight: the end seen may be where the shaft's shadow
-    # comes out from under the needle, and the true gap anything down to 0.
+    # comes out from under the needle, and the true gap anything down to 0. Not set where the
+    # shadow's end and its axis agree the tip is clear of the needle (extract.tip_clear_of_cover).
     needle_shadow_maybe_hidden: bool = False
     # The retina's brightness where the tip's shadow must fall, as a share of the light spot's
     # (app.perception.lit); None where not measured (ground truth sees every shadow that is lit).
