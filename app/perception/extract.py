@@ -177,9 +177,8 @@ def light_ray(needle: MaskFeature | None, light_tip_px: np.ndarray | None) -> tu
     """The half-line the needle tip's shadow lies on: from the tip, away from the light tip."""
     if needle is None or light_tip_px is None:
         return None
-    d = needle.tip_px - np.asarray(light_tip_px, float)
-    n = float(np.hypot(*d))
-    return None if n < 1.0 else (needle.tip_px, d / n)
+    u = _ray_direction(light_tip_px, needle.tip_px, min_px=1.0)
+    return None if u is None else (needle.tip_px, u)
 
 
 def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
@@ -344,11 +343,11 @@ def tip_clear_of_cover(end_px: np.ndarray, light_tip_px: np.ndarray, needle_tip_
     return min(at, along) >= cover_px + AXIS_CLEAR_PX and abs(at - along) <= AXIS_AGREE_PX
 
 
-def _ray_direction(light_tip_px: np.ndarray, needle_tip_px: np.ndarray) -> np.ndarray | None:
-    """Unit direction of the image ray light tip → needle tip (None where the two coincide)."""
+def _ray_direction(light_tip_px: np.ndarray, needle_tip_px: np.ndarray, min_px: float = 1e-6) -> np.ndarray | None:
+    """Unit direction of the image ray light tip → needle tip (None where they are nearer than ``min_px``)."""
     ray = np.asarray(needle_tip_px, float) - np.asarray(light_tip_px, float)
     n = float(np.hypot(*ray))
-    return None if n < 1e-6 else ray / n
+    return None if n < min_px else ray / n
 
 
 def _axis_crossing_px(needle_tip_px: np.ndarray, u: np.ndarray, axis: Line2D | None) -> float | None:
