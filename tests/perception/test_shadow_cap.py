@@ -38,10 +38,16 @@ def test_tips_and_lines_from_oracle_masks() -> None:
     assert np.isfinite(shadow["tip_p95_px"])
 
 
-def test_gap_excess_near_the_retina_is_measured_and_covered() -> None:
+@pytest.fixture(scope="module")
+def near_frames():
+    """150 held-out renders with the needle placed just above the retina (rendered once per module)."""
+    return list(heldout_frames(150, 4243, phase="near_shadow"))
+
+
+def test_gap_excess_near_the_retina_is_measured_and_covered(near_frames) -> None:
     # The retina guard and eyels+ go by a segmenter's declared gap excess; it must cover what the
     # segmenter really does near the retina (most of the time: the figure is a p95).
-    frames = list(heldout_frames(150, 4243, phase="near_shadow"))
+    frames = near_frames
     assert sum(smp.phase == "near_shadow" for smp in frames) >= 140
     oracle, classical = FeatureEvaluator(OracleSegmenter()), FeatureEvaluator(ClassicalSegmenter())
     for smp in frames:
@@ -61,11 +67,11 @@ def test_gap_excess_near_the_retina_is_measured_and_covered() -> None:
     assert "lines' crossing" in oracle.report()
 
 
-def test_the_axis_clears_tips_in_view_not_hidden_ones(monkeypatch) -> None:
+def test_the_axis_clears_tips_in_view_not_hidden_ones(near_frames, monkeypatch) -> None:
     """Where the shadow's axis crosses the light ray and its end agree beyond the needle's cover, the
     tip is in view: with true masks near the retina that clears tips in view the gap alone flags,
     and no hidden one."""
-    frames = list(heldout_frames(150, 4243, phase="near_shadow"))
+    frames = near_frames
     with_axis = FeatureEvaluator(OracleSegmenter())
     for smp in frames:
         with_axis.add(smp)
