@@ -13,6 +13,15 @@ import numpy as np  # noqa: E402
 KINDS = ("floating", "retinal")
 
 
+def _legend(ax, nothing: str) -> None:
+    """The panel's legend, or ``nothing`` written across it where no series was drawn (a batch
+    with no landed episode of a type): an empty panel says so, and matplotlib has nothing to warn of."""
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
+    else:
+        ax.text(0.5, 0.5, nothing, ha="center", va="center", transform=ax.transAxes)
+
+
 def depth_error_figure(records: list[dict], path: Path) -> None:
     """Histograms of tip z − target z and tip height above the retina, per type and controller."""
     controllers = sorted({r["controller"] for r in records})
@@ -26,7 +35,7 @@ def depth_error_figure(records: list[dict], path: Path) -> None:
                     ax.hist(v, bins=40, histtype="step", linestyle=style, label=f"{c}: {label}")
         ax.axvline(0.0, color="k", linewidth=0.8)
         ax.set(title=f"depth error, {kind} targets", xlabel="z error (mm)", ylabel="episodes")
-        ax.legend(fontsize=8)
+        _legend(ax, "no landed episodes")
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -49,7 +58,7 @@ def xy_error_figure(records: list[dict], path: Path) -> None:
             ax.set(title=f"needle error ({kind})", xlabel="x (mm)", ylabel="y (mm)", aspect="equal")
         else:
             ax.set(title=f"shadow error ({kind})", xlabel="|shadow tip − target shadow| xy (mm)", ylabel="episodes")
-        ax.legend(fontsize=8)
+        _legend(ax, "no landed episodes")
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -70,6 +79,6 @@ def z_trajectory_figure(traces: dict[str, dict], path: Path) -> None:
             ax.plot(z[:, 1], linestyle=":", color=line.get_color(), label=f"{c}: needle shadow")
             ax.axhline(t["target_z"], color=line.get_color(), linewidth=0.6, linestyle="--")
         ax.set(title=f"z trajectory ({kind} target; dashed: target z)", xlabel="step", ylabel="z (mm)")
-        ax.legend(fontsize=8)
+        _legend(ax, "no approach traced")
     fig.savefig(path, dpi=110)
     plt.close(fig)
