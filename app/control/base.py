@@ -84,16 +84,19 @@ def make_controller(name: str, config: ControllerConfig | None = None) -> Contro
     """A fresh controller by name ("paper" | "eyels+"); ValueError naming the allowed ones.
 
     Every controller comes wrapped in the retina guard (:mod:`app.control.guard`), which has the
-    last word on each command: no branch of any controller can command a motion onto the retina."""
+    last word on each command: no branch of any controller can command a motion onto the retina.
+    Around it, a floating target's shadow read as the needle's is told apart by how fast the gap
+    closes (:mod:`app.control.joined_shadow`): both the controller and the guard see that frame so."""
     cfg = config or ControllerConfig()
     from app.control.guard import RetinaGuard
+    from app.control.joined_shadow import JoinedShadow
 
     if name == "paper":
         from app.control.paper import PaperController
 
-        return RetinaGuard(PaperController(cfg), cfg)
+        return JoinedShadow(RetinaGuard(PaperController(cfg), cfg))
     if name == "eyels+":
         from app.control.eyels_plus import EyeLSPlusController
 
-        return RetinaGuard(EyeLSPlusController(cfg), cfg)
+        return JoinedShadow(RetinaGuard(EyeLSPlusController(cfg), cfg))
     raise ValueError(f"controller: unknown {name!r} (allowed: {', '.join(CONTROLLERS)})")

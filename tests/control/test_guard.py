@@ -12,6 +12,7 @@ from app.control import make_controller
 from app.control.base import Decision
 from app.control.config import ControllerConfig
 from app.control.guard import MARGIN_MM, PRIOR_K_PX_PER_MM, RetinaGuard, SafetyModel
+from app.control.joined_shadow import JoinedShadow
 from app.eval.bench import episode_seeds
 from app.eval.episode import run_episode
 from app.perception.features import Features, line_through
@@ -162,13 +163,14 @@ def test_a_gap_that_may_read_long_is_shortened_or_voids_the_measured_gain():
 def test_both_controllers_come_guarded():
     for name in ("paper", "eyels+"):
         ctl = make_controller(name)
-        assert isinstance(ctl, RetinaGuard) and ctl.name == name
+        assert isinstance(ctl, JoinedShadow) and isinstance(ctl.inner, RetinaGuard) and ctl.name == name
 
 
 @pytest.mark.parametrize("seed", episode_seeds(0, 3))
 def test_guard_leaves_clean_paper_episodes_unchanged(seed, monkeypatch):
     guarded_rec = run_episode(seed, "paper").record
-    monkeypatch.setattr(watchdog, "make_controller", lambda name, cfg=None: make_controller(name, cfg).inner)
+    monkeypatch.setattr(watchdog, "make_controller",
+                        lambda name, cfg=None: JoinedShadow(make_controller(name, cfg).inner.inner))  # no guard
     bare_rec = run_episode(seed, "paper").record
     for key in ("outcome", "steps", "final_tip_mm", "min_clearance_mm"):
         assert guarded_rec[key] == bare_rec[key], key
