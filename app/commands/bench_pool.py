@@ -19,14 +19,16 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("runs", nargs="+", metavar="DIR", help="`eyels bench` output folders, run alike on distinct seeds")
     p.add_argument("--baseline", nargs="+", metavar="DIR", help="bench folders of the baseline (the oracle) "
                    "on the same seeds: the report holds the runs against it")
-    p.add_argument("--rerun", nargs="+", metavar="DIR", help="`eyels bench --episodes` folders, run alike: each "
-                   "of their episodes replaces the pooled one of the same seed (a fix rerun where it acts)")
+    p.add_argument("--rerun", nargs="+", action="append", metavar="DIR", help="`eyels bench --episodes` folders, "
+                   "run alike: each of their episodes replaces the pooled one of the same seed (a fix rerun where "
+                   "it acts); given again, the later folders replace what the ones before left (a later fix)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     return p
 
 
 def run(args: argparse.Namespace) -> int:
-    meta, records, wall = pool([load_run(d) for d in args.runs], [load_run(d) for d in args.rerun or ()])
+    meta, records, wall = pool([load_run(d) for d in args.runs],
+                               [[load_run(d) for d in layer] for layer in args.rerun or ()])
     base = None
     if args.baseline:
         _, base, _ = pool([load_run(d) for d in args.baseline])

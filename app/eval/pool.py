@@ -71,14 +71,16 @@ def _codes(runs: Sequence[Run]) -> str:
     return ", ".join(sorted({str(r.meta.get("code") or "not recorded") for r in runs}))
 
 
-def pool(runs: list[Run], reruns: Sequence[Run] = ()) -> tuple[dict, list[dict], dict[str, float]]:
+def pool(runs: list[Run], reruns: Sequence[Sequence[Run]] = ()) -> tuple[dict, list[dict], dict[str, float]]:
     """The pooled meta, records and wall time per controller of runs made alike; refuses mixed
-    settings and repeated seeds. ``reruns`` (``eyels bench --episodes``, made alike): each of their
-    episodes replaces the pooled one of its controller and seed, which must be there."""
+    settings and repeated seeds. ``reruns``: layers of ``eyels bench --episodes`` runs, made alike;
+    each episode of a layer replaces the one of its controller and seed that the pooled runs and the
+    layers before left (a later fix, rerun where it acts), which must be there."""
     if not runs:
         raise UserError("give at least one bench folder")
     first = runs[0]
-    _check_alike(first, [*runs[1:], *reruns])
+    rerun_runs = [r for layer in reruns for r in layer]
+    _check_alike(first, [*runs[1:], *rerun_runs])
     seen: dict[tuple[str, int], Path] = {}
     records: list[dict] = []
     for r in runs:
@@ -89,14 +91,18 @@ def pool(runs: list[Run], reruns: Sequence[Run] = ()) -> tuple[dict, list[dict],
                                 "(a target counted twice)")
             seen[key] = r.path
             records.append(rec)
-    records = _replaced(records, seen, reruns)
+    for layer in reruns:
+        records = _replaced(records, seen, layer)
     meta = {k: first.meta.get(k) for k in ALIKE}
     meta.update(n=len({s for _, s in seen}), seed=", ".join(str(r.meta.get("seed")) for r in runs),
                 workers=", ".join(sorted({str(r.meta.get("workers")) for r in runs})), load_start="–", load_end="–",
-                code=_codes([*runs, *reruns]), pooled_from=[str(r.path) for r in runs])
-    if reruns:
-        meta.update(rerun_from=[str(r.path) for r in reruns], rerun_n=sum(len(r.records) for r in reruns),
-                    pooled_code=_codes(runs), rerun_code=_codes(reruns))
+                code=_codes([*runs, *rerun_runs]), pooled_from=[str(r.path) for r in runs])
+    if rerun_runs:
+        replaced = {(rec["controller"], int(rec["seed"])) for r in rerun_runs for rec in r.records}
+        meta.update(rerun_from=[str(r.path) for r in rerun_runs], rerun_n=len(replaced),
+                    pooled_code=_codes(runs), rerun_code=_codes(rerun_runs))
+        if len(reruns) > 1:
+            meta["rerun_layers"] = [[str(r.path) for r in layer] for layer in reruns]
     wall: dict[str, float] = {}
     for r in runs:
         for c, w in r.wall_s.items():
@@ -114,7 +120,8 @@ def _replaced(records: list[dict], pooled: dict[tuple[str, int], Path], reruns: 
                 raise UserError(f"--rerun {r.path}: episode seed {key[1]} ({key[0]}) is in none of the pooled runs "
                                 "(a rerun replaces an episode, it adds none)")
             if key in new:
-                raise UserError(f"--rerun {r.path}: episode seed {key[1]} ({key[0]}) is rerun twice")
+                raise UserError(f"--rerun {r.path}: episode seed {key[1]} ({key[0]}) is rerun twice "
+                                "(give a later rerun after another --rerun)")
             new[key] = rec
     return [new.get((rec["controller"], int(rec["seed"])), rec) for rec in records]
 

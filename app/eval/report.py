@@ -90,7 +90,9 @@ def _f(v, nd: int = 4) -> str:
 def _rerun_note(meta: dict) -> str:
     if not meta.get("rerun_n"):
         return ""
-    return (f" {meta['rerun_n']} episodes are reruns ({', '.join(meta['rerun_from'])}, code {meta['rerun_code']}) "
+    layers = meta.get("rerun_layers")
+    order = (f", in {len(layers)} layers, each later one in place of what the ones before left" if layers else "")
+    return (f" {meta['rerun_n']} episodes are reruns ({', '.join(meta['rerun_from'])}, code {meta['rerun_code']}{order}) "
             f"in place of those of the pooled runs (code {meta['pooled_code']}).")
 
 

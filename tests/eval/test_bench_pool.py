@@ -100,6 +100,18 @@ def test_a_rerun_replaces_the_episodes_it_holds(runs, tmp_path, capsys):
     assert s["meta"]["rerun_n"] == 2 and s["controllers"]["paper"]["n"] == 12
     assert "2 episodes replaced by their reruns" in capsys.readouterr().out
     assert "2 episodes are reruns" in (out / "report.md").read_text()
+    # A later fix rerun where it acts: given after another --rerun, it replaces what that one left.
+    later = tmp_path / "later"
+    shutil.copytree(rerun, later)
+    again[1]["steps"] = 9
+    (later / "episodes.jsonl").write_text(json.dumps(again[1]) + "\n")
+    assert main(["bench-pool", str(runs / "short11"), str(runs / "short12"), "--rerun", str(rerun),
+                 "--rerun", str(later), "--out", str(tmp_path / "layered")]) == 0
+    layered = _episodes(tmp_path / "layered")
+    assert layered == expect[:9] + [again[1]] + expect[10:] and layered[9] != pooled[9]
+    s = json.loads((tmp_path / "layered" / "summary.json").read_text())
+    assert s["meta"]["rerun_n"] == 2 and s["meta"]["rerun_layers"] == [[str(rerun)], [str(later)]]
+    assert "in 2 layers" in (tmp_path / "layered" / "report.md").read_text()
 
 
 @pytest.mark.parametrize("case, message", [
