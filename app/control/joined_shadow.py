@@ -8,7 +8,8 @@ near the needle tip. The safety rule retreated, the next frame read true again, 
 the widened hand-off took such a frame 1.2 mm above the target (the same on 651105937).
 
 So at a floating target a gap read more than :data:`COLLAPSE_PX` nearer than the last one believed,
-less what the insertions since close at the rate this episode has shown, is not believed: for at
+less what the insertions since close at the rate this episode has shown, the needle tip read where
+it was (:data:`TIP_STEADY_PX`), is not believed: for at
 most :data:`MAX_FRAMES` frames the shadow tip is put on the light ray through the tip (where the
 tip's shadow lies) at the gap those insertions leave, and the controller and the retina guard both
 go by it. The rate is the median of the last insertions': the gap closes more slowly as the tip
@@ -38,6 +39,10 @@ COLLAPSE_PX = 15.0  # nearer than predicted by more than this: not believed (σ_
 # in on it faster than the needle does (yolo seed 651105937: read 18 px, predicted 31, the truth 42).
 BACK_PX = 5.0
 MAX_FRAMES = 8  # frames in a row the gap is predicted before the reading is believed again
+# Only with the needle tip read within this of the last frame's is a collapse the shadow's: one
+# insertion moves it 3-4 px near the target. A tip read on the floating target itself jumps farther,
+# and the gap with it (yolo seed 1190382222: 26 px under a 0.2° turn, the gap 148 → 117 px).
+TIP_STEADY_PX = 10.0
 
 
 def _pure_insertion_or_none(cmd: NeedleCommand) -> bool:
@@ -57,6 +62,7 @@ class JoinedShadow(ControllerWrapper):
         self._rates: deque[float] = deque(maxlen=RATE_SAMPLES)
         self._gap_px: float | None = None  # the last gap believed (read, or predicted)
         self._direction: np.ndarray | None = None  # the shadow line's direction when last read
+        self._tip_px: np.ndarray | None = None  # the needle tip read in the last frame
         self._inserted_mm = 0.0  # insertion sent since the last frame
         self._pure = True  # ... and nothing but insertion
         self.predicted_frames = 0  # frames in a row with the gap predicted
@@ -87,11 +93,13 @@ class JoinedShadow(ControllerWrapper):
     def _judged(self, f: Features, inserted_mm: float, pure: bool) -> tuple[Features, tuple[str, dict] | None]:
         """The frame as the controller should see it, and why it was changed (None when it was not)."""
         reading = read_gap(f) if f.target_type == "floating" else None
+        last_tip, self._tip_px = self._tip_px, None if f.needle_tip_px is None else np.asarray(f.needle_tip_px, float)
         if reading is None:  # no gap to judge: what comes next is judged afresh
             self._gap_px, self.predicted_frames = None, 0
             return f, None
         rate = self.rate_px_per_mm()
-        if self._gap_px is not None and rate is not None:
+        steady = last_tip is not None and float(np.hypot(*(self._tip_px - last_tip))) <= TIP_STEADY_PX
+        if self._gap_px is not None and rate is not None and steady:
             expected_px = self._gap_px - rate * inserted_mm
             tolerance_px = BACK_PX if self.predicted_frames else COLLAPSE_PX
             if reading.gap_px < expected_px - tolerance_px and self.predicted_frames < MAX_FRAMES:
@@ -103,7 +111,7 @@ class JoinedShadow(ControllerWrapper):
                        f"leave, {expected_px:.0f} px (frame {self.predicted_frames} of at most {MAX_FRAMES}).")
                 return self._at_gap(f, expected_px), (why, {"joined_read_gap_px": reading.gap_px,
                                                             "joined_expected_gap_px": expected_px})
-        if self._gap_px is not None and self.predicted_frames == 0 and pure and inserted_mm > 0.0:
+        if self._gap_px is not None and self.predicted_frames == 0 and pure and inserted_mm > 0.0 and steady:
             self._rates.append((self._gap_px - reading.gap_px) / inserted_mm)
         self._gap_px, self.predicted_frames = reading.gap_px, 0
         self._direction = f.needle_shadow_line.direction if f.needle_shadow_line is not None else None

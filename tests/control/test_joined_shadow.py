@@ -8,8 +8,9 @@ from dataclasses import replace
 
 import numpy as np
 
+import app.control.joined_shadow as js
 from app.control.base import Decision
-from app.control.joined_shadow import BACK_PX, COLLAPSE_PX, MAX_FRAMES, MIN_SAMPLES, JoinedShadow
+from app.control.joined_shadow import JoinedShadow
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 from tests.control.test_guard import Scripted, frame
@@ -31,8 +32,8 @@ class Recording(Scripted):
         return super().decide(f)
 
 
-def _floating(gap_px: float, target_type: str = "floating") -> Features:
-    return replace(frame(gap_px), target_type=target_type)
+def _floating(gap_px: float, target_type: str = "floating", tip=(500.0, 500.0)) -> Features:
+    return replace(frame(gap_px, tip=tip), target_type=target_type)
 
 
 def _approach(ctl: JoinedShadow, n: int = 6, start_px: float = 80.0, target_type: str = "floating") -> float:
@@ -70,7 +71,7 @@ def test_a_gap_that_collapses_in_one_insertion_is_taken_where_the_insertion_leav
     # reading the prediction closes in on is believed only within BACK_PX of it.
     ctl.decide(_floating(2.0))
     assert abs(_read_gap(inner.seen[-1]) - (due - CLOSING_PX)) < 1e-6
-    ctl.decide(_floating(due - 2 * CLOSING_PX - 2 * BACK_PX))
+    ctl.decide(_floating(due - 2 * CLOSING_PX - 2 * js.BACK_PX))
     assert abs(_read_gap(inner.seen[-1]) - (due - 2 * CLOSING_PX)) < 1e-6 and ctl.predicted_frames == 3
 
 
@@ -89,9 +90,9 @@ def test_a_collapse_that_stays_is_believed_after_a_few_frames() -> None:
     inner = Recording()
     ctl = JoinedShadow(inner)
     _approach(ctl, 4, start_px=400.0)  # far up: the gap left stays above the collapse for long
-    for _ in range(MAX_FRAMES):
+    for _ in range(js.MAX_FRAMES):
         ctl.decide(_floating(3.0))
-    assert all(_read_gap(f) > 3.0 + COLLAPSE_PX for f in inner.seen[-MAX_FRAMES:])
+    assert all(_read_gap(f) > 3.0 + js.COLLAPSE_PX for f in inner.seen[-js.MAX_FRAMES:])
     ctl.decide(_floating(3.0))
     assert _read_gap(inner.seen[-1]) == 3.0  # the reading itself, and the safety rule on it
 
@@ -99,7 +100,7 @@ def test_a_collapse_that_stays_is_believed_after_a_few_frames() -> None:
 def test_nothing_is_judged_without_a_rate_or_at_a_retinal_target() -> None:
     inner = Recording()
     ctl = JoinedShadow(inner)
-    _approach(ctl, MIN_SAMPLES)  # MIN_SAMPLES frames give MIN_SAMPLES - 1 samples
+    _approach(ctl, js.MIN_SAMPLES)  # MIN_SAMPLES frames give MIN_SAMPLES - 1 samples
     ctl.decide(_floating(3.0))
     assert _read_gap(inner.seen[-1]) == 3.0
     inner = Recording()
@@ -123,3 +124,12 @@ def test_turns_and_retreats_teach_no_rate_but_are_counted() -> None:
     rates = len(ctl._rates)
     ctl.decide(_floating(gap))
     assert len(ctl._rates) == rates and inner.sent[-1].dr_mm < 0  # told on to the inner controller too
+
+
+def test_a_gap_that_shrinks_with_a_jump_of_the_needle_tip_is_believed() -> None:
+    # The tip read on the floating target itself moves the gap with it: the shadow is not to blame.
+    inner = Recording()
+    ctl = JoinedShadow(inner)
+    due = _approach(ctl)
+    ctl.decide(_floating(due - 2 * js.COLLAPSE_PX, tip=(500.0, 500.0 + 2 * js.TIP_STEADY_PX)))
+    assert _read_gap(inner.seen[-1]) == due - 2 * js.COLLAPSE_PX and ctl.predicted_frames == 0
