@@ -9,10 +9,9 @@ the widened hand-off took such a frame 1.2 mm above the target (the same on 6511
 
 So at a floating target a gap read more than :data:`COLLAPSE_PX` nearer than the last one believed,
 less what the insertions since close at the rate this episode has shown, the needle tip read where
-it was (:data:`TIP_STEADY_PX`), is not believed: for at
-most :data:`MAX_FRAMES` frames the shadow tip is put on the light ray through the tip (where the
-tip's shadow lies) at the gap those insertions leave, and the controller and the retina guard both
-go by it. The rate is the median of the last insertions': the gap closes more slowly as the tip
+it was (:data:`TIP_STEADY_PX`), is not believed: for at most :data:`MAX_FRAMES` frames the shadow
+tip is put on the light ray through the tip (where the tip's shadow lies) at the gap those
+insertions leave, and the controller and the retina guard both go by it. The rate is the median of the last insertions': the gap closes more slowly as the tip
 comes down (10 → 5 px an insertion above), so the past rate closes the gap it predicts at least as
 fast as the needle does, and the guard's floor comes no later. A reading back within
 :data:`BACK_PX` of the prediction (or farther) is believed again. A retinal target is its own
