@@ -48,6 +48,8 @@ def xy_error_figure(records: list[dict], path: Path) -> None:
     for ax, (kind, what) in zip(axes, panels, strict=True):
         for c in controllers:
             rs = [r for r in records if r["controller"] == c and r["target_type"] == kind and r["outcome"] == "landed"]
+            if not rs:  # nothing to draw: no legend entry for it either
+                continue
             if what == "needle":
                 d = np.array([np.subtract(r["final_tip_mm"][:2], r["target_mm"][:2]) for r in rs]).reshape(-1, 2)
                 ax.scatter(d[:, 0], d[:, 1], s=3, alpha=0.5, label=c)

@@ -4,6 +4,7 @@ import warnings
 
 import pytest
 
+import app.eval.plots as plots
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
 
 
@@ -27,3 +28,14 @@ def test_figures_are_written_without_warnings(tmp_path, records):
                                                     "seed": 1}}}, tmp_path / "z.png")
     for name in ("depth.png", "xy.png", "z.png"):
         assert (tmp_path / name).stat().st_size > 1000
+
+
+def test_a_panel_with_no_landed_episode_says_so_and_lists_nothing(tmp_path, monkeypatch):
+    figures = []
+    monkeypatch.setattr(plots.plt, "close", figures.append)  # keep the figure to look at it
+    xy_error_figure([_record("floating"), _record("retinal", outcome="stuck")], tmp_path / "xy.png")
+    floating_needle, floating_shadow, retinal_needle, retinal_shadow = figures[0].axes
+    for ax in (floating_needle, floating_shadow):
+        assert [t.get_text() for t in ax.get_legend().get_texts()] == ["paper"]
+    for ax in (retinal_needle, retinal_shadow):
+        assert ax.get_legend() is None and [t.get_text() for t in ax.texts] == ["no landed episodes"]
