@@ -11,9 +11,10 @@ So at a floating target a gap read more than :data:`COLLAPSE_PX` nearer than the
 less what the insertions since close at the rate this episode has shown, the needle tip read where
 it was (:data:`TIP_STEADY_PX`), is not believed: for at most :data:`MAX_FRAMES` frames the shadow
 tip is put on the light ray through the tip (where the tip's shadow lies) at the gap those
-insertions leave, and the controller and the retina guard both go by it. The rate is the median of the last insertions': the gap closes more slowly as the tip
-comes down (10 → 5 px an insertion above), so the past rate closes the gap it predicts at least as
-fast as the needle does, and the guard's floor comes no later. A reading back within
+insertions leave, and the controller and the retina guard both go by it. The rate is the median of
+the last insertions': the gap closes more slowly as the tip comes down (10 → 5 px an insertion
+above), so the past rate closes the gap it predicts at least as fast as the needle does, and the
+guard's floor comes no later. A reading back within
 :data:`BACK_PX` of the prediction (or farther) is believed again. A retinal target is its own
 shadow, on the retina: no shadow of its own can join the needle's, and nothing changes there.
 """
@@ -78,12 +79,9 @@ class JoinedShadow(ControllerWrapper):
             told(cmd)
 
     def decide(self, f: Features) -> Decision:
-        inserted_mm, pure = self._inserted_mm, self._pure
-        self._inserted_mm, self._pure = 0.0, True
-        seen, note = self._judged(f, inserted_mm, pure)
+        seen, note = self._judged(f, self._inserted_mm, self._pure)
         d = self.inner.decide(seen)
-        self._inserted_mm += max(d.command.dr_mm, 0.0)
-        self._pure = _pure_insertion_or_none(d.command)
+        self._inserted_mm, self._pure = max(d.command.dr_mm, 0.0), _pure_insertion_or_none(d.command)
         if note is None:
             return d
         text, numbers = note
@@ -98,7 +96,7 @@ class JoinedShadow(ControllerWrapper):
             return f, None
         rate = self.rate_px_per_mm()
         steady = last_tip is not None and float(np.hypot(*(self._tip_px - last_tip))) <= TIP_STEADY_PX
-        if self._gap_px is not None and rate is not None and steady:
+        if self._gap_px is not None and self._direction is not None and rate is not None and steady:
             expected_px = self._gap_px - rate * inserted_mm
             tolerance_px = BACK_PX if self.predicted_frames else COLLAPSE_PX
             if reading.gap_px < expected_px - tolerance_px and self.predicted_frames < MAX_FRAMES:
@@ -121,9 +119,8 @@ class JoinedShadow(ControllerWrapper):
         tip = np.asarray(f.needle_tip_px, float)
         ray = tip - np.asarray(f.light_tip_px, float)
         length = float(np.hypot(*ray))
-        if length < 1e-6:  # the light over the tip: the ray has no direction, the shadow's line does
-            ray, length = (self._direction if self._direction is not None else np.array([1.0, 0.0])), 1.0
-        shadow_tip = tip + max(gap_px, 0.0) * ray / length
-        direction = self._direction if self._direction is not None else f.needle_shadow_line.direction
-        return replace(f, needle_shadow_tip_px=shadow_tip, needle_shadow_line=Line2D(shadow_tip, direction),
+        # The light over the tip: the ray has no direction, the shadow's line when last read does.
+        ahead = ray / length if length >= 1e-6 else self._direction
+        shadow_tip = tip + max(gap_px, 0.0) * ahead
+        return replace(f, needle_shadow_tip_px=shadow_tip, needle_shadow_line=Line2D(shadow_tip, self._direction),
                        needle_shadow_maybe_hidden=False)

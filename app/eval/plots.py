@@ -51,7 +51,7 @@ def xy_error_figure(records: list[dict], path: Path) -> None:
             if not rs:  # nothing to draw: no legend entry for it either
                 continue
             if what == "needle":
-                d = np.array([np.subtract(r["final_tip_mm"][:2], r["target_mm"][:2]) for r in rs]).reshape(-1, 2)
+                d = np.array([np.subtract(r["final_tip_mm"][:2], r["target_mm"][:2]) for r in rs])
                 ax.scatter(d[:, 0], d[:, 1], s=3, alpha=0.5, label=c)
             else:
                 e = np.array([r["shadow_xy_error_mm"] for r in rs])
