@@ -86,17 +86,20 @@ def make_controller(name: str, config: ControllerConfig | None = None) -> Contro
     Every controller comes wrapped in the retina guard (:mod:`app.control.guard`), which has the
     last word on each command: no branch of any controller can command a motion onto the retina.
     Around it, a floating target's shadow read as the needle's is told apart by how fast the gap
-    closes (:mod:`app.control.joined_shadow`): both the controller and the guard see that frame so."""
+    closes (:mod:`app.control.joined_shadow`): both the controller and the guard see that frame so.
+    Inside the guard, a needle that is only a stub at the window's rim is first inserted into view
+    (:mod:`app.control.rim_entry`)."""
     cfg = config or ControllerConfig()
     from app.control.guard import RetinaGuard
     from app.control.joined_shadow import JoinedShadow
+    from app.control.rim_entry import RimEntry
 
     if name == "paper":
         from app.control.paper import PaperController
 
-        return JoinedShadow(RetinaGuard(PaperController(cfg), cfg))
+        return JoinedShadow(RetinaGuard(RimEntry(PaperController(cfg), cfg), cfg))
     if name == "eyels+":
         from app.control.eyels_plus import EyeLSPlusController
 
-        return JoinedShadow(RetinaGuard(EyeLSPlusController(cfg), cfg))
+        return JoinedShadow(RetinaGuard(RimEntry(EyeLSPlusController(cfg), cfg), cfg))
     raise ValueError(f"controller: unknown {name!r} (allowed: {', '.join(CONTROLLERS)})")

@@ -98,10 +98,15 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
     if seg.confidence.get("needle", 0.0) >= cfg.min_confidence:
         prior_dir = None if prior is None else prior.direction
         cands = []
-        rim_hull = None  # the window's rim, found only when a stub needs it
+        # The window's rim: found only when a stub needs it, or while there is no trocar estimate to
+        # orient the needle by. Then an end on the rim is the back (the needle enters the view
+        # there) before the last frame's direction is asked: a stub's line may have had it backwards.
+        rim_hull = None if trocar_px is not None else frame_window_hull(seg, image)
+        rim = None if rim_hull is None else (rim_hull, cfg.rim_px)
         for c in blobs(mask, cfg.max_blobs, cfg.needle_limits.min_area_px):
             f = feature_from_contour(c, mask.shape, trocar_px, cfg.needle_limits, seg.confidence["needle"],
-                                     cfg.needle_tip_window_px, cfg.needle_end_offset, prior_direction=prior_dir)
+                                     cfg.needle_tip_window_px, cfg.needle_end_offset, prior_direction=prior_dir,
+                                     window_rim=rim)
             if f is None:
                 rim_hull = rim_hull if rim_hull is not None else frame_window_hull(seg, image)
                 f = rim_stub(c, mask.shape, seg.confidence["needle"], rim_hull, cfg)
@@ -204,7 +209,9 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
         mask = seg.masks.get("needle")
         share = tip_light_share(image, needle.tip_px, kps["light_tip"].px, 0.5 * needle.width_px,
                                 mask if mask is not None and mask.shape == image.shape[:2] else None)
-        f = replace(f, needle_tip_light_share=share)
+        hull = frame_window_hull(seg, image)
+        rim_px = None if hull is None else float(depth_in_hull_px(needle.tip_px[None], hull)[0])
+        f = replace(f, needle_tip_light_share=share, needle_tip_rim_px=rim_px)
     return needle, f
 
 

@@ -47,6 +47,8 @@ class Perceiver:
         else:
             features = self.image.perceive(state, self.trocar.estimate_px)
         line = features.needle_line if self.image is None else self.image.free_needle_line
-        if line is not None and features.needle_line is not None:
+        # A stub at the window's rim gives no line to locate the trocar by (Features.needle_entering):
+        # its lines all cross by the stub itself, and the estimate would stay there.
+        if line is not None and features.needle_line is not None and not features.needle_entering:
             self.trocar.add(line)
         return features.with_trocar(self.trocar.estimate_px)

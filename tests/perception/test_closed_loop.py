@@ -140,3 +140,18 @@ def test_yolo_finds_a_needle_that_enters_the_view_as_a_stub_at_the_rim() -> None
     assert not s.state.contact
     assert s.history[0].features.needle_visible
     assert s.outcome == "landed", (s.outcome, s.reason, len(s.history))
+
+
+@pytest.mark.parametrize("perception", ["yolo", "oracle-masks"])
+def test_a_needle_tip_at_the_rim_is_inserted_into_view_not_steered_out_of_it(perception: str) -> None:
+    """Scenario seed 5 (the dashboard's --seed 5): the tip starts 0.8 px inside the window's rim.
+    Steered by the stub's line (backwards, with true masks too), horizontal alignment took it out
+    of view within 4 steps and the approach ended; inserted first, the needle stays in view."""
+    s = Session(scenario_for(5), "paper", perception, max_steps=40)
+    first = s.step()
+    assert first.applied.dr_mm > 0.0 and "inside the view's rim" in first.decision.explanation
+    for _ in range(35):
+        rec = s.step()
+        assert oracle_features(s.state).needle_tip_px is not None, f"tip out of view at step {len(s.history)}"
+        assert rec.decision.phase != "perception_lost"
+    assert s.history[-1].features.needle_tip_rim_px > 20.0

@@ -159,3 +159,37 @@ def test_a_stubby_needle_is_seen_only_where_the_rim_cuts_its_shaft(x0, x1, found
     assert (needle is not None) == found
     if found:  # the end at the rim is the back; the tip is the end in view, the line points inward
         assert abs(needle.tip_px[0] - 905) < 25 and needle.line.direction[0] < -0.99
+
+
+def test_without_a_trocar_estimate_the_needle_s_end_on_the_rim_is_its_back() -> None:
+    """Seed 5 (the dashboard's --seed 5): the stub's line had the needle backwards, and the last
+    frame's direction kept it so as the shaft came into view; the tip then read at the rim. An end
+    on the rim is the back while no trocar estimate says which end is which."""
+    from app.perception.extract import frame_features
+    from app.perception.features import Line2D
+    from app.sim.observe import KeyPoint
+
+    mask = _needle_bar(850, 1024)  # long enough for the needle's own shape limits
+    seg = Segmentation({"needle": mask, "needle_shadow": np.zeros_like(mask)},
+                       {"needle": 0.8, "needle_shadow": 0.0}, mask_step_px=1.0)
+    backwards = Line2D(np.array([960.0, 512.0]), np.array([1.0, 0.0]))  # pointing out of the window
+    needle, _ = extract_needle_and_shadow(seg, None, prior=backwards, image=_image())
+    assert needle is not None and abs(needle.tip_px[0] - 850) < 25 and needle.line.direction[0] < -0.99
+    # With a trocar estimate, the trocar says which end is the back, as before.
+    beyond_tip = np.array([300.0, 512.0])
+    hinted, _ = extract_needle_and_shadow(seg, beyond_tip, image=_image())
+    assert hinted is not None and hinted.tip_px[0] > 900
+    # The features say how far inside the rim the tip is read; a stub less than RIM_STUB_PX in is 'entering'.
+    from app.perception.features import RIM_STUB_PX, Features
+
+    z = np.zeros(3)
+    kps = {name: KeyPoint(name, z, np.array([400.0, 400.0]), True) for name in ("light_tip", "target", "target_shadow")}
+    for x0 in (850, 905):
+        bar = _needle_bar(x0, 1024)
+        s = Segmentation({"needle": bar, "needle_shadow": np.zeros_like(bar)},
+                         {"needle": 0.8, "needle_shadow": 0.0}, mask_step_px=1.0)
+        _, f = frame_features(s, kps, "retinal", image=_image())
+        tip_depth = RADIUS - abs(f.needle_tip_px[0] - CENTRE[0])
+        assert f.needle_tip_rim_px == pytest.approx(tip_depth, abs=3.0) and not f.needle_entering
+    stub = Features(np.zeros(2), np.zeros(2), None, needle_tip_rim_px=RIM_STUB_PX - 1.0)
+    assert stub.needle_entering and not Features(np.zeros(2), np.zeros(2), None).needle_entering
