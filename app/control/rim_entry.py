@@ -7,8 +7,8 @@ own masks), the trocar estimated from such lines lay beside the tip, and horizon
 turning by that heading, took the tip out of view within 4 steps: perception lost, the needle
 retracted, the approach over (with every image perception; the oracle, whose line is the true one,
 lands). Insertion needs no heading: it moves the tip along the needle's own axis, away from the
-trocar outside the window, so into the view. So while the tip is read less than a shaft's width
-inside the rim (:attr:`Features.needle_entering`), and until it has once been read farther in, the
+trocar outside the window, so into the view. So while the needle reaches less than a shaft's width
+inside the rim (:attr:`Features.needle_entering`), and until it has once reached farther in, the
 needle is inserted by Δ_R instead of being steered, for at most :data:`MAX_ENTRY_MM`. It sits
 inside the retina guard, which judges those insertions like any other. Perception does its part:
 while no trocar estimate orients the needle, its end on the rim is its back (the stub's line had it
@@ -42,15 +42,15 @@ class RimEntry(ControllerWrapper):
         self.inserted_mm = 0.0
 
     def decide(self, f: Features) -> Decision:
-        if self.entered or f.needle_tip_rim_px is None:
+        if self.entered or f.needle_rim_depth_px is None:
             return self.inner.decide(f)
         if not f.needle_entering or self.inserted_mm >= MAX_ENTRY_MM:
             self.entered = True
             return self.inner.decide(f)
         step_mm = self.config.step_r_mm
         self.inserted_mm += step_mm
-        why = (f"Needle tip only {f.needle_tip_rim_px:.0f} px inside the view's rim: too little of the shaft "
+        why = (f"The needle reaches only {f.needle_rim_depth_px:.0f} px inside the view's rim: too little of the shaft "
                f"shows to tell its heading, so inserting {step_mm:.3f} mm along its own axis to bring it into view "
                f"({self.inserted_mm:.2f} of at most {MAX_ENTRY_MM:.1f} mm).")
         return Decision("shadow_enabling", None, NeedleCommand(dr_mm=step_mm),
-                        {"tip_rim_px": f.needle_tip_rim_px, "entry_inserted_mm": self.inserted_mm}, why)
+                        {"rim_depth_px": f.needle_rim_depth_px, "entry_inserted_mm": self.inserted_mm}, why)

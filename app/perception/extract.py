@@ -210,8 +210,8 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
         share = tip_light_share(image, needle.tip_px, kps["light_tip"].px, 0.5 * needle.width_px,
                                 mask if mask is not None and mask.shape == image.shape[:2] else None)
         hull = frame_window_hull(seg, image)
-        rim_px = None if hull is None else float(depth_in_hull_px(needle.tip_px[None], hull)[0])
-        f = replace(f, needle_tip_light_share=share, needle_tip_rim_px=rim_px)
+        rim_px = None if hull is None else float(depth_in_hull_px(np.stack([needle.tip_px, needle.back_px]), hull).max())
+        f = replace(f, needle_tip_light_share=share, needle_rim_depth_px=rim_px)
     return needle, f
 
 

@@ -10,8 +10,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-# A needle tip nearer the window's rim than this (px, about the shaft's width in the image) shows
-# a stub of the shaft no longer than it is wide, seen end-on: its fitted line is no heading.
+# A needle that reaches no farther than this inside the window's rim (px, about the shaft's width
+# in the image) is a stub no longer than it is wide, seen end-on: its fitted line is no heading.
 RIM_STUB_PX = 20.0
 
 
@@ -84,9 +84,10 @@ class Features:
     # The retina's brightness where the tip's shadow must fall, as a share of the light spot's
     # (app.perception.lit); None where not measured (ground truth sees every shadow that is lit).
     needle_tip_light_share: float | None = None
-    # How far inside the microscope window's rim the needle tip is read (px); None where not
-    # measured (ground truth: its needle line is the true one however little of the shaft shows).
-    needle_tip_rim_px: float | None = None
+    # How far inside the microscope window's rim the needle reaches (px): the deeper of the two ends
+    # of its blob, so that a needle read backwards still reaches as far. None where not measured
+    # (ground truth: its needle line is the true one however little of the shaft shows).
+    needle_rim_depth_px: float | None = None
 
     def with_trocar(self, trocar_px: np.ndarray | None) -> Features:
         """This frame with the trocar estimate filled in.
@@ -105,9 +106,9 @@ class Features:
 
     @property
     def needle_entering(self) -> bool:
-        """The tip is less than :data:`RIM_STUB_PX` inside the window's rim: a stub of the shaft
-        shows, and the line fitted to it may be far off the needle's (app.control.rim_entry)."""
-        return self.needle_tip_rim_px is not None and self.needle_tip_rim_px < RIM_STUB_PX
+        """The needle reaches less than :data:`RIM_STUB_PX` inside the window's rim: a stub of the
+        shaft shows, and the line fitted to it may be far off the needle's (app.control.rim_entry)."""
+        return self.needle_rim_depth_px is not None and self.needle_rim_depth_px < RIM_STUB_PX
 
     @property
     def shadow_visible(self) -> bool:
@@ -135,5 +136,5 @@ class Features:
             "needle_shadow_maybe_hidden": self.needle_shadow_maybe_hidden,
             "needle_tip_light_share": (None if self.needle_tip_light_share is None
                                        else round(self.needle_tip_light_share, 4)),
-            "needle_tip_rim_px": None if self.needle_tip_rim_px is None else round(self.needle_tip_rim_px, 2),
+            "needle_rim_depth_px": None if self.needle_rim_depth_px is None else round(self.needle_rim_depth_px, 2),
         }

@@ -51,7 +51,7 @@ def test_secant_bound_stays_below_the_true_height_on_the_regression_seeds(seed):
 
 
 def test_secant_bound_formula_and_when_it_does_not_apply():
-    ctl = make_controller("eyels+").inner.inner  # the controller itself, inside its retina guard and joined-shadow check
+    ctl = make_controller("eyels+").inner.inner.inner  # the controller, inside its rim entry, retina guard, joined-shadow check
     c = ctl.config
     rate_low = ctl.tip_h.rate[1]  # the least clearance 1 mm of insertion can take (see height.py)
     down = NeedleCommand(c.step_r_mm, 0.0, -0.1)

@@ -18,7 +18,7 @@ TURN = NeedleCommand(0.0, 0.2, 0.0)  # what the inner controller asks for: a hor
 
 
 def _at_rim(rim_px: float | None):
-    return replace(frame(None), needle_tip_rim_px=rim_px)
+    return replace(frame(None), needle_rim_depth_px=rim_px)
 
 
 def test_a_stub_at_the_rim_is_inserted_and_the_reason_given() -> None:
@@ -26,8 +26,8 @@ def test_a_stub_at_the_rim_is_inserted_and_the_reason_given() -> None:
     d = ctl.decide(_at_rim(1.0))
     step = ControllerConfig().step_r_mm
     assert d.command == NeedleCommand(dr_mm=step)
-    assert "1 px inside the view's rim" in d.explanation and "inserting" in d.explanation
-    assert d.numbers["tip_rim_px"] == 1.0 and d.numbers["entry_inserted_mm"] == pytest.approx(step)
+    assert "reaches only 1 px inside the view's rim" in d.explanation and "inserting" in d.explanation
+    assert d.numbers["rim_depth_px"] == 1.0 and d.numbers["entry_inserted_mm"] == pytest.approx(step)
 
 
 def test_once_clear_of_the_rim_the_controller_steers_even_if_the_tip_comes_back() -> None:
@@ -64,5 +64,5 @@ def test_every_controller_enters_inside_the_retina_guard() -> None:
 def test_the_guard_judges_the_entry_insertions() -> None:
     # A tip just above its own shadow near the retina: the guard must hold the entry insertion too.
     guard = RetinaGuard(RimEntry(Scripted(TURN)))
-    d = guard.decide(replace(frame(4.0), needle_tip_rim_px=2.0))
+    d = guard.decide(replace(frame(4.0), needle_rim_depth_px=2.0))
     assert d.command.dr_mm <= 0.0

@@ -154,4 +154,4 @@ def test_a_needle_tip_at_the_rim_is_inserted_into_view_not_steered_out_of_it(per
         rec = s.step()
         assert oracle_features(s.state).needle_tip_px is not None, f"tip out of view at step {len(s.history)}"
         assert rec.decision.phase != "perception_lost"
-    assert s.history[-1].features.needle_tip_rim_px > 20.0
+    assert s.history[-1].features.needle_rim_depth_px > 20.0

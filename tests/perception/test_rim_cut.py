@@ -179,7 +179,7 @@ def test_without_a_trocar_estimate_the_needle_s_end_on_the_rim_is_its_back() -> 
     beyond_tip = np.array([300.0, 512.0])
     hinted, _ = extract_needle_and_shadow(seg, beyond_tip, image=_image())
     assert hinted is not None and hinted.tip_px[0] > 900
-    # The features say how far inside the rim the tip is read; a stub less than RIM_STUB_PX in is 'entering'.
+    # The features say how far inside the rim the needle reaches; a stub less than RIM_STUB_PX in is 'entering'.
     from app.perception.features import RIM_STUB_PX, Features
 
     z = np.zeros(3)
@@ -190,6 +190,11 @@ def test_without_a_trocar_estimate_the_needle_s_end_on_the_rim_is_its_back() -> 
                          {"needle": 0.8, "needle_shadow": 0.0}, mask_step_px=1.0)
         _, f = frame_features(s, kps, "retinal", image=_image())
         tip_depth = RADIUS - abs(f.needle_tip_px[0] - CENTRE[0])
-        assert f.needle_tip_rim_px == pytest.approx(tip_depth, abs=3.0) and not f.needle_entering
-    stub = Features(np.zeros(2), np.zeros(2), None, needle_tip_rim_px=RIM_STUB_PX - 1.0)
+        assert f.needle_rim_depth_px == pytest.approx(tip_depth, abs=3.0) and not f.needle_entering
+    # Read backwards (a trocar estimate beyond the tip: yolo seed 579362555's first two lines put it
+    # there), the needle still reaches as far: no stub, so its lines still go to the trocar estimate.
+    _, backwards_f = frame_features(seg, kps, "retinal", trocar_px=beyond_tip, image=_image())
+    assert backwards_f.needle_tip_px[0] > 900 and backwards_f.needle_rim_depth_px > 100
+    assert not backwards_f.needle_entering
+    stub = Features(np.zeros(2), np.zeros(2), None, needle_rim_depth_px=RIM_STUB_PX - 1.0)
     assert stub.needle_entering and not Features(np.zeros(2), np.zeros(2), None).needle_entering
