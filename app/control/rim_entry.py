@@ -29,7 +29,7 @@ MAX_ENTRY_MM = 2.0
 
 
 class RimEntry(ControllerWrapper):
-    """Inserts a needle whose tip is a stub at the window's rim; passes every other frame on."""
+    """Inserts a needle that is only a stub at the window's rim; passes every other frame on."""
 
     def __init__(self, inner: Controller, config: ControllerConfig | None = None) -> None:
         super().__init__(inner)
@@ -38,7 +38,7 @@ class RimEntry(ControllerWrapper):
 
     def reset(self) -> None:
         self.inner.reset()
-        self.entered = False  # the tip has been read clear of the rim: this wrapper is done
+        self.entered = False  # the needle has reached clear of the rim (or the entry's insertion is spent)
         self.inserted_mm = 0.0
 
     def decide(self, f: Features) -> Decision:

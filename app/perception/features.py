@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 # A needle that reaches no farther than this inside the window's rim (px, about the shaft's width
-# in the image) is a stub no longer than it is wide, seen end-on: its fitted line is no heading.
+# in the image) shows a stub of shaft, or runs along the rim: its fitted line may be no heading.
 RIM_STUB_PX = 20.0
 
 
