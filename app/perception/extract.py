@@ -202,6 +202,10 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
         shadow = apart_from_target_rim(shadow, target.px)
     if shadow is not seg.masks["needle_shadow"]:
         seg = replace(seg, masks={**seg.masks, "needle_shadow": shadow})
+    if seg.window_hull is None and image is not None:
+        # Found once for every step below that asks for the rim (the needle's orientation, a stub,
+        # the shadow's rim cut, the needle's rim depth); YOLO and classical give their own.
+        seg = replace(seg, window_hull=window_hull(image))
     needle, shadow = extract_needle_and_shadow(seg, trocar_px, cfg, kps["light_tip"].px, prior, image,
                                                ts.px if ts.visible else None)
     f = assemble(needle, shadow, kps, target_type, cfg, shadow_pull_px(seg, cfg), gap_excess_px)
@@ -209,7 +213,7 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
         mask = seg.masks.get("needle")
         share = tip_light_share(image, needle.tip_px, kps["light_tip"].px, 0.5 * needle.width_px,
                                 mask if mask is not None and mask.shape == image.shape[:2] else None)
-        hull = frame_window_hull(seg, image)
+        hull = seg.window_hull
         rim_px = None if hull is None else float(depth_in_hull_px(np.stack([needle.tip_px, needle.back_px]), hull).max())
         f = replace(f, needle_tip_light_share=share, needle_rim_depth_px=rim_px)
     return needle, f
