@@ -20,6 +20,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p = sub.add_parser("bench", help="run the paper's simulation benchmark and write a report")
     p.add_argument("--n", type=int, default=1926, help="episodes per controller (default 1926, as the paper)")
     p.add_argument("--seed", type=int, default=0, help="bench seed; episode seeds derive from it")
+    p.add_argument("--split", default="dev", choices=("dev", "test"), help="episode seed stream: dev (traced "
+                   "on, the README's pool) or test (never traced on; rules are judged there)")
     p.add_argument("--episodes", metavar="S,S,...", help="run these episode seeds instead (a rerun of some "
                    "episodes of earlier benches, e.g. after a fix; see bench-pool --rerun)")
     p.add_argument("--controller", default="paper,eyels+", help="comma-separated controllers (default both)")
@@ -78,12 +80,13 @@ def run(args: argparse.Namespace) -> int:
     cpu_s: dict[str, float] = {}
     records, wall = run_bench(n, args.seed, controllers, args.perception, args.workers, args.max_steps,
                               progress=not args.no_progress, faults=faults, auto_light=args.auto_light, cpu_s=cpu_s,
-                              seeds=seeds)
+                              seeds=seeds, split=args.split)
     load_end = _load()
     write_episodes(records, out / "episodes.jsonl")
     summaries = {c: summarize([r for r in records if r["controller"] == c], wall[c]) for c in controllers}
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
-    meta = {"n": n, "seed": args.seed if seeds is None else "episodes given", "perception": args.perception, "workers": args.workers,
+    meta = {"n": n, "seed": args.seed if seeds is None else "episodes given",
+            "split": args.split if seeds is None else "episodes given", "perception": args.perception, "workers": args.workers,
             "max_steps": args.max_steps, "faults": faults.label(), "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end,
             "code": code}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},

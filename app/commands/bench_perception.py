@@ -21,6 +21,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p = sub.add_parser("bench-perception", help="closed loop on rendered images: outcomes and per-step latency")
     p.add_argument("--n", type=int, default=10, help="episodes per perception kind (default 10)")
     p.add_argument("--seed", type=int, default=0, help="bench seed, as `eyels bench` (default 0)")
+    p.add_argument("--split", default="dev", choices=("dev", "test"), help="episode seed stream (as eyels bench)")
     p.add_argument("--perception", default="classical,yolo", help="comma-separated kinds (oracle is always run)")
     p.add_argument("--controller", default="paper", help="controller (default paper)")
     p.add_argument("--max-steps", type=int, default=1500, help="steps before an episode counts as stuck")
@@ -91,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--perception: unknown {', '.join(bad)} (allowed: {', '.join(PERCEPTIONS)})")
     if args.n < 1 or args.max_steps < 1:
         raise UserError("--n and --max-steps: must be at least 1")
-    seeds = episode_seeds(args.seed, args.n)
+    seeds = episode_seeds(args.seed, args.n, args.split)
     results = [run_kind(k, seeds, args.controller, args.max_steps, args.weights) for k in ["oracle", *kinds]]
     print(f"bench-perception: {args.n} episodes per kind, seed {args.seed}, controller {args.controller}, "
           f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")

@@ -15,6 +15,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p = sub.add_parser("faults-sweep", help="the benchmark under seeded faults: one table row per fault level")
     p.add_argument("--n", type=int, default=300, help="episodes per level (default 300)")
     p.add_argument("--seed", type=int, default=0, help="bench seed; episode and fault seeds derive from it")
+    p.add_argument("--split", default="dev", choices=("dev", "test"), help="episode seed stream (as eyels bench)")
     p.add_argument("--controller", default="eyels+", help="controller (default eyels+)")
     p.add_argument("--levels", metavar="SPEC;SPEC", help="fault levels, ';' between them, e.g. "
                    "'dropout=0.1;jitter_px=2' (default: clean, then 3 levels of each fault type)")
@@ -33,11 +34,12 @@ def run_levels(args: argparse.Namespace, spec: str | None) -> list[dict]:
     levels = parse_levels(spec)
     if not levels:
         raise UserError("--levels: give at least one level")
-    print(f"{args.controller}, {args.n} episodes per level, seed {args.seed}"
+    split = getattr(args, "split", "dev")
+    print(f"{args.controller}, {args.n} episodes per level, seed {args.seed} ({split} split)"
           + (", auto light" if args.auto_light else ""))
     print(TABLE_HEADER, flush=True)
     return run_sweep(args.n, args.seed, args.controller, levels, args.workers, args.max_steps, args.auto_light,
-                     on_row=lambda row: print(table_line(row), flush=True))
+                     on_row=lambda row: print(table_line(row), flush=True), split=split)
 
 
 def run(args: argparse.Namespace) -> int:

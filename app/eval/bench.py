@@ -21,10 +21,25 @@ from app.eval.episode import run_episode
 from app.eval.faults import FaultConfig
 from app.perception.pipeline import PERCEPTIONS
 
+SPLITS = ("dev", "test")
+# Test-split seeds come from their own stream and lie at or above 2**32: the dev stream draws below
+# 2**31 and training manifests' scenario seeds are 32-bit (app.sim.dataset.scenario_seed), so no
+# test episode is ever a dev episode or a training scene, by construction.
+TEST_STREAM = 0x7E57
+TEST_SEED_BASE = 2**32
 
-def episode_seeds(bench_seed: int, n: int) -> list[int]:
-    """Per-episode scenario seeds, a pure function of the bench seed."""
-    return [int(s) for s in np.random.default_rng(bench_seed).integers(0, 2**31 - 1, n)]
+
+def episode_seeds(bench_seed: int, n: int, split: str = "dev") -> list[int]:
+    """Per-episode scenario seeds, a pure function of the bench seed and the split.
+
+    "dev" is the stream every traced rule and the README's pool came from; "test" is a disjoint
+    stream that no rule may be traced on (issue 33): rules are judged there."""
+    if split == "dev":
+        return [int(s) for s in np.random.default_rng(bench_seed).integers(0, 2**31 - 1, n)]
+    if split == "test":
+        rng = np.random.default_rng(np.random.SeedSequence([TEST_STREAM, bench_seed]))
+        return [TEST_SEED_BASE + int(s) for s in rng.integers(0, 2**31 - 1, n)]
+    raise UserError(f"--split: unknown {split!r} (allowed: {', '.join(SPLITS)})")
 
 
 def _job(args: tuple) -> tuple[int, dict, float]:
@@ -72,19 +87,21 @@ def run_bench(
     auto_light: bool = False,
     cpu_s: dict[str, float] | None = None,
     seeds: list[int] | None = None,
+    split: str = "dev",
 ) -> tuple[list[dict], dict[str, float]]:
     """All episodes (controller-major, seed order) and the wall time per controller in seconds.
 
     ``cpu_s``, when given, receives the episodes' summed CPU time per controller (seconds of process
     time in the workers, so it does not grow with the load of other programs the way wall time does).
     ``seeds``: these episode seeds instead of the ``n`` the bench seed gives (a rerun of some episodes).
+    ``split``: which seed stream the bench seed draws from (:func:`episode_seeds`).
     """
     if seeds is not None:
         n = len(seeds)
     check_args(n, controllers, perception, workers)
     if bench_seed < 0:
         raise UserError(f"--seed: {bench_seed} (allowed: a whole number >= 0)")
-    seeds = episode_seeds(bench_seed, n) if seeds is None else seeds
+    seeds = episode_seeds(bench_seed, n, split) if seeds is None else seeds
     records: list[dict] = []
     wall: dict[str, float] = {}
     ctx = get_context("fork") if hasattr(os, "fork") else get_context()

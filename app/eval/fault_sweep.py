@@ -56,12 +56,12 @@ def sweep_row(level: FaultConfig, records: list[dict]) -> dict:
 
 def run_sweep(n: int, seed: int, controller: str, levels: list[FaultConfig], workers: int = 2,
               max_steps: int = 3000, auto_light: bool = False, progress: bool = False,
-              on_row=None) -> list[dict]:
+              on_row=None, split: str = "dev") -> list[dict]:
     """One row per level (see :func:`sweep_row`); ``on_row(row)`` is called as each finishes."""
     rows = []
     for level in levels:
         records, wall = run_bench(n, seed, [controller], "oracle", workers, max_steps, progress,
-                                  faults=level, auto_light=auto_light)
+                                  faults=level, auto_light=auto_light, split=split)
         row = {**sweep_row(level, records), "wall_s": round(wall[controller], 1)}
         rows.append(row)
         if on_row is not None:
