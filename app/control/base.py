@@ -61,6 +61,15 @@ class Controller(Protocol):
     def decide(self, f: Features) -> Decision: ...
 
 
+def tell_sent_instead(controller: object, cmd: NeedleCommand) -> None:
+    """Tell a controller stack that ``cmd`` was sent in place of the command its last decision
+    gave (the retina shield changed it): the optional hook ``sent_instead``, which a part that
+    learns from or counts its own commands defines (and passes on inward)."""
+    hook = getattr(controller, "sent_instead", None)
+    if callable(hook):
+        hook(cmd)
+
+
 CONTROLLERS = ("paper", "eyels+")
 
 

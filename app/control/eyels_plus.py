@@ -21,11 +21,13 @@
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import replace
 
 from app.control.base import STOP, STUCK, Decision
 from app.control.config import ControllerConfig
-from app.control.guard import gain_measurable
+from app.control.gap import read_gap
+from app.control.guard import gain_bound, gain_measurable, height_low_mm
 from app.control.measure import Measures, measure
 from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
 from app.control.paper import PaperController
@@ -43,6 +45,12 @@ LAND_CLEARANCE_MM = (0.06, 0.15)  # clearance bounds accepted at hand-off: [min,
 INCONCLUSIVE_MOVES = 4  # a probe whose gap does not shrink with insertion after this many moves stops
 MAX_PROBE_MOVES = 40  # a probe goes on (once started) until its gain is trusted, or this many moves
 BLIND_DESCENT_NEAR = 2.0  # shadow enabling runs alongside the heading turn within this many σ_close (blind descent far away once met the retina: seed 220808120)
+NOISY_RETINAL_PX = 0.5  # gap noise (px) above which a retinal target is approached by the paper's rules
+NOISE_FRAMES = 8  # frames of gap readings before the noise estimate is believed
+HELD_WINDOW = 10  # frames over which the shield's changes to the commands are counted
+HELD_TO_LAND = 3  # changes in that window that leave a noisy retinal approach no descent to make
+SAFE_LIMIT_MM = 0.06  # a noisy retinal approach hands off once the clearance known falls to this
+OVERLAP_Z = 2.5  # tip noise deviations (the gap's over √2) an overlap window widens to in a noisy image
 FLOAT_SHADOW_FRACTION = 0.7  # a floating hand-off wants tip and shadows this much closer (depth error)
 
 
@@ -65,6 +73,62 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         self._since_best = 0
         self.escapes = 0
         self._escaping = 0
+        self._noisy_retinal = ""  # why the paper's rules decide at this retinal target ("": they do not)
+        self._held: deque[bool] = deque(maxlen=HELD_WINDOW)  # per recent frame: the shield changed its command
+
+    def _paper_rules_why(self, f: Features) -> str | None:
+        """Why the paper's rules decide this frame instead of eyels+'s (None: eyels+ decides).
+
+        eyels+'s additions rest on gap slopes over a few px: a perception whose gap may read long
+        bends them, and so does image noise at a retinal target, whose hand-off band (0.06 to
+        ``standoff`` + 0.15 mm) needs the gain to a few per cent, more than the probes of a noisy
+        image (or a robot with step error) give in the steps there are. Once seen noisy, it stays."""
+        if not gain_measurable(f):
+            return (f"this perception's tip–shadow gap may read up to {f.gap_excess_px:.1f} px long, too much "
+                    "for its height estimates")
+        noise = self.tip_h.noise
+        if f.target_type == "retinal" and noise.frames >= NOISE_FRAMES and not self._noisy_retinal:
+            if noise.sigma_px >= NOISY_RETINAL_PX:
+                self._noisy_retinal = "the image is too noisy at this retinal target for its stand-off estimate"
+            elif self.motion_rel_sd >= NOISY_MOTION:
+                self._noisy_retinal = "the robot's steps vary too much at this retinal target for its stand-off estimate"
+            elif self.escapes > 0:
+                self._noisy_retinal = "its stand-off estimate did not settle at this retinal target (a retry made no progress)"
+        return self._noisy_retinal or None
+
+    def sent_instead(self, cmd: NeedleCommand) -> None:
+        super().sent_instead(cmd)
+        if self._held:
+            self._held[-1] = True
+
+    def _safe_limit_landing(self, f: Features) -> Decision | None:
+        """The hand-off of a retinal approach in a noisy image: the tip on the target and the
+        clearance known from this frame (the retina guard's conservative reading) down to
+        ``SAFE_LIMIT_MM``, so no descent is left that the guard and the shield would let through.
+        (The paper's rule waits for the tip's shadow on the target, which under the conservative
+        bound of a noisy gap comes only by chance.)"""
+        reading = read_gap(f)
+        if reading is None or not f.needle_visible:
+            return None
+        sigma_px = self.tip_h.noise.update(reading)  # eyels+'s estimates are not fed on this path
+        c = self.config
+        m = measure(f)
+        if m.d_n_t_px > c.sigma_app_px:  # the paper's window: its trajectory ends on the target
+            return None
+        k_hi, _, measured = gain_bound(self, f)
+        low_mm = height_low_mm(f, reading.gap_px, sigma_px, k_hi, measured) - c.needle_radius_mm
+        held = sum(self._held)
+        if low_mm > SAFE_LIMIT_MM and held < HELD_TO_LAND:
+            return None
+        why = (f"the retina shield changed {held} of the last {len(self._held)} commands" if held >= HELD_TO_LAND
+               else f"the image noise ({sigma_px:.1f} px) leaves only {max(low_mm, 0.0):.2f} mm of clearance known")
+        return Decision(
+            "landed", "f", STOP, {**m.numbers(), "clearance_low_mm": low_mm, "gap_noise_px": sigma_px,
+                                  "shield_held": float(held)},
+            f"Tip on the target ({m.d_n_t_px:.1f} px) and no safe descent left: {why}, so handing off "
+            "to iOCT here (eyels+ on the paper's rules at a noisy retinal target).",
+            done=True,
+        )
 
     # -- what the last step did to the image ----------------------------------------------------
     def inferred_overlap(self, f: Features, m: Measures) -> Measures:
@@ -78,11 +142,15 @@ class EyeLSPlusController(PlusEstimates, PaperController):
 
     # -- the decision ---------------------------------------------------------------------------
     def decide(self, f: Features) -> Decision:
-        if not gain_measurable(f):
+        self._held.append(False)
+        paper_why = self._paper_rules_why(f)
+        if paper_why is not None:
+            d = self._safe_limit_landing(f) if self._noisy_retinal else None
+            if d is not None:
+                return d
             d = PaperController.decide(self, f)
-            why = (f" (eyels+ on the paper's rules: this perception's tip–shadow gap may read up to "
-                   f"{f.gap_excess_px:.1f} px long, too much for its height estimates)")
-            return replace(d, numbers={**d.numbers, "paper_rules": 1.0}, explanation=d.explanation + why)
+            return replace(d, numbers={**d.numbers, "paper_rules": 1.0},
+                           explanation=f"{d.explanation} (eyels+ on the paper's rules: {paper_why})")
         if not f.needle_visible:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         m = self.inferred_overlap(f, measure(f))
@@ -280,7 +348,9 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         # Tighter for a floating target in a clean image (depth error); in a noisy one a tighter
         # window is only hit by chance.
         fine_px = c.sigma_app_fine_px * (FLOAT_SHADOW_FRACTION if self.tip_h.sigma_px < NOISY_PX else 1.0)
-        if m.d_n_t_px > (c.sigma_app_fine_px if retinal else fine_px):
+        # A tip read with noise is on the target within the noise's reach, not within a clean window.
+        tip_px = max(c.sigma_app_fine_px, OVERLAP_Z * self.tip_h.sigma_px / math.sqrt(2.0))
+        if m.d_n_t_px > (tip_px if retinal else max(fine_px, tip_px)):
             return None
         b = self.tip_h.bounds()
         if retinal:  # both bounds of the clearance inside the band, not just the estimate

@@ -61,3 +61,9 @@ class GapNoise:
     @property
     def sigma_px(self) -> float:
         return math.sqrt(self._var)
+
+    @property
+    def settled_sigma_px(self) -> float:
+        """The estimate without the running mean's start-up bias (it starts from zero)."""
+        weight = 1.0 - (1.0 - NOISE_EMA) ** self.frames
+        return math.sqrt(self._var / weight) if weight > 0.0 else math.inf

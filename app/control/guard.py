@@ -35,7 +35,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from app.control.base import Controller, ControllerWrapper, Decision
+from app.control.base import Controller, ControllerWrapper, Decision, tell_sent_instead
 from app.control.config import ControllerConfig
 from app.control.gap import GapNoise, read_gap
 from app.control.hidden_tip import TipMotion
@@ -78,6 +78,24 @@ def gain_measurable(f: Features) -> bool:
     return f.gap_excess_px <= MAX_EXCESS_FOR_GAIN_PX
 
 
+def gain_bound(controller, f: Features) -> tuple[float, SafetyModel | None, bool]:
+    """The gap-per-height gain bound (px/mm) for this frame, the controller's safety model, and
+    whether a measured gain is used (see :meth:`RetinaGuard._k_high`)."""
+    model_of = getattr(controller, "safety_model", None)
+    model = model_of(f) if callable(model_of) else None
+    k = model.k_high_px_per_mm if model is not None else None
+    measured = k is not None and k > 0 and gain_measurable(f)
+    return (k if measured else PRIOR_K_PX_PER_MM), model, measured
+
+
+def height_low_mm(f: Features, gap_px: float, sigma_px: float, k_high_px_per_mm: float, measured: bool) -> float:
+    """A conservative tip height above the retina (mm) from one frame's gap: the gap less
+    ``Z_FRAME`` noise deviations and, with a measured gain, the perception's calibrated excess,
+    over the gain's upper bound. (The prior gain has that slack built in, see ``PRIOR_K_PX_PER_MM``.)"""
+    excess_px = f.gap_excess_px if measured else 0.0
+    return (gap_px - Z_FRAME * sigma_px - excess_px) / k_high_px_per_mm
+
+
 def _excess_words(excess_px: float) -> str:
     return f", up to {excess_px:.1f} px too long as perceived" if excess_px > 0 else ""
 
@@ -107,11 +125,7 @@ class RetinaGuard(ControllerWrapper):
         masks eyels+ measured 8 px/mm where the truth was 20, and touched the retina. So a measured
         gain is used only from a perception whose gap excess is within ``MAX_EXCESS_FOR_GAIN_PX``.
         """
-        model_of = getattr(self.inner, "safety_model", None)
-        model = model_of(f) if callable(model_of) else None
-        k = model.k_high_px_per_mm if model is not None else None
-        measured = k is not None and k > 0 and gain_measurable(f)
-        return (k if measured else PRIOR_K_PX_PER_MM), model, measured
+        return gain_bound(self.inner, f)
 
     def decide(self, f: Features) -> Decision:
         self.motion.update(f)
@@ -121,6 +135,11 @@ class RetinaGuard(ControllerWrapper):
         if callable(sent):  # a controller that learns from its moves must know the one really sent
             sent(d.command)
         return d
+
+    def sent_instead(self, cmd: NeedleCommand) -> None:
+        """The retina shield sent ``cmd`` in place of this frame's command."""
+        self.motion.sent(cmd)
+        tell_sent_instead(self.inner, cmd)
 
     def _check(self, f: Features, d: Decision) -> Decision:
         c = self.config
@@ -149,8 +168,8 @@ class RetinaGuard(ControllerWrapper):
         # the perception's calibrated excess comes off the gap. The prior has that slack built in
         # (see PRIOR_K_PX_PER_MM), so the paper's σ_app rule stands as it is.
         excess_px = f.gap_excess_px if measured else 0.0
-        gap_low_px = reading.gap_px - Z_FRAME * sigma_px - excess_px
-        h_low_mm = gap_low_px / k_hi
+        h_low_mm = height_low_mm(f, reading.gap_px, sigma_px, k_hi, measured)
+        gap_low_px = h_low_mm * k_hi
         met = maybe_met(f, reading.gap_px, c.sigma_app_px)
         self._near_lost = 1 if h_low_mm <= NEAR_FLOORS * floor_mm or met else 0
         if not (dr_down or dv_down):

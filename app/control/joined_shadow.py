@@ -26,7 +26,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from app.control.base import Controller, ControllerWrapper, Decision
+from app.control.base import Controller, ControllerWrapper, Decision, tell_sent_instead
 from app.control.gap import read_gap
 from app.perception.features import Features, Line2D
 from app.sim.state import NeedleCommand
@@ -77,6 +77,11 @@ class JoinedShadow(ControllerWrapper):
         told = getattr(self.inner, "notify_sent", None)
         if callable(told):
             told(cmd)
+
+    def sent_instead(self, cmd: NeedleCommand) -> None:
+        """The retina shield sent ``cmd`` in place of this frame's command."""
+        self._inserted_mm, self._pure = max(cmd.dr_mm, 0.0), _pure_insertion_or_none(cmd)
+        tell_sent_instead(self.inner, cmd)
 
     def decide(self, f: Features) -> Decision:
         seen, note = self._judged(f, self._inserted_mm, self._pure)

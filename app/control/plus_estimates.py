@@ -59,6 +59,11 @@ class PlusEstimates:
             self._prev = None
         self._decided = False
 
+    def sent_instead(self, cmd: NeedleCommand) -> None:
+        """The retina shield sent ``cmd`` in place of this frame's command: learn from that one."""
+        if self._prev is not None:
+            self._prev = (self._prev[0], cmd)
+
     def _learn(self, m: Measures, f: Features) -> None:
         """Refine the image gains from what the last command did (ΔR, ΔV → Δahead, Δgap, Δesp)."""
         c = self.config

@@ -11,9 +11,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from app.config import InstrumentPose, ScenarioConfig, ScenarioError, TargetConfig, parse_scenario
-from app.control.base import LIGHT_NEEDED, STUCK, Decision
+from app.control.base import LIGHT_NEEDED, STUCK, Controller, Decision, tell_sent_instead
 from app.control.config import ControllerConfig
 from app.control.light_correction import LightCorrector
+from app.control.shield import RetinaShield, ShieldReader, shield_for
 from app.control.watchdog import WatchdogConfig, make_supervised
 from app.errors import UserError
 from app.eval.faults import FaultConfig, FaultInjector
@@ -63,7 +64,7 @@ class Session:
     def __init__(
         self,
         scenario: ScenarioConfig,
-        controller: str = "paper",
+        controller: str | Controller = "paper",
         perception: str = "oracle",
         controller_config: ControllerConfig | None = None,
         max_steps: int = DEFAULT_MAX_STEPS,
@@ -84,7 +85,10 @@ class Session:
         self.light_corrector = LightCorrector() if auto_light else None
         self.watchdog_config = WatchdogConfig(latency_frames=self.faults.config.latency_frames)  # known latency
         try:
-            self.controller = make_supervised(controller, self.controller_config, self.watchdog_config)
+            # A name is one of the project's controllers, supervised; a controller object (your own,
+            # see app.control.base.Controller) runs as it is. The retina shield holds for either.
+            self.controller = (make_supervised(controller, self.controller_config, self.watchdog_config)
+                               if isinstance(controller, str) else controller)
             self.perceiver = Perceiver(perception)
         except ValueError as e:
             raise _user_error(e) from None
@@ -97,6 +101,7 @@ class Session:
         self.state: SimState = reset(self.scenario)
         self.faults.reset()
         self.robot = self.faults.robot(self.state)
+        self._new_shield()
         if self.light_corrector is not None:
             self.light_corrector.reset()
         self.features: Features | None = None
@@ -106,6 +111,15 @@ class Session:
         self.min_clearance_mm = self._clearance()
         self.controller.reset()
         self.perceiver.reset()
+
+    def _new_shield(self) -> None:
+        """The retina shield of the current scene (the outermost part of the control stack)."""
+        self.shield: RetinaShield = shield_for(self.state.scene)
+        self.shield_reader = ShieldReader(self.controller_config.sigma_app_px)
+
+    def shielded(self, features: Features, decision: Decision) -> Decision:
+        """``decision`` as the retina shield lets it be sent from the needle's pose now."""
+        return self.shield.check(self.state.needle, decision)
 
     @property
     def done(self) -> bool:
@@ -126,14 +140,24 @@ class Session:
         features = self.perceiver.perceive(self.state)
         if not self._clean:  # FaultConfig.clean builds a pydantic model: not worth it every step
             features = self.faults.features(features)
+        before = self.state.needle
+        self.shield.observe(before, self.shield_reader.sample(features, self.controller),
+                            age_frames=self.faults.config.latency_frames)
         lc = self.light_corrector
         decision = auto_light_decision(self, lc, features, None) if lc is not None and lc.active else None
         if decision is None:
-            decision = self.controller.decide(features)
+            # The shield sees the controller's command before the light corrector does: a stop for
+            # the light that the shield asks for is answered like the controller's own.
+            own = self.controller.decide(features)
+            decision = self.shielded(features, own)
+            if decision.command != own.command:
+                tell_sent_instead(self.controller, decision.command)
             if lc is not None:
                 decision = auto_light_decision(self, lc, features, decision)
+        decision = self.shielded(features, decision)  # the last word, whatever the source
         applied = self.robot.send_command(self.faults.command(decision.command))
         result = self.robot.last
+        self.shield.moved(before, result.state.needle)
         self.state, self.features = result.state, features
         clear = self._clearance()
         self.min_clearance_mm = min(self.min_clearance_mm, clear)
@@ -167,6 +191,7 @@ class Session:
             return StepResult(self.state, NeedleCommand(), False, "light must stay above the target")
         self.state = result.state
         self.robot.state = self.state
+        self.shield.light_moved()
         # The approach can resume after a stop for the light, or a controller's stop for the
         # surgeon (a cycle no tuning broke): a moved light casts other shadows.
         if self.reason in (LIGHT_NEEDED, STUCK):

@@ -1,0 +1,125 @@
+"""The retina shield in closed loop: whatever commands the needle, with faults, it never meets the
+retina, and the clearance bound it acts on never exceeds the true clearance."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from app.control.base import Decision
+from app.eval.bench import episode_seeds
+from app.eval.episode import scenario_for
+from app.eval.faults import FaultConfig
+from app.eval.session import Session
+from app.sim.robot import SimRobot
+from app.sim.state import NeedleCommand
+
+
+class Reckless:
+    """A command source that ignores the image: always deeper, rotating down."""
+
+    name = "reckless"
+
+    def __init__(self, dr_mm: float = 0.3, dv_deg: float = -0.5) -> None:
+        self.cmd = NeedleCommand(dr_mm, 0.0, dv_deg)
+
+    def reset(self) -> None:
+        pass
+
+    def decide(self, f) -> Decision:
+        return Decision("insertion", None, self.cmd, {}, "Inserting regardless of the image.")
+
+
+class OvershootingRobot(SimRobot):
+    """A robot at the step-error limit the shield allows for: every motion that much too long."""
+
+    def __init__(self, state, overshoot: float) -> None:
+        super().__init__(state)
+        self.scale = 1.0 + overshoot
+
+    def send_command(self, cmd: NeedleCommand) -> NeedleCommand:
+        return super().send_command(cmd.scaled(self.scale))
+
+
+class ShadowVanishesNearRetina:
+    """Oracle features with the needle's shadow gone once the needle is within ``within_mm``."""
+
+    def __init__(self, session: Session, within_mm: float) -> None:
+        self.inner, self.session, self.within_mm = session.perceiver, session, within_mm
+
+    def reset(self) -> None:
+        self.inner.reset()
+
+    def perceive(self, state):
+        f = self.inner.perceive(state)
+        if self.session._clearance() < self.within_mm:
+            f = replace(f, needle_shadow_tip_px=None, needle_shadow_line=None)
+        return f
+
+
+def _run(s: Session) -> list[tuple[float, float]]:
+    """(shield bound, true clearance) after each step, until the session ends."""
+    seen = []
+    while not s.done:
+        rec = s.step()
+        seen.append((s.shield.state().bound_mm, rec.clearance_mm))
+    return seen
+
+
+def _assert_shielded(s: Session, seen) -> None:
+    assert not any(r.contact for r in s.history)
+    assert s.min_clearance_mm >= 0.02
+    over = [(b, c) for b, c in seen if b > c]
+    assert not over, f"bound above the true clearance: {over[:3]}"
+
+
+def test_replayed_contact_episode_ends_without_contact():
+    # Before the shield: shadow enabling drove full steps from 1.09 mm to the retina in 8 steps.
+    s = Session(scenario_for(1867447014), "eyels+", faults=FaultConfig(jitter_px=1), fault_seed=1867447014,
+                auto_light=True)
+    _assert_shielded(s, _run(s))
+
+
+@pytest.mark.parametrize("seed", [3, 11])
+def test_a_command_source_that_ignores_the_image_never_reaches_the_retina(seed):
+    s = Session(scenario_for(seed), Reckless(), max_steps=400, faults=FaultConfig(jitter_px=1), fault_seed=seed)
+    seen = _run(s)
+    _assert_shielded(s, seen)
+    said = [r.decision.explanation for r in s.history if "Retina shield" in r.decision.explanation]
+    assert said, "the shield never had to step in"
+    assert min(c for _, c in seen) < 1.5  # it did let the needle come close
+
+
+def test_shadow_vanishing_near_the_retina():
+    s = Session(scenario_for(7), Reckless(0.2, -0.3), max_steps=400)
+    s.perceiver = ShadowVanishesNearRetina(s, within_mm=1.2)
+    seen = _run(s)
+    _assert_shielded(s, seen)
+    blind = [r for r in s.history if r.features.needle_shadow_tip_px is None and r.clearance_mm < 1.2]
+    assert blind, "the needle never came near the retina without its shadow"
+    assert any("Retina shield" in r.decision.explanation for r in blind)
+
+
+@pytest.mark.parametrize("seed", [3, 19])
+def test_step_errors_at_the_limit(seed):
+    s = Session(scenario_for(seed), Reckless(), max_steps=400, faults=FaultConfig(jitter_px=2), fault_seed=seed)
+    s.robot = OvershootingRobot(s.state, s.shield.config.overshoot)
+    _assert_shielded(s, _run(s))
+
+
+def test_eyels_plus_lands_under_one_and_two_px_of_jitter():
+    seeds = episode_seeds(4242, 6, split="test")
+    for jitter in (1.0, 2.0):
+        for seed in seeds:
+            s = Session(scenario_for(seed), "eyels+", faults=FaultConfig(jitter_px=jitter), fault_seed=seed,
+                        auto_light=True)
+            seen = _run(s)
+            _assert_shielded(s, seen)
+            assert s.outcome == "landed", (jitter, seed, s.reason)
+
+
+def test_a_user_controller_object_runs_unsupervised_but_shielded():
+    s = Session(scenario_for(3), Reckless(), max_steps=5)
+    assert s.controller.name == "reckless"
+    s.run()
+    assert np.isfinite(s.shield.state().bound_mm)
