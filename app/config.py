@@ -1,6 +1,6 @@
 """Validated configuration of a scenario: the eye, its instruments, the camera and the target.
 
-All models are frozen and refuse unknown fields. Defaults follow ``shared/DESIGN.md``. A scenario
+All models are frozen and refuse unknown fields. Defaults follow ``docs/design.md``. A scenario
 round-trips through JSON/YAML (:func:`load_scenario`, :func:`dump_scenario`); every refusal names
 the field and the allowed range.
 """

@@ -1,6 +1,6 @@
 """The 3D view: the eye, both instruments on their trocars, the light cone, target, shadows, trail.
 
-World = eye frame in mm (``shared/DESIGN.md``): viser shows the same numbers, no rescaling.
+World = eye frame in mm (``docs/design.md``): viser shows the same numbers, no rescaling.
 Static parts are sent once per scenario; moving parts are updated in place.
 """
 
