@@ -47,6 +47,7 @@ MAX_PROBE_MOVES = 40  # a probe goes on (once started) until its gain is trusted
 BLIND_DESCENT_NEAR = 2.0  # shadow enabling runs alongside the heading turn within this many σ_close (blind descent far away once met the retina: seed 220808120)
 NOISY_RETINAL_PX = 0.5  # gap noise (px) above which a retinal target is approached by the paper's rules
 NOISE_FRAMES = 8  # frames of gap readings before the noise estimate is believed
+ALIGN_Z = 2.0  # tip noise deviations the paper's distance-based alignment band widens to
 HELD_WINDOW = 10  # frames over which the shield's changes to the commands are counted
 HELD_TO_LAND = 3  # changes in that window that leave a noisy retinal approach no descent to make
 SAFE_LIMIT_MM = 0.06  # a noisy retinal approach hands off once the clearance known falls to this
@@ -95,6 +96,20 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             elif self.escapes > 0:
                 self._noisy_retinal = "its stand-off estimate did not settle at this retinal target (a retry made no progress)"
         return self._noisy_retinal or None
+
+    def _paper_decide_in_noise(self, f: Features) -> Decision:
+        """The paper's decision, its distance-based alignment band widened to the tip's image noise
+        (a band narrower than the noise is met only by chance, and the needle turns to and fro)."""
+        saved = self.config
+        tip_noise_px = self.tip_h.noise.sigma_px / math.sqrt(2.0)
+        band_px = max(saved.sigma_align_dis_px, ALIGN_Z * tip_noise_px)
+        if band_px == saved.sigma_align_dis_px:
+            return PaperController.decide(self, f)
+        self.config = saved.model_copy(update={"sigma_align_dis_px": band_px})
+        try:
+            return PaperController.decide(self, f)
+        finally:
+            self.config = saved
 
     def sent_instead(self, cmd: NeedleCommand) -> None:
         super().sent_instead(cmd)
@@ -148,7 +163,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             d = self._safe_limit_landing(f) if self._noisy_retinal else None
             if d is not None:
                 return d
-            d = PaperController.decide(self, f)
+            d = self._paper_decide_in_noise(f)
             return replace(d, numbers={**d.numbers, "paper_rules": 1.0},
                            explanation=f"{d.explanation} (eyels+ on the paper's rules: {paper_why})")
         if not f.needle_visible:

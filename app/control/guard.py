@@ -84,7 +84,8 @@ def gain_bound(controller, f: Features) -> tuple[float, SafetyModel | None, bool
     model_of = getattr(controller, "safety_model", None)
     model = model_of(f) if callable(model_of) else None
     k = model.k_high_px_per_mm if model is not None else None
-    measured = k is not None and k > 0 and gain_measurable(f)
+    # A measured bound above the prior says the measurement is noisy, not that the light is steeper.
+    measured = k is not None and 0 < k < PRIOR_K_PX_PER_MM and gain_measurable(f)
     return (k if measured else PRIOR_K_PX_PER_MM), model, measured
 
 
