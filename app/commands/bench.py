@@ -1,19 +1,37 @@
-"""``eyels bench``: the paper's simulation study for one or more controllers, with report and figures."""
+"""``eyels bench``: the paper's simulation study for one or more controllers, with report and figures.
+
+Every episode is a task on a Dask cluster (``--workers`` local processes or ``--scheduler``); each
+record is in ``DIR/episodes.jsonl`` as soon as it finishes, and ``--resume DIR`` finishes a run
+that stopped. The summary, report and figures are made from the records once all are in.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
-import os
 
-from app.commands.common import make_out_dir
+from app.commands.common import add_run_dir_args, open_run, stopped
 from app.errors import UserError
-from app.eval.bench import check_args, parse_episode_seeds, run_bench, write_episodes
+from app.eval.bench import (
+    SETTING_FLAGS,
+    check_args,
+    episode_seeds,
+    episode_tasks,
+    load_average,
+    parse_episode_seeds,
+    run_episodes,
+    run_settings,
+)
+from app.eval.cluster import Cluster, add_cluster_args
 from app.eval.code_version import code_version
 from app.eval.episode import run_episode
 from app.eval.faults import parse_faults
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
 from app.eval.report import report_markdown, summarize, summary_line, target_statistics
+from app.eval.run_dir import RunDir
+
+# What a finished run writes besides run.json, episodes.jsonl and times.jsonl (none is overwritten).
+OUTPUTS = ("summary.json", "report.md", "sweep.json", "depth_error.png", "xy_error.png", "z_trajectory.png")
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -26,8 +44,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
                    "episodes of earlier benches, e.g. after a fix; see bench-pool --rerun)")
     p.add_argument("--controller", default="paper,eyels+", help="comma-separated controllers (default both)")
     p.add_argument("--perception", default="oracle", help="perception kind (default oracle)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    add_run_dir_args(p)
+    add_cluster_args(p)
     p.add_argument("--max-steps", type=int, default=3000, help="steps before an episode counts as stuck")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--auto-light", action="store_true", help="automatic light correction when the needle and "
@@ -35,10 +53,6 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--faults", metavar="K=V,...[;K=V,...]", help="seeded fault injection; several levels "
                    "separated by ';' print one table row per level (see eyels faults-sweep)")
     return p
-
-
-def _load() -> str:
-    return "/".join(f"{v:.2f}" for v in os.getloadavg())
 
 
 def _z_traces(records: list[dict], controllers: list[str], perception: str, max_steps: int) -> dict:
@@ -54,6 +68,11 @@ def _z_traces(records: list[dict], controllers: list[str], perception: str, max_
     return traces
 
 
+def _sessions(run: RunDir, key: str) -> str:
+    """The distinct values of ``key`` over the run's sessions (code, workers), in order."""
+    return ", ".join(dict.fromkeys(str(t.get(key) or "not recorded") for t in run.times)) or "–"
+
+
 def run(args: argparse.Namespace) -> int:
     controllers = [c.strip() for c in args.controller.split(",") if c.strip()]
     if not controllers:
@@ -63,32 +82,47 @@ def run(args: argparse.Namespace) -> int:
     seeds = None if args.episodes is None else parse_episode_seeds(args.episodes)
     n = args.n if seeds is None else len(seeds)
     check_args(n, controllers, args.perception, args.workers)  # refuse before creating anything
-    if seeds is not None and args.faults and ";" in args.faults:
+    sweep = bool(args.faults and ";" in args.faults)
+    if seeds is not None and sweep:
         raise UserError("--episodes: give one --faults level with it (the sweep runs its own seeds)")
     for level in (args.faults or "").split(";"):
         parse_faults(level.strip() or None)
-    out = make_out_dir(args.out)
-    if args.faults and ";" in args.faults:  # several levels: the fault-sweep table, per controller
-        from app.commands.faults_sweep import run_levels
+    if sweep:  # several levels: the fault-sweep table, per controller
+        from app.commands.faults_sweep import check_levels, sweep_levels
 
-        rows = [run_levels(argparse.Namespace(**{**vars(args), "controller": c}), args.faults) for c in controllers]
-        (out / "sweep.json").write_text(json.dumps(dict(zip(controllers, rows, strict=True)), indent=2) + "\n")
+        levels = check_levels(args, controllers, args.faults)
+        run_dir = open_run(args, run_settings("bench", n, args.seed, args.split, None, controllers, "oracle",
+                                              args.max_steps, args.auto_light, levels), OUTPUTS, SETTING_FLAGS)
+        rows = sweep_levels(args, controllers, levels, run_dir)
+        if rows is None:
+            return 130
+        (run_dir.path / "sweep.json").write_text(json.dumps(rows, indent=2) + "\n")
         return 0
     faults = parse_faults(args.faults)
+    settings = run_settings("bench", n, args.seed, args.split, seeds, controllers, args.perception,
+                            args.max_steps, args.auto_light, [faults])
+    run_dir = open_run(args, settings, OUTPUTS, SETTING_FLAGS)
+    seeds = episode_seeds(args.seed, n, args.split) if seeds is None else seeds
+    tasks = episode_tasks(seeds, controllers, [faults], args.perception, args.max_steps, args.auto_light)
     code = code_version()  # now, not when the run ends: the checkout may move on meanwhile
-    load_start = _load()
-    cpu_s: dict[str, float] = {}
-    records, wall = run_bench(n, args.seed, controllers, args.perception, args.workers, args.max_steps,
-                              progress=not args.no_progress, faults=faults, auto_light=args.auto_light, cpu_s=cpu_s,
-                              seeds=seeds, split=args.split)
-    load_end = _load()
-    write_episodes(records, out / "episodes.jsonl")
-    summaries = {c: summarize([r for r in records if r["controller"] == c], wall[c]) for c in controllers}
+    try:
+        with Cluster(args.workers, args.scheduler) as cluster:
+            records = run_episodes(tasks, cluster, run_dir, progress=not args.no_progress, code=code)
+    except KeyboardInterrupt:
+        run_dir.close()
+        return stopped(run_dir, len(tasks))
+    run_dir.finish(records)
+    out = run_dir.path
+    summaries = {c: summarize([r for r in records if r["controller"] == c], run_dir.wall_s(controller=c))
+                 for c in controllers}
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
-    meta = {"n": n, "seed": args.seed if seeds is None else "episodes given",
-            "split": args.split if seeds is None else "episodes given", "perception": args.perception, "workers": args.workers,
-            "max_steps": args.max_steps, "faults": faults.label(), "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end,
-            "code": code}
+    load_start = run_dir.times[0]["load_start"] if run_dir.times else load_average()
+    load_end = run_dir.times[-1]["load_end"] if run_dir.times else load_average()
+    meta = {"n": n, "seed": args.seed if args.episodes is None else "episodes given",
+            "split": args.split if args.episodes is None else "episodes given", "perception": args.perception,
+            "workers": _sessions(run_dir, "workers"), "max_steps": args.max_steps, "faults": faults.label(),
+            "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end,
+            "code": _sessions(run_dir, "code")}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},
                                                  indent=2) + "\n")
     (out / "report.md").write_text(report_markdown(summaries, targets, meta))
@@ -97,7 +131,8 @@ def run(args: argparse.Namespace) -> int:
     z_trajectory_figure(_z_traces(records, controllers, args.perception, args.max_steps), out / "z_trajectory.png")
     for c, s in summaries.items():
         steps = max(sum(r["steps"] for r in records if r["controller"] == c), 1)
-        print(summary_line(c, s) + f", cpu {cpu_s[c]:.1f} s = {1000 * cpu_s[c] / steps:.3f} ms/step"
+        cpu = run_dir.cpu_s(controller=c)
+        print(summary_line(c, s) + f", cpu {cpu:.1f} s = {1000 * cpu / steps:.3f} ms/step"
               + (f", faults {faults.label()}" if not faults.clean else "") + (", auto light" if args.auto_light else ""))
     print(f"load average {load_start} (start) → {load_end} (end); report: {out / 'report.md'}")
     return 0

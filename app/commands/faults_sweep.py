@@ -5,10 +5,16 @@ from __future__ import annotations
 import argparse
 import json
 
-from app.commands.common import make_out_dir
+from app.commands.common import add_run_dir_args, open_run, stopped
 from app.errors import UserError
-from app.eval.bench import check_args
+from app.eval.bench import SETTING_FLAGS, check_args, episode_seeds, episode_tasks, run_settings
+from app.eval.cluster import Cluster, add_cluster_args
+from app.eval.code_version import code_version
 from app.eval.fault_sweep import TABLE_HEADER, parse_levels, run_sweep, sweep_table, table_line
+from app.eval.faults import FaultConfig
+from app.eval.run_dir import RunDir
+
+OUTPUTS = ("sweep.json", "sweep.md")
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -20,32 +26,61 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--levels", metavar="SPEC;SPEC", help="fault levels, ';' between them, e.g. "
                    "'dropout=0.1;jitter_px=2' (default: clean, then 3 levels of each fault type)")
     p.add_argument("--auto-light", action="store_true", help="automatic light correction on")
-    p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    add_cluster_args(p)
     p.add_argument("--max-steps", type=int, default=3000, help="steps before an episode counts as stuck")
-    p.add_argument("--out", metavar="DIR", help="also write DIR/sweep.json and DIR/sweep.md")
+    add_run_dir_args(p, required=False)
+    p.set_defaults(no_progress=True)
     return p
 
 
-def run_levels(args: argparse.Namespace, spec: str | None) -> list[dict]:
-    """Validate, then print the table row by row as the levels finish (shared with ``eyels bench``)."""
-    check_args(args.n, [args.controller], "oracle", args.workers)
+def sweep_levels(args: argparse.Namespace, controllers: list[str], levels: list[FaultConfig],
+                 run: RunDir) -> dict[str, list[dict]] | None:
+    """Run the levels for each controller, printing the table row by row as the levels finish (shared
+    with ``eyels bench --faults A;B``); None when stopped by Ctrl-C (what finished is kept in ``run``)."""
+    split = getattr(args, "split", "dev")
+    seeds = episode_seeds(args.seed, args.n, split)
+    tasks = episode_tasks(seeds, controllers, levels, "oracle", args.max_steps, args.auto_light)
+    seen: set[str] = set()
+
+    def on_row(controller: str, row: dict) -> None:
+        if controller not in seen:
+            seen.add(controller)
+            print(f"{controller}, {args.n} episodes per level, seed {args.seed} ({split} split)"
+                  + (", auto light" if args.auto_light else ""))
+            print(TABLE_HEADER, flush=True)
+        print(table_line(row), flush=True)
+
+    code = code_version()
+    try:
+        with Cluster(args.workers, args.scheduler) as cluster:
+            records, rows = run_sweep(tasks, cluster, run, on_row, progress=not args.no_progress, code=code)
+    except KeyboardInterrupt:
+        run.close()
+        stopped(run, len(tasks))
+        return None
+    run.finish(records)
+    return rows
+
+
+def check_levels(args: argparse.Namespace, controllers: list[str], spec: str | None) -> list[FaultConfig]:
+    check_args(args.n, controllers, "oracle", args.workers)
     if args.max_steps <= 0:
         raise UserError(f"--max-steps: {args.max_steps} must be positive")
     levels = parse_levels(spec)
     if not levels:
         raise UserError("--levels: give at least one level")
-    split = getattr(args, "split", "dev")
-    print(f"{args.controller}, {args.n} episodes per level, seed {args.seed} ({split} split)"
-          + (", auto light" if args.auto_light else ""))
-    print(TABLE_HEADER, flush=True)
-    return run_sweep(args.n, args.seed, args.controller, levels, args.workers, args.max_steps, args.auto_light,
-                     on_row=lambda row: print(table_line(row), flush=True), split=split)
+    return levels
 
 
 def run(args: argparse.Namespace) -> int:
-    out = make_out_dir(args.out) if args.out else None
-    rows = run_levels(args, args.levels)
-    if out is not None:
-        (out / "sweep.json").write_text(json.dumps(rows, indent=2) + "\n")
-        (out / "sweep.md").write_text(sweep_table(rows))
+    levels = check_levels(args, [args.controller], args.levels)
+    settings = run_settings("faults-sweep", args.n, args.seed, args.split, None, [args.controller], "oracle",
+                            args.max_steps, args.auto_light, levels)
+    run_dir = open_run(args, settings, OUTPUTS, {**SETTING_FLAGS, "faults": "--levels"})
+    rows = sweep_levels(args, [args.controller], levels, run_dir)
+    if rows is None:
+        return 130
+    if run_dir.path is not None:
+        (run_dir.path / "sweep.json").write_text(json.dumps(rows[args.controller], indent=2) + "\n")
+        (run_dir.path / "sweep.md").write_text(sweep_table(rows[args.controller]))
     return 0

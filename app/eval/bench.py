@@ -1,7 +1,8 @@
 """The batch benchmark: the paper's simulation study, repeated for one or more controllers.
 
 Episode seeds are derived from the bench seed (recorded per episode), so every controller runs
-the very same scenarios; episodes are spread over worker processes.
+the very same scenarios; each episode is a task on the run's cluster (:mod:`app.eval.cluster`), and
+its record goes to the run's folder as soon as it finishes (:mod:`app.eval.run_dir`).
 """
 
 from __future__ import annotations
@@ -9,7 +10,9 @@ from __future__ import annotations
 import json
 import os
 import time
-from multiprocessing import get_context
+from collections import Counter
+from dataclasses import dataclass
+from itertools import groupby
 from pathlib import Path
 
 import numpy as np
@@ -17,8 +20,10 @@ from tqdm import tqdm
 
 from app.control.base import CONTROLLERS
 from app.errors import UserError
+from app.eval.cluster import Cluster, check_workers
 from app.eval.episode import run_episode
 from app.eval.faults import FaultConfig
+from app.eval.run_dir import RunDir
 from app.perception.pipeline import PERCEPTIONS
 
 SPLITS = ("dev", "test")
@@ -42,13 +47,55 @@ def episode_seeds(bench_seed: int, n: int, split: str = "dev") -> list[int]:
     raise UserError(f"--split: unknown {split!r} (allowed: {', '.join(SPLITS)})")
 
 
-def _job(args: tuple) -> tuple[int, dict, float]:
-    """One episode in a worker: its index, its record and the CPU seconds it took (process time)."""
-    index, seed, controller, perception, max_steps, faults, auto_light = args
+@dataclass(frozen=True)
+class EpisodeTask:
+    """One benchmark episode, as a worker runs it."""
+
+    seed: int
+    controller: str
+    perception: str
+    max_steps: int
+    faults: FaultConfig
+    auto_light: bool
+
+    @property
+    def key(self) -> tuple[str, str, int]:
+        return self.controller, self.faults.label(), self.seed
+
+
+def record_key(record: dict) -> tuple[str, str, int]:
+    """What names an episode in a run: its controller, fault level and seed (as :attr:`EpisodeTask.key`)."""
+    return record["controller"], record["faults"], int(record["seed"])
+
+
+def run_task(task: EpisodeTask) -> tuple[dict, float]:
+    """One episode in a worker: its record and the CPU seconds it took (process time)."""
     t0 = time.process_time()
-    record = run_episode(seed, controller, perception, max_steps=max_steps, faults=faults,
-                         auto_light=auto_light).record
-    return index, record, time.process_time() - t0
+    record = run_episode(task.seed, task.controller, task.perception, max_steps=task.max_steps,
+                         faults=task.faults, auto_light=task.auto_light).record
+    return record, time.process_time() - t0
+
+
+def episode_tasks(seeds: list[int], controllers: list[str], levels: list[FaultConfig], perception: str,
+                  max_steps: int, auto_light: bool) -> list[EpisodeTask]:
+    """The run's episodes in its order: controller-major, then fault level, then seed."""
+    return [EpisodeTask(s, c, perception, max_steps, level, auto_light)
+            for c in controllers for level in levels for s in seeds]
+
+
+# What decides a run's records, as ``DIR/run.json`` keeps it, and the option that sets each (a resume
+# with another value is refused naming it).
+SETTING_FLAGS = {"command": "the command", "perception": "--perception", "faults": "--faults",
+                 "max_steps": "--max-steps", "auto_light": "--auto-light", "controllers": "--controller",
+                 "split": "--split", "seed": "--seed", "n": "--n", "episodes": "--episodes"}
+
+
+def run_settings(command: str, n: int, seed: int, split: str, episodes: list[int] | None, controllers: list[str],
+                 perception: str, max_steps: int, auto_light: bool, levels: list[FaultConfig]) -> dict:
+    given = episodes is not None  # --episodes: the seeds themselves, no bench seed or split
+    return {"command": command, "perception": perception, "faults": [level.label() for level in levels],
+            "max_steps": max_steps, "auto_light": auto_light, "controllers": controllers,
+            "split": None if given else split, "seed": None if given else seed, "n": n, "episodes": episodes}
 
 
 def parse_episode_seeds(text: str) -> list[int]:
@@ -71,65 +118,56 @@ def check_args(n: int, controllers: list[str], perception: str, workers: int) ->
             raise UserError(f"--controller: unknown {c!r} (allowed: {', '.join(CONTROLLERS)})")
     if perception not in PERCEPTIONS:
         raise UserError(f"--perception: unknown {perception!r} (allowed: {', '.join(PERCEPTIONS)})")
-    if workers <= 0:
-        raise UserError(f"--workers: {workers} must be at least 1")
+    check_workers(workers)
 
 
-def run_bench(
-    n: int,
-    bench_seed: int,
-    controllers: list[str],
-    perception: str = "oracle",
-    workers: int = 2,
-    max_steps: int = 3000,
-    progress: bool = True,
-    faults: FaultConfig | None = None,
-    auto_light: bool = False,
-    cpu_s: dict[str, float] | None = None,
-    seeds: list[int] | None = None,
-    split: str = "dev",
-) -> tuple[list[dict], dict[str, float]]:
-    """All episodes (controller-major, seed order) and the wall time per controller in seconds.
+def _outcomes(counts: Counter) -> str:
+    return ", ".join(f"{k} {counts[k]}" for k in ("landed", "failed", "stuck") if counts[k] or k == "landed")
 
-    ``cpu_s``, when given, receives the episodes' summed CPU time per controller (seconds of process
-    time in the workers, so it does not grow with the load of other programs the way wall time does).
-    ``seeds``: these episode seeds instead of the ``n`` the bench seed gives (a rerun of some episodes).
-    ``split``: which seed stream the bench seed draws from (:func:`episode_seeds`).
-    """
-    if seeds is not None:
-        n = len(seeds)
-    check_args(n, controllers, perception, workers)
-    if bench_seed < 0:
-        raise UserError(f"--seed: {bench_seed} (allowed: a whole number >= 0)")
-    seeds = episode_seeds(bench_seed, n, split) if seeds is None else seeds
-    records: list[dict] = []
-    wall: dict[str, float] = {}
-    ctx = get_context("fork") if hasattr(os, "fork") else get_context()
-    for controller in controllers:
-        jobs = [(i, s, controller, perception, max_steps, faults, auto_light) for i, s in enumerate(seeds)]
-        out: list[dict | None] = [None] * n
-        cpu = 0.0
-        t0 = time.perf_counter()
-        bar = tqdm(total=n, desc=f"bench {controller}", unit="ep", disable=not progress)
-        if workers == 1:
-            for job in jobs:
-                i, rec, dt = _job(job)
-                out[i], cpu = rec, cpu + dt
-                bar.update()
-        else:
-            with ctx.Pool(workers) as pool:
-                # Chunks of 8 spare the oracle's short episodes the round trips; a few long image
-                # episodes need small ones, or one worker gets them all (13 reruns: 8 and 5).
-                chunk = max(1, min(8, n // (4 * workers)))
-                for i, rec, dt in pool.imap_unordered(_job, jobs, chunksize=chunk):
-                    out[i], cpu = rec, cpu + dt
+
+def run_episodes(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, progress: bool = True,
+                 desc: str = "bench", on_group=None, code: str | None = None) -> list[dict]:
+    """The records of all ``tasks``, in their order: those ``run`` holds already as they are, the rest
+    run on ``cluster`` group by group (consecutive tasks of one controller and fault level), each
+    appended to ``run`` as it finishes. Each group's wall and CPU time goes to ``run.add_times`` (also
+    when it stops part way: Ctrl-C), with ``code`` (the version that ran them); ``on_group(controller,
+    faults_label, records)`` follows each group, those done before too."""
+    done = {record_key(r): r for r in run.records}
+    wanted = {t.key for t in tasks}
+    stray = next((k for k in done if k not in wanted), None)
+    if stray is not None:
+        raise UserError(f"--resume: {run.path} holds episode {stray[2]} ({stray[0]}, faults {stray[1]}), "
+                        "which is not one of this run's")
+    counts = Counter(done[t.key]["outcome"] for t in tasks if t.key in done)
+    bar = tqdm(total=len(tasks), initial=sum(counts.values()), desc=desc, unit="ep", disable=not progress)
+    bar.set_postfix_str(_outcomes(counts), refresh=False)
+    try:
+        for (controller, label), group in groupby(tasks, key=lambda t: (t.controller, t.faults.label())):
+            group = list(group)
+            todo = [t for t in group if t.key not in done]
+            t0, cpu, k, load = time.perf_counter(), 0.0, 0, load_average()
+            try:
+                for i, (record, cpu_s) in cluster.map(run_task, todo):
+                    done[todo[i].key] = record
+                    run.append(record)
+                    cpu, k = cpu + cpu_s, k + 1
+                    counts[record["outcome"]] += 1
+                    bar.set_postfix_str(_outcomes(counts), refresh=False)
                     bar.update()
+            finally:
+                if k:
+                    run.add_times({"controller": controller, "faults": label, "episodes": k,
+                                   "wall_s": round(time.perf_counter() - t0, 3), "cpu_s": round(cpu, 3),
+                                   "workers": cluster.describe(), "code": code, "load_start": load, "load_end": load_average()})
+            if on_group is not None:
+                on_group(controller, label, [done[t.key] for t in group])
+    finally:
         bar.close()
-        wall[controller] = time.perf_counter() - t0
-        if cpu_s is not None:
-            cpu_s[controller] = cpu
-        records.extend(r for r in out if r is not None)
-    return records, wall
+    return [done[t.key] for t in tasks]
+
+
+def load_average() -> str:
+    return "/".join(f"{v:.2f}" for v in os.getloadavg())
 
 
 def write_episodes(records: list[dict], path: Path) -> None:

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import math
 
-from app.eval.bench import run_bench
+from app.eval.bench import EpisodeTask, run_episodes
+from app.eval.cluster import Cluster
 from app.eval.faults import FaultConfig, parse_faults
+from app.eval.run_dir import RunDir
 
 DEFAULT_LEVELS: dict[str, tuple[float, ...]] = {
     "dropout": (0.05, 0.15, 0.3),
@@ -37,12 +39,13 @@ def parse_levels(spec: str | None) -> list[FaultConfig]:
     return [parse_faults(part.strip()) for part in spec.split(";") if part.strip()]
 
 
-def sweep_row(level: FaultConfig, records: list[dict]) -> dict:
+def sweep_row(label: str, records: list[dict]) -> dict:
+    """One level's row (``label``: its :meth:`FaultConfig.label`) from its episodes' records."""
     outcomes = [r["outcome"] for r in records]
     reasons = [r["reason"] for r in records]
     n = len(records)
     return {
-        "faults": level.label(),
+        "faults": label,
         "n": n,
         "landed": outcomes.count("landed"),
         "landing_rate": outcomes.count("landed") / n if n else math.nan,
@@ -54,19 +57,20 @@ def sweep_row(level: FaultConfig, records: list[dict]) -> dict:
     }
 
 
-def run_sweep(n: int, seed: int, controller: str, levels: list[FaultConfig], workers: int = 2,
-              max_steps: int = 3000, auto_light: bool = False, progress: bool = False,
-              on_row=None, split: str = "dev") -> list[dict]:
-    """One row per level (see :func:`sweep_row`); ``on_row(row)`` is called as each finishes."""
-    rows = []
-    for level in levels:
-        records, wall = run_bench(n, seed, [controller], "oracle", workers, max_steps, progress,
-                                  faults=level, auto_light=auto_light, split=split)
-        row = {**sweep_row(level, records), "wall_s": round(wall[controller], 1)}
-        rows.append(row)
+def run_sweep(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, on_row=None, progress: bool = False,
+              code: str | None = None) -> tuple[list[dict], dict[str, list[dict]]]:
+    """The records of ``tasks`` (:func:`~app.eval.bench.episode_tasks` over the levels) in their order,
+    and one row per level for each controller; ``on_row(controller, row)`` as each level finishes."""
+    rows: dict[str, list[dict]] = {}
+
+    def level_done(controller: str, label: str, records: list[dict]) -> None:
+        row = {**sweep_row(label, records), "wall_s": round(run.wall_s(controller=controller, faults=label), 1)}
+        rows.setdefault(controller, []).append(row)
         if on_row is not None:
-            on_row(row)
-    return rows
+            on_row(controller, row)
+
+    records = run_episodes(tasks, cluster, run, progress, desc="faults-sweep", on_group=level_done, code=code)
+    return records, rows
 
 
 TABLE_HEADER = ("| faults | landed | landing rate | failed | stuck | perception lost | contacts | "

@@ -8,9 +8,12 @@ import pytest
 from app.cli import main
 from app.control.base import Decision
 from app.control.watchdog import LOST, Watchdog, WatchdogConfig, shadow_implausible
+from app.eval.bench import episode_seeds, episode_tasks
+from app.eval.cluster import Cluster
 from app.eval.episode import scenario_for
 from app.eval.fault_sweep import default_levels, parse_levels, run_sweep, sweep_table
 from app.eval.faults import FaultConfig, FaultInjector
+from app.eval.run_dir import RunDir
 from app.eval.session import Session
 from app.perception.features import Features, line_through
 from app.sim.robot import OffsetPivotRobot, SimRobot
@@ -129,7 +132,11 @@ def test_injector_pivot_offset_has_the_configured_size():
 
 def test_sweep_rows_and_table():
     levels = parse_levels("none;dropout=0.2,jitter_px=1")
-    rows = run_sweep(3, 0, "eyels+", levels, workers=1)
+    tasks = episode_tasks(episode_seeds(0, 3), ["eyels+"], levels, "oracle", 3000, False)
+    with Cluster(1) as cluster:
+        records, by_controller = run_sweep(tasks, cluster, RunDir.memory({}))
+    rows = by_controller["eyels+"]
+    assert [r["faults"] for r in records] == ["none"] * 3 + ["dropout=0.2,jitter_px=1"] * 3
     assert [r["faults"] for r in rows] == ["none", "dropout=0.2,jitter_px=1"]
     for r in rows:
         assert r["n"] == 3 and r["landed"] + r["failed"] + r["stuck"] == 3
