@@ -91,9 +91,9 @@ def run(args: argparse.Namespace) -> int:
         from app.commands.faults_sweep import check_levels, sweep_levels
 
         levels = check_levels(args, controllers, args.faults)
-        run_dir = open_run(args, run_settings("bench", n, args.seed, args.split, None, controllers, "oracle",
-                                              args.max_steps, args.auto_light, levels), OUTPUTS, SETTING_FLAGS)
-        rows = sweep_levels(args, controllers, levels, run_dir)
+        settings = run_settings("bench", n, args.seed, args.split, None, controllers, "oracle", args.max_steps,
+                                args.auto_light, levels)
+        run_dir, rows = sweep_levels(args, controllers, levels, settings, SETTING_FLAGS)
         if rows is None:
             return 130
         (run_dir.path / "sweep.json").write_text(json.dumps(rows, indent=2) + "\n")
@@ -101,16 +101,16 @@ def run(args: argparse.Namespace) -> int:
     faults = parse_faults(args.faults)
     settings = run_settings("bench", n, args.seed, args.split, seeds, controllers, args.perception,
                             args.max_steps, args.auto_light, [faults])
-    run_dir = open_run(args, settings, OUTPUTS, SETTING_FLAGS)
     seeds = episode_seeds(args.seed, n, args.split) if seeds is None else seeds
     tasks = episode_tasks(seeds, controllers, [faults], args.perception, args.max_steps, args.auto_light)
     code = code_version()  # now, not when the run ends: the checkout may move on meanwhile
-    try:
-        with Cluster(args.workers, args.scheduler) as cluster:
+    with Cluster(args.workers, args.scheduler) as cluster:  # reached before anything is written
+        run_dir = open_run(args, settings, OUTPUTS, SETTING_FLAGS)
+        try:
             records = run_episodes(tasks, cluster, run_dir, progress=not args.no_progress, code=code)
-    except KeyboardInterrupt:
-        run_dir.close()
-        return stopped(run_dir, len(tasks))
+        except KeyboardInterrupt:
+            run_dir.close()
+            return stopped(run_dir, len(tasks))
     run_dir.finish(records)
     out = run_dir.path
     summaries = {c: summarize([r for r in records if r["controller"] == c], run_dir.wall_s(controller=c))

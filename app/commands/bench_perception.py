@@ -7,11 +7,14 @@ import argparse
 import os
 import time
 from collections import Counter
+from dataclasses import dataclass
 
 import numpy as np
+from tqdm import tqdm
 
 from app.errors import UserError
 from app.eval.bench import episode_seeds
+from app.eval.cluster import Cluster, add_cluster_args, check_workers
 from app.eval.episode import scenario_for
 from app.eval.session import Session
 from app.perception.pipeline import PERCEPTIONS
@@ -26,7 +29,12 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--controller", default="paper", help="controller (default paper)")
     p.add_argument("--max-steps", type=int, default=1500, help="steps before an episode counts as stuck")
     p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-p.pt)")
+    add_cluster_args(p, workers_default=1)  # one: latency is timed on a core of its own
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
+
+
+LATENCIES = ("render", "segment", "features", "perceive", "decide")
 
 
 class _Timed:
@@ -42,36 +50,51 @@ class _Timed:
         return out
 
 
-def run_kind(kind: str, seeds: list[int], controller: str, max_steps: int, weights: str | None) -> dict:
-    lat: dict[str, list[float]] = {"render": [], "segment": [], "features": [], "perceive": [], "decide": []}
-    outcomes: Counter = Counter()
-    depth, xy, contacts, steps, reused = [], [], 0, 0, 0
-    t0 = time.perf_counter()
-    for seed in seeds:
-        s = Session(scenario_for(seed), controller, "oracle" if kind == "oracle" else kind)
-        if weights and kind == "yolo":
-            from app.perception.pipeline import Perceiver
+@dataclass(frozen=True)
+class PerceptionTask:
+    kind: str
+    seed: int
+    controller: str
+    weights: str | None
 
-            s.perceiver = Perceiver("yolo", weights)
-        s.controller.decide = _Timed(s.controller.decide, lat["decide"])
-        s.perceiver.perceive = _Timed(s.perceiver.perceive, lat["perceive"] if kind == "oracle" else [])
-        while not s.done:
-            s.step()
-            img = s.perceiver.image
-            if img is not None and img.reused:
-                reused += 1  # a frame seen before (a limit cycle) is not segmented again: no model latency
-            elif img is not None:
-                for k in ("render", "segment", "features", "perceive"):
-                    lat[k].append(img.timings_ms[k])
-        outcomes[s.outcome] += 1
-        contacts += bool(s.state.contact)
-        steps += len(s.history)
-        if s.outcome == "landed":
-            tip, tgt = s.state.needle_tip_mm, s.state.target_mm
-            depth.append(abs(float(tip[2] - tgt[2])))
-            xy.append(float(np.hypot(*(tip[:2] - tgt[:2]))))
-    return {"kind": kind, "outcomes": outcomes, "contacts": contacts, "steps": steps, "reused": reused,
-            "wall_s": time.perf_counter() - t0, "depth_mm": depth, "xy_mm": xy,
+
+def run_perception_episode(task: PerceptionTask) -> dict:
+    """One closed-loop episode of ``task.kind`` in a worker: its outcome, errors and latency samples."""
+    lat: dict[str, list[float]] = {k: [] for k in LATENCIES}
+    reused = 0
+    t0 = time.perf_counter()
+    # (The step limit is the Session's own: --max-steps has never reached it here.)
+    s = Session(scenario_for(task.seed), task.controller, "oracle" if task.kind == "oracle" else task.kind)
+    if task.weights and task.kind == "yolo":
+        from app.perception.pipeline import Perceiver
+
+        s.perceiver = Perceiver("yolo", task.weights)
+    s.controller.decide = _Timed(s.controller.decide, lat["decide"])
+    s.perceiver.perceive = _Timed(s.perceiver.perceive, lat["perceive"] if task.kind == "oracle" else [])
+    while not s.done:
+        s.step()
+        img = s.perceiver.image
+        if img is not None and img.reused:
+            reused += 1  # a frame seen before (a limit cycle) is not segmented again: no model latency
+        elif img is not None:
+            for k in ("render", "segment", "features", "perceive"):
+                lat[k].append(img.timings_ms[k])
+    landed = s.outcome == "landed"
+    tip, tgt = s.state.needle_tip_mm, s.state.target_mm
+    return {"outcome": s.outcome, "contact": bool(s.state.contact), "steps": len(s.history), "reused": reused,
+            "depth_mm": abs(float(tip[2] - tgt[2])) if landed else None,
+            "xy_mm": float(np.hypot(*(tip[:2] - tgt[:2]))) if landed else None,
+            "latency_ms": lat, "wall_s": time.perf_counter() - t0}
+
+
+def kind_result(kind: str, episodes: list[dict]) -> dict:
+    """One kind's episodes (in seed order) summed up: outcomes, errors, median latencies per step."""
+    lat = {k: [v for e in episodes for v in e["latency_ms"][k]] for k in LATENCIES}
+    return {"kind": kind, "outcomes": Counter(e["outcome"] for e in episodes),
+            "contacts": sum(e["contact"] for e in episodes), "steps": sum(e["steps"] for e in episodes),
+            "reused": sum(e["reused"] for e in episodes), "wall_s": sum(e["wall_s"] for e in episodes),
+            "depth_mm": [e["depth_mm"] for e in episodes if e["depth_mm"] is not None],
+            "xy_mm": [e["xy_mm"] for e in episodes if e["xy_mm"] is not None],
             "latency_ms": {k: float(np.median(v)) if v else float("nan") for k, v in lat.items()}}
 
 
@@ -92,8 +115,16 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--perception: unknown {', '.join(bad)} (allowed: {', '.join(PERCEPTIONS)})")
     if args.n < 1 or args.max_steps < 1:
         raise UserError("--n and --max-steps: must be at least 1")
+    check_workers(args.workers)
     seeds = episode_seeds(args.seed, args.n, args.split)
-    results = [run_kind(k, seeds, args.controller, args.max_steps, args.weights) for k in ["oracle", *kinds]]
+    kinds = ["oracle", *kinds]
+    tasks = [PerceptionTask(k, s, args.controller, args.weights) for k in kinds for s in seeds]
+    episodes: list[dict | None] = [None] * len(tasks)
+    with Cluster(args.workers, args.scheduler) as cluster:
+        for i, out in tqdm(cluster.map(run_perception_episode, tasks), total=len(tasks), unit="ep",
+                           desc="bench-perception", disable=args.no_progress):
+            episodes[i] = out
+    results = [kind_result(k, episodes[j * len(seeds):(j + 1) * len(seeds)]) for j, k in enumerate(kinds)]
     print(f"bench-perception: {args.n} episodes per kind, seed {args.seed}, controller {args.controller}, "
           f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")
     print(f"{'perception':<10} {'landed':>6} {'failed':>6} {'stuck':>5} {'contact':>7} {'vs oracle':>8} "
@@ -102,7 +133,7 @@ def run(args: argparse.Namespace) -> int:
     for r in results:
         print(_row(r, results[0]))
     print("(depth/xy: mean absolute error of landed episodes; latency: median ms per step; perceive = "
-          "segment + masks to features, render apart)")
+          "segment + masks to features, render apart; wall s: the episodes' seconds summed, over all workers)")
     for r in results[1:]:
         if r["reused"]:
             print(f"({r['kind']}: {r['reused']} of {r['steps']} frames were ones seen before, byte for byte, and "

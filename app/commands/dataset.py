@@ -9,6 +9,7 @@ from tqdm import tqdm
 
 from app.commands.common import make_out_dir
 from app.errors import UserError
+from app.eval.cluster import Cluster, add_cluster_args, check_workers
 from app.sim.dataset import generate, photos_in, write_dataset
 
 
@@ -19,6 +20,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--fundus-dir", metavar="DIR", help="fundus photographs to mix with procedural fundi")
     p.add_argument("--imgsz", type=int, metavar="PX", help="render images this many px wide (the same view; saves time and disk for CPU training)")
+    add_cluster_args(p, workers_default=1)
     return p
 
 
@@ -28,10 +30,12 @@ def run(args: argparse.Namespace) -> int:
     if args.imgsz is not None and not 64 <= args.imgsz <= 4096:
         raise UserError(f"--imgsz: {args.imgsz} (allowed: 64 to 4096)")
     photos_in(args.fundus_dir)  # refuse a bad directory before starting
+    check_workers(args.workers)
     make_out_dir(args.out, "directory")
     t0 = time.perf_counter()
-    samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir), total=args.n, unit="img")
-    counts = write_dataset(args.out, samples)
+    with Cluster(args.workers, args.scheduler) as cluster:  # frames rendered there, written here in order
+        samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir, cluster), total=args.n, unit="img")
+        counts = write_dataset(args.out, samples)
     print(f"wrote {counts['train']} train + {counts['val']} val images to {args.out} "
           f"in {time.perf_counter() - t0:.1f} s ({args.out}/data.yaml)")
     return 0

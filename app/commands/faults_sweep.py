@@ -14,7 +14,7 @@ from app.eval.fault_sweep import TABLE_HEADER, parse_levels, run_sweep, sweep_ta
 from app.eval.faults import FaultConfig
 from app.eval.run_dir import RunDir
 
-OUTPUTS = ("sweep.json", "sweep.md")
+OUTPUTS = ("sweep.json", "sweep.md")  # what a finished run writes (never overwritten)
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -33,10 +33,11 @@ def add_parser(sub) -> argparse.ArgumentParser:
     return p
 
 
-def sweep_levels(args: argparse.Namespace, controllers: list[str], levels: list[FaultConfig],
-                 run: RunDir) -> dict[str, list[dict]] | None:
+def sweep_levels(args: argparse.Namespace, controllers: list[str], levels: list[FaultConfig], settings: dict,
+                 flags: dict[str, str]) -> tuple[RunDir, dict[str, list[dict]] | None]:
     """Run the levels for each controller, printing the table row by row as the levels finish (shared
-    with ``eyels bench --faults A;B``); None when stopped by Ctrl-C (what finished is kept in ``run``)."""
+    with ``eyels bench --faults A;B``): the run's folder, and its rows per controller (None when
+    stopped by Ctrl-C; what finished is kept in the folder)."""
     split = getattr(args, "split", "dev")
     seeds = episode_seeds(args.seed, args.n, split)
     tasks = episode_tasks(seeds, controllers, levels, "oracle", args.max_steps, args.auto_light)
@@ -51,15 +52,16 @@ def sweep_levels(args: argparse.Namespace, controllers: list[str], levels: list[
         print(table_line(row), flush=True)
 
     code = code_version()
-    try:
-        with Cluster(args.workers, args.scheduler) as cluster:
+    with Cluster(args.workers, args.scheduler) as cluster:  # reached before anything is written
+        run = open_run(args, settings, OUTPUTS, flags)
+        try:
             records, rows = run_sweep(tasks, cluster, run, on_row, progress=not args.no_progress, code=code)
-    except KeyboardInterrupt:
-        run.close()
-        stopped(run, len(tasks))
-        return None
+        except KeyboardInterrupt:
+            run.close()
+            stopped(run, len(tasks))
+            return run, None
     run.finish(records)
-    return rows
+    return run, rows
 
 
 def check_levels(args: argparse.Namespace, controllers: list[str], spec: str | None) -> list[FaultConfig]:
@@ -76,8 +78,7 @@ def run(args: argparse.Namespace) -> int:
     levels = check_levels(args, [args.controller], args.levels)
     settings = run_settings("faults-sweep", args.n, args.seed, args.split, None, [args.controller], "oracle",
                             args.max_steps, args.auto_light, levels)
-    run_dir = open_run(args, settings, OUTPUTS, {**SETTING_FLAGS, "faults": "--levels"})
-    rows = sweep_levels(args, [args.controller], levels, run_dir)
+    run_dir, rows = sweep_levels(args, [args.controller], levels, settings, {**SETTING_FLAGS, "faults": "--levels"})
     if rows is None:
         return 130
     if run_dir.path is not None:

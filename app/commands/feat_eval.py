@@ -6,8 +6,15 @@ import argparse
 import time
 import warnings
 
+from app.eval.cluster import Cluster, add_cluster_args
 from app.perception.feat_eval import FeatureEvaluator
-from app.perception.heldout import default_training_sets, heldout_frames, manifest_seeds
+from app.perception.heldout import (
+    HeldOutTask,
+    default_training_sets,
+    heldout_tasks,
+    manifest_seeds,
+    render_heldout,
+)
 from app.perception.segmentation import SEGMENTERS, make_segmenter
 from app.sim.approach import PHASES
 
@@ -18,6 +25,7 @@ def add_heldout_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fundus", metavar="PATH", help="fundus photograph for every held-out image")
     p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-p.pt)")
     p.add_argument("--phase", choices=PHASES, help="place every needle for this approach phase (default: all, mixed)")
+    add_cluster_args(p, workers_default=1)  # workers render; this process segments and scores
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -27,21 +35,22 @@ def add_parser(sub) -> argparse.ArgumentParser:
     return p
 
 
-def heldout_from_args(args: argparse.Namespace):
-    """Held-out frames whose scenario seeds never occur in any dataset under datasets/."""
+def heldout_from_args(args: argparse.Namespace) -> list[HeldOutTask]:
+    """The renders of a held-out set whose scenario seeds never occur in any dataset under datasets/."""
     exclude = manifest_seeds(default_training_sets())
-    return heldout_frames(args.n, args.seed, args.fundus, exclude, phase=args.phase)
+    return heldout_tasks(args.n, args.seed, args.fundus, exclude, phase=args.phase)
 
 
 def run(args: argparse.Namespace) -> int:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the yolo → classical fallback is reported below instead
         seg = make_segmenter(args.segmenter, args.weights)
-    frames = heldout_from_args(args)
+    tasks = heldout_from_args(args)
     t0 = time.perf_counter()
     ev = FeatureEvaluator(seg)
-    for smp in frames:
-        ev.add(smp)
+    with Cluster(args.workers, args.scheduler) as cluster:  # frames rendered there, judged here in order
+        for smp in cluster.map_ordered(render_heldout, tasks):
+            ev.add(smp)
     where = "".join(f", {k} {v}" for k, v in (("fundus", args.fundus), ("phase", args.phase)) if v)
     print(f"feat-eval: segmenter {seg.name}, {args.n} held-out renders (seed {args.seed}{where})"
           f" in {time.perf_counter() - t0:.0f} s")

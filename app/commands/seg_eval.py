@@ -9,7 +9,9 @@ from pathlib import Path
 
 from app.commands.feat_eval import add_heldout_args, heldout_from_args
 from app.errors import UserError
+from app.eval.cluster import Cluster
 from app.perception.feat_eval import FeatureEvaluator
+from app.perception.heldout import render_heldout
 from app.perception.seg_eval import format_metrics, yolo_metrics
 from app.perception.segmentation import DEFAULT_WEIGHTS, make_segmenter
 
@@ -25,14 +27,16 @@ def run(args: argparse.Namespace) -> int:
     if not weights.is_file():
         raise UserError(f"--weights: no weights file {weights} (train one with `eyels train-seg`)")
     ev = FeatureEvaluator(make_segmenter("yolo", weights))
+    tasks = heldout_from_args(args)
     t0 = time.perf_counter()
 
-    def frames():
-        for smp in heldout_from_args(args):
+    def frames(cluster: Cluster):
+        for smp in cluster.map_ordered(render_heldout, tasks):  # rendered there, judged here in order
             ev.add(smp)
             yield smp
 
-    metrics = yolo_metrics(weights, frames())
+    with Cluster(args.workers, args.scheduler) as cluster:
+        metrics = yolo_metrics(weights, frames(cluster))
     print(f"seg-eval: {weights}, {args.n} held-out renders (seed {args.seed}"
           f"{', fundus ' + args.fundus if args.fundus else ''}) in {time.perf_counter() - t0:.0f} s")
     print(format_metrics(metrics))

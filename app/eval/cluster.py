@@ -88,9 +88,11 @@ class Cluster:
             # before did; elsewhere Dask's default (spawn).
             method = {"distributed.worker.multiprocessing-method": "fork"} if sys.platform == "linux" else {}
             with dask.config.set(method):
+                # Every server on loopback: the scheduler's and the workers' HTTP servers (the
+                # dashboard's, when bokeh is there) too, each on a free port.
                 self._local = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
                                            host="127.0.0.1", silence_logs=logging.ERROR,
-                                           dashboard_address="127.0.0.1:0" if has_dashboard() else None)
+                                           dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0")
             self.client = Client(self._local)
         if has_dashboard() and self.client.dashboard_link:
             print(f"Dask dashboard: {self.client.dashboard_link}", flush=True)

@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 from collections.abc import Iterator
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import cv2
@@ -23,7 +24,7 @@ import yaml
 from app.config import CameraConfig, LightConfig, ScenarioConfig
 from app.errors import UserError
 from app.sim.approach import sample_approach_state
-from app.sim.render import Randomization, Renderer
+from app.sim.render import cached_renderer
 from app.sim.sampling import sample_scenario
 from app.sim.state import reset
 
@@ -101,27 +102,32 @@ def downscale(image: np.ndarray, width_px: int | None) -> np.ndarray:
     return cv2.resize(image, (width_px, max(32, round(h * width_px / w))), interpolation=cv2.INTER_AREA)
 
 
-def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None) -> Iterator[Sample]:
+def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None,
+             cluster=None) -> Iterator[Sample]:
     """Rendered, randomised, labelled samples, deterministic in ``seed``; ``imgsz`` gives
-    ``imgsz``-wide images of the same view (labels are normalised, so they do not change).
+    ``imgsz``-wide images of the same view (labels are normalised, so they do not change);
+    ``cluster`` (an :class:`app.eval.cluster.Cluster`): rendered on its workers, yielded in order.
 
     Frames are rendered at the camera's full resolution and downscaled, never rendered small:
     the renderer's blur and noise are in pixels, so a small render is blurrier and noisier than
     a downscaled full one, and the model would train on images unlike those it sees at run time.
     """
-    photos = photos_in(fundus_dir)
-    renderer = Renderer(randomization=Randomization())
+    job = partial(render_sample, seed, imgsz, tuple(photos_in(fundus_dir)))
+    return map(job, range(n)) if cluster is None else cluster.map_ordered(job, range(n))
+
+
+def render_sample(seed: int, imgsz: int | None, photos: tuple[str, ...], i: int) -> Sample:
+    """Image ``i`` of the set of ``seed`` (with this process's renderer, made once)."""
     camera = CameraConfig()
-    for i in range(n):
-        s = scenario_seed(seed, i)
-        rng = np.random.default_rng([s, 1])
-        base = ScenarioConfig(camera=camera, light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
-        state, phase = sample_approach_state(reset(sample_scenario(s, base)), rng)
-        # Photos from --fundus-dir for half the images, procedural fundi for the rest.
-        photo = photos[int(rng.integers(len(photos)))] if photos and rng.random() < 0.5 else None
-        frame = renderer.render(state, rng, fundus_path=photo)
-        split = "val" if (s % 1000) < VAL_FRACTION * 1000 else "train"
-        yield Sample(i, s, split, phase, downscale(frame.image, imgsz), label_lines(frame.masks))
+    s = scenario_seed(seed, i)
+    rng = np.random.default_rng([s, 1])
+    base = ScenarioConfig(camera=camera, light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
+    state, phase = sample_approach_state(reset(sample_scenario(s, base)), rng)
+    # Photos from --fundus-dir for half the images, procedural fundi for the rest.
+    photo = photos[int(rng.integers(len(photos)))] if photos and rng.random() < 0.5 else None
+    frame = cached_renderer().render(state, rng, fundus_path=photo)
+    split = "val" if (s % 1000) < VAL_FRACTION * 1000 else "train"
+    return Sample(i, s, split, phase, downscale(frame.image, imgsz), label_lines(frame.masks))
 
 
 def write_dataset(out_dir: str | Path, samples: Iterator[Sample]) -> dict[str, int]:
