@@ -25,7 +25,7 @@ from app.eval.bench import (
 from app.eval.cluster import Cluster, add_cluster_args
 from app.eval.code_version import code_version
 from app.eval.episode import run_episode
-from app.eval.faults import parse_faults
+from app.eval.faults import FaultConfig, parse_faults
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
 from app.eval.report import report_markdown, summarize, summary_line, target_statistics
 from app.eval.run_dir import RunDir
@@ -112,7 +112,17 @@ def run(args: argparse.Namespace) -> int:
             run_dir.close()
             return stopped(run_dir, len(tasks))
     run_dir.finish(records)
+    write_report(run_dir, records, controllers, args, faults)
+    return 0
+
+
+def write_report(run_dir: RunDir, records: list[dict], controllers: list[str], args: argparse.Namespace,
+                 faults: FaultConfig) -> None:
+    """Everything a finished run writes besides its records, made from the records (and the sessions'
+    times) alone, so that a resumed run's report equals an uninterrupted one's: summary.json,
+    report.md, the figures, and the closing lines printed. The one place a bench report is built."""
     out = run_dir.path
+    n = len(records) // len(controllers)
     summaries = {c: summarize([r for r in records if r["controller"] == c], run_dir.wall_s(controller=c))
                  for c in controllers}
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
@@ -135,4 +145,3 @@ def run(args: argparse.Namespace) -> int:
         print(summary_line(c, s) + f", cpu {cpu:.1f} s = {1000 * cpu / steps:.3f} ms/step"
               + (f", faults {faults.label()}" if not faults.clean else "") + (", auto light" if args.auto_light else ""))
     print(f"load average {load_start} (start) → {load_end} (end); report: {out / 'report.md'}")
-    return 0

@@ -5,15 +5,15 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
 from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
-from tqdm import tqdm
 
 from app.errors import UserError
-from app.eval.bench import episode_seeds
+from app.eval.bench import OutcomeBar, episode_seeds
 from app.eval.cluster import Cluster, add_cluster_args, check_workers
 from app.eval.episode import scenario_for
 from app.eval.session import Session
@@ -120,10 +120,16 @@ def run(args: argparse.Namespace) -> int:
     kinds = ["oracle", *kinds]
     tasks = [PerceptionTask(k, s, args.controller, args.weights) for k in kinds for s in seeds]
     episodes: list[dict | None] = [None] * len(tasks)
-    with Cluster(args.workers, args.scheduler) as cluster:
-        for i, out in tqdm(cluster.map(run_perception_episode, tasks), total=len(tasks), unit="ep",
-                           desc="bench-perception", disable=args.no_progress):
-            episodes[i] = out
+    try:
+        with Cluster(args.workers, args.scheduler) as cluster, \
+                OutcomeBar(len(tasks), "bench-perception", not args.no_progress) as bar:
+            for i, out in cluster.map(run_perception_episode, tasks):
+                episodes[i] = out
+                bar.add(out["outcome"])
+    except KeyboardInterrupt:  # no folder: the table needs every kind's episodes, none is written
+        print(f"\nstopped: {sum(e is not None for e in episodes)} of {len(tasks)} episodes had finished; "
+              "bench-perception keeps none (it writes only its table)", file=sys.stderr, flush=True)
+        return 130
     results = [kind_result(k, episodes[j * len(seeds):(j + 1) * len(seeds)]) for j, k in enumerate(kinds)]
     print(f"bench-perception: {args.n} episodes per kind, seed {args.seed}, controller {args.controller}, "
           f"{os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")

@@ -5,10 +5,14 @@ from __future__ import annotations
 import argparse
 import time
 import warnings
+from collections.abc import Iterator
+
+from tqdm import tqdm
 
 from app.eval.cluster import Cluster, add_cluster_args
 from app.perception.feat_eval import FeatureEvaluator
 from app.perception.heldout import (
+    HeldOut,
     HeldOutTask,
     default_training_sets,
     heldout_tasks,
@@ -26,6 +30,7 @@ def add_heldout_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-p.pt)")
     p.add_argument("--phase", choices=PHASES, help="place every needle for this approach phase (default: all, mixed)")
     add_cluster_args(p, workers_default=1)  # workers render; this process segments and scores
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -41,15 +46,21 @@ def heldout_from_args(args: argparse.Namespace) -> list[HeldOutTask]:
     return heldout_tasks(args.n, args.seed, args.fundus, exclude, phase=args.phase)
 
 
+def heldout_renders(args: argparse.Namespace, tasks: list[HeldOutTask], cluster: Cluster) -> Iterator[HeldOut]:
+    """``tasks`` rendered on ``cluster``'s workers, here in their order, with a bar (as ``args`` say)."""
+    yield from tqdm(cluster.map_ordered(render_heldout, tasks), total=len(tasks), desc=args.command,
+                    unit="img", disable=args.no_progress)
+
+
 def run(args: argparse.Namespace) -> int:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the yolo → classical fallback is reported below instead
         seg = make_segmenter(args.segmenter, args.weights)
-    tasks = heldout_from_args(args)
+    tasks = heldout_from_args(args)  # a bad --n, --phase or --fundus is refused before a cluster starts
     t0 = time.perf_counter()
     ev = FeatureEvaluator(seg)
     with Cluster(args.workers, args.scheduler) as cluster:  # frames rendered there, judged here in order
-        for smp in cluster.map_ordered(render_heldout, tasks):
+        for smp in heldout_renders(args, tasks, cluster):
             ev.add(smp)
     where = "".join(f", {k} {v}" for k, v in (("fundus", args.fundus), ("phase", args.phase)) if v)
     print(f"feat-eval: segmenter {seg.name}, {args.n} held-out renders (seed {args.seed}{where})"

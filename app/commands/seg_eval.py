@@ -7,11 +7,10 @@ import argparse
 import time
 from pathlib import Path
 
-from app.commands.feat_eval import add_heldout_args, heldout_from_args
+from app.commands.feat_eval import add_heldout_args, heldout_from_args, heldout_renders
 from app.errors import UserError
 from app.eval.cluster import Cluster
 from app.perception.feat_eval import FeatureEvaluator
-from app.perception.heldout import render_heldout
 from app.perception.seg_eval import format_metrics, yolo_metrics
 from app.perception.segmentation import DEFAULT_WEIGHTS, make_segmenter
 
@@ -27,11 +26,11 @@ def run(args: argparse.Namespace) -> int:
     if not weights.is_file():
         raise UserError(f"--weights: no weights file {weights} (train one with `eyels train-seg`)")
     ev = FeatureEvaluator(make_segmenter("yolo", weights))
-    tasks = heldout_from_args(args)
+    tasks = heldout_from_args(args)  # a bad --n, --phase or --fundus is refused before a cluster starts
     t0 = time.perf_counter()
 
     def frames(cluster: Cluster):
-        for smp in cluster.map_ordered(render_heldout, tasks):  # rendered there, judged here in order
+        for smp in heldout_renders(args, tasks, cluster):  # rendered there, judged here in order
             ev.add(smp)
             yield smp
 

@@ -125,6 +125,27 @@ def _outcomes(counts: Counter) -> str:
     return ", ".join(f"{k} {counts[k]}" for k in ("landed", "failed", "stuck") if counts[k] or k == "landed")
 
 
+class OutcomeBar:
+    """A tqdm bar over finished episodes with the outcome counts so far after it (``counts``: those
+    of episodes finished before, e.g. by the run resumed); ``with OutcomeBar(...) as bar: bar.add(o)``."""
+
+    def __init__(self, total: int, desc: str, enabled: bool = True, counts: Counter | None = None) -> None:
+        self.counts = Counter(counts or {})
+        self._bar = tqdm(total=total, initial=sum(self.counts.values()), desc=desc, unit="ep", disable=not enabled)
+        self._bar.set_postfix_str(_outcomes(self.counts), refresh=False)
+
+    def add(self, outcome: str) -> None:
+        self.counts[outcome] += 1
+        self._bar.set_postfix_str(_outcomes(self.counts), refresh=False)
+        self._bar.update()
+
+    def __enter__(self) -> OutcomeBar:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._bar.close()
+
+
 def run_episodes(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, progress: bool = True,
                  desc: str = "bench", on_group=None, code: str | None = None) -> list[dict]:
     """The records of all ``tasks``, in their order: those ``run`` holds already as they are, the rest
@@ -139,9 +160,7 @@ def run_episodes(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, progre
         raise UserError(f"--resume: {run.path} holds episode {stray[2]} ({stray[0]}, faults {stray[1]}), "
                         "which is not one of this run's")
     counts = Counter(done[t.key]["outcome"] for t in tasks if t.key in done)
-    bar = tqdm(total=len(tasks), initial=sum(counts.values()), desc=desc, unit="ep", disable=not progress)
-    bar.set_postfix_str(_outcomes(counts), refresh=False)
-    try:
+    with OutcomeBar(len(tasks), desc, progress, counts) as bar:
         for (controller, label), group in groupby(tasks, key=lambda t: (t.controller, t.faults.label())):
             group = list(group)
             todo = [t for t in group if t.key not in done]
@@ -151,9 +170,7 @@ def run_episodes(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, progre
                     done[todo[i].key] = record
                     run.append(record)
                     cpu, k = cpu + cpu_s, k + 1
-                    counts[record["outcome"]] += 1
-                    bar.set_postfix_str(_outcomes(counts), refresh=False)
-                    bar.update()
+                    bar.add(record["outcome"])
             finally:
                 if k:
                     run.add_times({"controller": controller, "faults": label, "episodes": k,
@@ -161,8 +178,6 @@ def run_episodes(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, progre
                                    "workers": cluster.describe(), "code": code, "load_start": load, "load_end": load_average()})
             if on_group is not None:
                 on_group(controller, label, [done[t.key] for t in group])
-    finally:
-        bar.close()
     return [done[t.key] for t in tasks]
 
 

@@ -94,6 +94,12 @@ class Cluster:
                                            host="127.0.0.1", silence_logs=logging.ERROR,
                                            dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0")
             self.client = Client(self._local)
+            # Ctrl-C in a terminal goes to the whole process group, these workers too: they leave it to
+            # this process, which keeps what finished and closes the cluster (no traceback per worker).
+            # Not on a given cluster: its workers are someone's `dask worker`, stopped by Ctrl-C there.
+            from app.eval.worker_plugin import IgnoreCtrlC
+
+            self.client.register_plugin(IgnoreCtrlC(), name="eyels-ignore-ctrl-c")
         if has_dashboard() and self.client.dashboard_link:
             print(f"Dask dashboard: {self.client.dashboard_link}", flush=True)
         return self

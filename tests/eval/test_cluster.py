@@ -19,10 +19,13 @@ import time
 from pathlib import Path
 
 import dask
+import numpy as np
 import pytest
 from distributed import Client, LocalCluster
 
 from app.cli import main
+from app.eval.cluster import Cluster
+from app.perception.heldout import heldout_frames, heldout_tasks, render_heldout
 
 ROOT = Path(__file__).resolve().parents[2]
 N = "20"
@@ -105,10 +108,11 @@ def test_a_worker_killed_mid_run_loses_and_repeats_nothing(serial, tmp_path, loc
 def test_interrupted_run_resumes_to_the_same_records(serial, tmp_path):
     out = tmp_path / "stopped"
     proc = subprocess.Popen([sys.executable, "-m", "app.cli", *BENCH, "--workers", "2", "--out", str(out)],
-                            cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
     try:
         kept = _wait_lines(out / "episodes.jsonl", 4, proc)
-        os.kill(proc.pid, signal.SIGINT)  # Ctrl-C
+        os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C, as a terminal sends it: to the workers too
         _, err = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:
@@ -118,6 +122,7 @@ def test_interrupted_run_resumes_to_the_same_records(serial, tmp_path):
     done = _lines(out)
     assert kept <= len(done) < int(N)
     assert f"stopped: {len(done)} of {N} episodes are kept" in err and f"--resume {out}" in err
+    assert "Traceback" not in err  # the workers leave Ctrl-C to the command's process
     assert set(done) <= set(_lines(serial)) and not (out / "summary.json").exists()
     assert main([*BENCH, "--workers", "2", "--resume", str(out)]) == 0
     assert _lines(out) == _lines(serial)
@@ -159,6 +164,26 @@ def test_dask_command_line_cluster(serial, tmp_path):
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait()
+
+
+def test_renders_on_the_cluster_equal_serial_ones(tmp_path, local_cluster):
+    """dataset and the held-out renders of seg-eval / feat-eval: each frame a task, the same bytes."""
+    address = local_cluster.scheduler_address
+    argv = ["dataset", "--n", "4", "--seed", "3", "--imgsz", "96"]
+    assert main([*argv, "--workers", "1", "--out", str(tmp_path / "serial")]) == 0
+    assert main([*argv, "--scheduler", address, "--out", str(tmp_path / "cluster")]) == 0
+    files = sorted(p.relative_to(tmp_path / "serial") for p in (tmp_path / "serial").rglob("*")
+                   if p.is_file() and p.name != "data.yaml")  # data.yaml names its own folder
+    assert len([f for f in files if f.suffix == ".jpg"]) == 4
+    assert all((tmp_path / "serial" / f).read_bytes() == (tmp_path / "cluster" / f).read_bytes() for f in files)
+    tasks = heldout_tasks(3, 5, phase="overlap")
+    with Cluster(scheduler=address) as cluster:
+        got = list(cluster.map_ordered(render_heldout, tasks))
+    want = list(heldout_frames(3, 5, phase="overlap"))
+    assert [g.seed for g in got] == [w.seed for w in want] == [t.seed for t in tasks]
+    for g, w in zip(got, want, strict=True):
+        assert np.array_equal(g.frame.image, w.frame.image)
+        assert all(np.array_equal(g.frame.masks[k], w.frame.masks[k]) for k in w.frame.masks)
 
 
 def _snapshot(d: Path) -> dict[str, bytes]:
