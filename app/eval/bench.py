@@ -146,6 +146,20 @@ class OutcomeBar:
         self._bar.close()
 
 
+# Episodes per Dask task. An oracle episode takes some 40 ms of CPU, not far above what Dask spends on
+# a task (a few ms of the scheduler's, the worker's and this process's time, on the same cores), so
+# oracle episodes go up to 8 a task, while every worker still gets at least 4 tasks (the load spreads,
+# a stop loses little). An image episode takes seconds: one a task, each kept as soon as it ends.
+ORACLE_EPISODES_PER_TASK = 8
+TASKS_PER_WORKER = 4
+
+
+def episodes_per_task(perception: str, episodes: int, workers: int) -> int:
+    if perception != "oracle":
+        return 1
+    return max(1, min(ORACLE_EPISODES_PER_TASK, episodes // (TASKS_PER_WORKER * max(workers, 1))))
+
+
 def run_episodes(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, progress: bool = True,
                  desc: str = "bench", on_group=None, code: str | None = None) -> list[dict]:
     """The records of all ``tasks``, in their order: those ``run`` holds already as they are, the rest
@@ -166,7 +180,8 @@ def run_episodes(tasks: list[EpisodeTask], cluster: Cluster, run: RunDir, progre
             todo = [t for t in group if t.key not in done]
             t0, cpu, k, load = time.perf_counter(), 0.0, 0, load_average()
             try:
-                for i, (record, cpu_s) in cluster.map(run_task, todo):
+                batch = episodes_per_task(group[0].perception, len(todo), cluster.workers)
+                for i, (record, cpu_s) in cluster.map(run_task, todo, batch):
                     done[todo[i].key] = record
                     run.append(record)
                     cpu, k = cpu + cpu_s, k + 1

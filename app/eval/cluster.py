@@ -36,6 +36,21 @@ TASK_RETRIES = 2  # reruns of a task that raised (a worker's death is reschedule
 QUEUED_PER_WORKER = 4  # tasks submitted ahead per worker thread: enough to keep each busy, few in memory
 
 
+# The local clusters' Dask settings. Workers are forked on Linux: they start in half a second with
+# this process's modules already imported (spawned ones take 3-5 s here to import numpy, cv2,
+# pydantic, app again); elsewhere Dask's default (spawn). A worker runs its task in a thread beside
+# its event loop, and each wake of the loop takes the GIL from the task: on cores shared with other
+# work every such hand-over can wait for the OS, so the loop wakes less often here (its health
+# tick each second, not each 20 ms; the system monitor each 5 s, not 0.5 s; no statistical
+# profiler, which samples each 10 ms), and the tasks' own wall time comes nearer a plain process's.
+LOCAL_CONFIG = {
+    **({"distributed.worker.multiprocessing-method": "fork"} if sys.platform == "linux" else {}),
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+}
+
+
 def add_cluster_args(p: argparse.ArgumentParser, workers_default: int = 2) -> None:
     """``--workers`` and ``--scheduler``, as every batch command takes them."""
     p.add_argument("--workers", type=int, default=workers_default, help="worker processes of a local Dask "
@@ -62,6 +77,7 @@ class Cluster:
         self.address = scheduler or os.environ.get(SCHEDULER_ENV) or None
         self.workers = workers
         self._local = None
+        self._config = None  # the dask.config.set of LOCAL_CONFIG while a local cluster runs
         self.client = None
 
     @property
@@ -79,20 +95,26 @@ class Cluster:
             except (OSError, TimeoutError, ValueError, TypeError) as e:
                 why = (str(e).strip().splitlines() or [type(e).__name__])[0][:120]
                 raise UserError(f"--scheduler: cannot reach a Dask scheduler at {self.address} ({why})") from None
+            try:
+                self._check_given_workers()
+            except BaseException:
+                self.client.close()
+                raise
             self.workers = max(1, self._threads())
         else:
             import dask
 
-            # Forked workers start in half a second with this process's modules already imported
-            # (spawned ones take 3-5 s here: a re-import of numpy, cv2, pydantic, app), as the pool
-            # before did; elsewhere Dask's default (spawn).
-            method = {"distributed.worker.multiprocessing-method": "fork"} if sys.platform == "linux" else {}
-            with dask.config.set(method):
+            # Set for the cluster's lifetime, so that a worker restarted after a death gets it too.
+            self._config = dask.config.set(LOCAL_CONFIG)
+            try:
                 # Every server on loopback: the scheduler's and the workers' HTTP servers (the
                 # dashboard's, when bokeh is there) too, each on a free port.
                 self._local = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
                                            host="127.0.0.1", silence_logs=logging.ERROR,
                                            dashboard_address="127.0.0.1:0", worker_dashboard_address="127.0.0.1:0")
+            except BaseException:
+                self._config.__exit__(None, None, None)
+                raise
             self.client = Client(self._local)
             # Ctrl-C in a terminal goes to the whole process group, these workers too: they leave it to
             # this process, which keeps what finished and closes the cluster (no traceback per worker).
@@ -109,7 +131,31 @@ class Cluster:
             self.client.close()
         if self._local is not None:
             self._local.close()
-        self.client = self._local = None
+        if self._config is not None:
+            self._config.__exit__(None, None, None)
+        self.client = self._local = self._config = None
+
+    def _check_given_workers(self) -> None:
+        """A given cluster has workers, and they run this process's code (the same commit, as
+        ``code_version`` tells it), or the records would not be this checkout's."""
+        from app.eval.code_version import code_version
+
+        try:
+            self.client.wait_for_workers(1, timeout=CONNECT_TIMEOUT_S)
+        except TimeoutError:
+            raise UserError(f"--scheduler: the cluster at {self.address} has no workers (start them with "
+                            f"`dask worker {self.address}`, docs/cluster.md)") from None
+        here = code_version()
+        try:
+            theirs = self.client.run(code_version)
+        except Exception as e:  # noqa: BLE001 - whatever a worker raised: it cannot import or run app
+            why = (str(e).strip().splitlines() or [""])[0][:120]
+            raise UserError(f"--scheduler: the workers at {self.address} cannot run eyels tasks ({type(e).__name__}: "
+                            f"{why}; start them in this checkout's environment, docs/cluster.md)") from None
+        odd = next(((w, v) for w, v in sorted(theirs.items()) if v != here), None)
+        if odd is not None:
+            raise UserError(f"--scheduler: worker {odd[0]} runs code {odd[1]}, this process {here} (start every "
+                            "worker from the same commit, docs/cluster.md)")
 
     def _threads(self) -> int:
         return sum(w.get("nthreads", 1) for w in self.client.scheduler_info()["workers"].values())
@@ -118,8 +164,13 @@ class Cluster:
         """What ran the tasks, for a run's meta: a worker count, and the scheduler when one was given."""
         return f"{self.workers}" + (f" on {self.address}" if self.address else "")
 
-    def map(self, fn: Callable[[Any], Any], tasks: Sequence[Any]) -> Iterator[tuple[int, Any]]:
-        """``(index, fn(tasks[index]))`` for every task, in the order they finish, each index once."""
+    def map(self, fn: Callable[[Any], Any], tasks: Sequence[Any], batch: int = 1) -> Iterator[tuple[int, Any]]:
+        """``(index, fn(tasks[index]))`` for every task, in the order they finish, each index once.
+
+        ``batch``: how many consecutive tasks one Dask task runs (their results come back together).
+        Dask spends a few milliseconds of the scheduler's, the worker's and this process's time on
+        each task; for work of some tens of milliseconds (an oracle episode) a batch of them keeps
+        that a small share."""
         if self.serial:
             for i, task in enumerate(tasks):
                 yield i, fn(task)
@@ -127,27 +178,28 @@ class Cluster:
         from distributed import as_completed
 
         prefix = f"{getattr(fn, '__name__', 'task')}-{uuid.uuid4().hex[:8]}"
-        pending: dict[str, tuple[int, Any]] = {}  # key → (index, future) of the tasks not yet yielded
-        todo = iter(enumerate(tasks))
+        pending: dict[str, tuple[int, Any]] = {}  # key → (first index, future) of the batches not yet yielded
+        starts = iter(range(0, len(tasks), max(1, batch)))
 
         def submit_next():
-            nxt = next(todo, None)
-            if nxt is None:
+            start = next(starts, None)
+            if start is None:
                 return None
-            fut = self.client.submit(fn, nxt[1], key=f"{prefix}-{nxt[0]}", retries=TASK_RETRIES, pure=False)
-            pending[fut.key] = (nxt[0], fut)
+            chunk = list(tasks[start:start + max(1, batch)])
+            fut = self.client.submit(_run_batch, fn, chunk, key=f"{prefix}-{start}", retries=TASK_RETRIES, pure=False)
+            pending[fut.key] = (start, fut)
             return fut
 
         ac = as_completed([f for f in (submit_next() for _ in range(QUEUED_PER_WORKER * self.workers)) if f])
         try:
             for fut in ac:
-                i, _ = pending.pop(fut.key)
-                out = fut.result()
+                start, _ = pending.pop(fut.key)
+                outs = fut.result()
                 fut.release()
                 nxt = submit_next()
                 if nxt is not None:
                     ac.add(nxt)
-                yield i, out
+                yield from enumerate(outs, start)
         finally:  # stopped early (Ctrl-C, an error): cancel what is still queued or running
             if pending:
                 self.client.cancel([f for _, f in pending.values()])
@@ -161,3 +213,8 @@ class Cluster:
             while want in waiting:
                 yield waiting.pop(want)
                 want += 1
+
+
+def _run_batch(fn: Callable[[Any], Any], tasks: list[Any]) -> list[Any]:
+    """One Dask task: ``fn`` over consecutive tasks, in a worker."""
+    return [fn(t) for t in tasks]

@@ -58,6 +58,17 @@ def _wait_lines(path: Path, k: int, proc=None, timeout_s: float = 120) -> int:
     raise AssertionError(f"{path}: fewer than {k} lines after {timeout_s} s")
 
 
+def _busy_worker_pid(client: Client, pids: dict[str, int], timeout_s: float = 30) -> int:
+    """The process id of a worker that is running a task now."""
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        busy = [w for w, keys in client.processing().items() if keys and w in pids]
+        if busy:
+            return pids[busy[0]]
+        time.sleep(0.01)
+    raise AssertionError(f"no worker was running a task within {timeout_s} s")
+
+
 @pytest.fixture(scope="module")
 def serial(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("serial") / "run"
@@ -90,14 +101,14 @@ def test_local_cluster_gives_the_serial_records(serial, tmp_path):
 def test_a_worker_killed_mid_run_loses_and_repeats_nothing(serial, tmp_path, local_cluster):
     out = tmp_path / "killed"
     client = Client(local_cluster)
-    pids = client.run(os.getpid)
-    victim = next(iter(pids.values()))
+    pids = client.run(os.getpid)  # worker address → its process id
     rc: list[int] = []
     t = threading.Thread(target=lambda: rc.append(main([*BENCH, "--scheduler", local_cluster.scheduler_address,
                                                          "--out", str(out)])))
     t.start()
     at_kill = _wait_lines(out / "episodes.jsonl", 3)
-    os.kill(victim, signal.SIGKILL)
+    victim = _busy_worker_pid(client, pids)
+    os.kill(victim, signal.SIGKILL)  # with a task of the run on it
     t.join(300)
     assert rc == [0] and at_kill < int(N)  # killed with episodes still to run
     assert victim not in client.run(os.getpid).values()  # that process is gone (the nanny made a new one)
@@ -198,6 +209,16 @@ def test_unreachable_scheduler_fails_fast_naming_it(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and address in err and "--scheduler" in err
     assert not (tmp_path / "never").exists()  # nothing made
+
+
+def test_a_cluster_without_workers_is_refused(tmp_path, capsys):
+    with LocalCluster(n_workers=0, processes=True, host="127.0.0.1", dashboard_address="127.0.0.1:0") as cluster:
+        t0 = time.monotonic()
+        assert main([*BENCH, "--scheduler", cluster.scheduler_address, "--out", str(tmp_path / "never")]) == 2
+        assert time.monotonic() - t0 < 10
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "has no workers" in err and cluster.scheduler_address in err
+    assert not (tmp_path / "never").exists()
 
 
 def test_resume_refuses_other_settings_and_nothing_is_overwritten(tmp_path, capsys):
