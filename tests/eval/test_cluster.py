@@ -197,6 +197,14 @@ def test_renders_on_the_cluster_equal_serial_ones(tmp_path, local_cluster):
         assert all(np.array_equal(g.frame.masks[k], w.frame.masks[k]) for k in w.frame.masks)
 
 
+def test_dashboard_address_printed_when_bokeh_is_there(capsys):
+    pytest.importorskip("bokeh")
+    with Cluster(workers=2) as cluster:
+        link = cluster.client.dashboard_link
+    assert link.startswith("http://127.0.0.1:")  # on loopback, as every server of a local cluster
+    assert capsys.readouterr().out.splitlines() == [f"Dask dashboard: {link}"]
+
+
 def _snapshot(d: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(d.iterdir())}
 
