@@ -10,10 +10,11 @@ seg-eval / feat-eval, dataset) maps a module-level function over its tasks with 
 - ``--workers 1`` without a scheduler runs the same function in this process, one task after another.
 
 Results come back as tasks finish. A task whose worker dies is rerun on another one by the scheduler
-(up to ``distributed.scheduler.allowed-failures`` times); tasks are keyed by their index, so each
-index is yielded exactly once. Heavy state (segmentation weights, the renderer's textures and views)
-lives in per-process caches (``functools.lru_cache`` in :mod:`app.perception.image_pipeline` and
-:func:`app.sim.render.randomized_renderer`): a worker process loads it once and keeps it for all its
+(up to ``distributed.scheduler.allowed-failures`` times); each Dask task (one task of the command's,
+or a batch of consecutive ones) is keyed by its first index and yielded once, so each index is
+yielded exactly once. Heavy state (segmentation weights, the renderer's textures and views) lives in
+per-process caches (``functools.lru_cache`` in :mod:`app.perception.image_pipeline` and
+:func:`app.sim.render.cached_renderer`): a worker process loads it once and keeps it for all its
 tasks.
 """
 
