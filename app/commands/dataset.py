@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 
 from tqdm import tqdm
 
@@ -31,9 +32,12 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--imgsz: {args.imgsz} (allowed: 64 to 4096)")
     photos_in(args.fundus_dir)  # refuse a bad directory before starting
     check_workers(args.workers)
-    make_out_dir(args.out, "directory")
+    held = [f for f in ("manifest.jsonl", "data.yaml") if (Path(args.out) / f).exists()]
+    if held:  # a set's images are never overwritten by another's
+        raise UserError(f"--out: {args.out} already holds a dataset ({held[0]}; give another folder)")
     t0 = time.perf_counter()
     with Cluster(args.workers, args.scheduler) as cluster:  # frames rendered there, written here in order
+        make_out_dir(args.out, "directory")  # once the cluster is reached: a bad --scheduler makes nothing
         samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir, cluster), total=args.n, unit="img")
         counts = write_dataset(args.out, samples)
     print(f"wrote {counts['train']} train + {counts['val']} val images to {args.out} "

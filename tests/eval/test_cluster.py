@@ -187,6 +187,9 @@ def test_renders_on_the_cluster_equal_serial_ones(tmp_path, local_cluster):
                    if p.is_file() and p.name != "data.yaml")  # data.yaml names its own folder
     assert len([f for f in files if f.suffix == ".jpg"]) == 4
     assert all((tmp_path / "serial" / f).read_bytes() == (tmp_path / "cluster" / f).read_bytes() for f in files)
+    before = {f: (tmp_path / "serial" / f).read_bytes() for f in files}
+    assert main(["dataset", "--n", "2", "--seed", "4", "--workers", "1", "--out", str(tmp_path / "serial")]) == 2
+    assert {f: (tmp_path / "serial" / f).read_bytes() for f in files} == before  # another set is refused there
     tasks = heldout_tasks(3, 5, phase="overlap")
     with Cluster(scheduler=address) as cluster:
         got = list(cluster.map_ordered(render_heldout, tasks))
