@@ -142,6 +142,21 @@ def test_interrupted_run_resumes_to_the_same_records(serial, tmp_path):
     assert sum(t["episodes"] for t in times) == int(N) and len(times) == 2  # two sessions, none run twice
 
 
+def test_faults_sweep_cut_short_resumes_to_the_same_rows(tmp_path):
+    """faults-sweep on the same path: a run killed mid-write (its last line cut short), resumed."""
+    argv = ["faults-sweep", "--n", "3", "--seed", "4", "--levels", "dropout=0.2;jitter_px=2"]
+    whole, cut = tmp_path / "whole", tmp_path / "cut"
+    assert main([*argv, "--workers", "1", "--out", str(whole)]) == 0
+    cut.mkdir()
+    (cut / "run.json").write_bytes((whole / "run.json").read_bytes())
+    lines = _lines(whole)
+    (cut / "episodes.jsonl").write_text("\n".join(lines[:4]) + "\n" + lines[4][:25])  # killed mid-line
+    assert main([*argv, "--workers", "2", "--resume", str(cut)]) == 0
+    assert _lines(cut) == lines
+    rows = [{k: v for k, v in r.items() if k != "wall_s"} for r in json.loads((cut / "sweep.json").read_text())]
+    assert rows == [{k: v for k, v in r.items() if k != "wall_s"} for r in json.loads((whole / "sweep.json").read_text())]
+
+
 def test_dask_command_line_cluster(serial, tmp_path):
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
