@@ -28,6 +28,7 @@ from app.eval.episode import run_episode
 from app.eval.faults import FaultConfig, parse_faults
 from app.eval.plots import depth_error_figure, xy_error_figure, z_trajectory_figure
 from app.eval.report import report_markdown, summarize, summary_line, target_statistics
+from app.eval.robustness import robustness_levels, robustness_markdown, robustness_rows
 from app.eval.run_dir import RunDir
 
 # What a finished run writes besides run.json, episodes.jsonl and times.jsonl (none is overwritten).
@@ -52,6 +53,9 @@ def add_parser(sub) -> argparse.ArgumentParser:
                    "its shadow overlap (the paper's Fig. diffcase)")
     p.add_argument("--faults", metavar="K=V,...[;K=V,...]", help="seeded fault injection; several levels "
                    "separated by ';' print one table row per level (see eyels faults-sweep)")
+    p.add_argument("--robustness", action="store_true", help="also run the same seeds at the standard fault "
+                   "levels (faults-sweep's defaults and jitter_px=2,step_error=0.1,dropout=0.1): a table in "
+                   "report.md; the figures and paper tables stay the clean run's")
     return p
 
 
@@ -99,10 +103,16 @@ def run(args: argparse.Namespace) -> int:
         (run_dir.path / "sweep.json").write_text(json.dumps(rows, indent=2) + "\n")
         return 0
     faults = parse_faults(args.faults)
+    levels = [faults]
+    if getattr(args, "robustness", False):
+        if not faults.clean or args.perception != "oracle":
+            raise UserError("--robustness: the standard fault levels run beside a clean, oracle-perception bench "
+                            "(drop --faults and --perception)")
+        levels += robustness_levels()
     settings = run_settings("bench", n, args.seed, args.split, seeds, controllers, args.perception,
-                            args.max_steps, args.auto_light, [faults])
+                            args.max_steps, args.auto_light, levels)
     seeds = episode_seeds(args.seed, n, args.split) if seeds is None else seeds
-    tasks = episode_tasks(seeds, controllers, [faults], args.perception, args.max_steps, args.auto_light)
+    tasks = episode_tasks(seeds, controllers, levels, args.perception, args.max_steps, args.auto_light)
     code = code_version()  # now, not when the run ends: the checkout may move on meanwhile
     with Cluster(args.workers, args.scheduler) as cluster:  # reached before anything is written
         run_dir = open_run(args, settings, OUTPUTS, SETTING_FLAGS)
@@ -122,8 +132,12 @@ def write_report(run_dir: RunDir, records: list[dict], controllers: list[str], a
     times) alone, so that a resumed run's report equals an uninterrupted one's: summary.json,
     report.md, the figures, and the closing lines printed. The one place a bench report is built."""
     out = run_dir.path
+    labels = list(dict.fromkeys(r["faults"] for r in records))  # the run's levels, the main one first
+    extra = labels[1:]
+    records, every = [r for r in records if r["faults"] == faults.label()], records
     n = len(records) // len(controllers)
-    summaries = {c: summarize([r for r in records if r["controller"] == c], run_dir.wall_s(controller=c))
+    match = {"faults": faults.label()} if extra else {}
+    summaries = {c: summarize([r for r in records if r["controller"] == c], run_dir.wall_s(controller=c, **match))
                  for c in controllers}
     targets = target_statistics([r for r in records if r["controller"] == controllers[0]])
     load_start = run_dir.times[0]["load_start"] if run_dir.times else load_average()
@@ -135,13 +149,18 @@ def write_report(run_dir: RunDir, records: list[dict], controllers: list[str], a
             "code": _sessions(run_dir, "code")}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},
                                                  indent=2) + "\n")
-    (out / "report.md").write_text(report_markdown(summaries, targets, meta))
+    report = report_markdown(summaries, targets, meta)
+    if extra:
+        rows = robustness_rows(every, controllers, [faults.label(), *extra])
+        (out / "sweep.json").write_text(json.dumps(rows, indent=2) + "\n")
+        report += "\n" + robustness_markdown(rows)
+    (out / "report.md").write_text(report)
     depth_error_figure(records, out / "depth_error.png")
     xy_error_figure(records, out / "xy_error.png")
     z_trajectory_figure(_z_traces(records, controllers, args.perception, args.max_steps), out / "z_trajectory.png")
     for c, s in summaries.items():
         steps = max(sum(r["steps"] for r in records if r["controller"] == c), 1)
-        cpu = run_dir.cpu_s(controller=c)
+        cpu = run_dir.cpu_s(controller=c, **match)
         print(summary_line(c, s) + f", cpu {cpu:.1f} s = {1000 * cpu / steps:.3f} ms/step"
               + (f", faults {faults.label()}" if not faults.clean else "") + (", auto light" if args.auto_light else ""))
     print(f"load average {load_start} (start) → {load_end} (end); report: {out / 'report.md'}")
