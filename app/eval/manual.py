@@ -49,16 +49,7 @@ def jog(session: Session, cmd: NeedleCommand) -> StepRecord:
     if checked.command != cmd and not _same_direction(checked.command, cmd):
         checked = Decision(MANUAL, "safety", NeedleCommand(), checked.numbers,
                            f"Manual jog refused: {checked.explanation}")
-    result = session.robot.send_command(checked.command)
-    step = session.robot.last
-    session.shield.moved(before, step.state.needle)
-    session.state, session.features = step.state, features
-    clear = session._clearance()
-    session.min_clearance_mm = min(session.min_clearance_mm, clear)
-    rec = StepRecord(len(session.history), session.state, features, checked, result, step.contact, clear,
-                     step.clipped)
-    session.history.append(rec)
-    return rec
+    return session.apply(features, checked)
 
 
 def _same_direction(shrunk: NeedleCommand, cmd: NeedleCommand) -> bool:

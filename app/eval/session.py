@@ -155,16 +155,8 @@ class Session:
             if lc is not None:
                 decision = auto_light_decision(self, lc, features, decision)
         decision = self.shielded(features, decision)  # the last word, whatever the source
-        applied = self.robot.send_command(self.faults.command(decision.command))
-        result = self.robot.last
-        self.shield.moved(before, result.state.needle)
-        self.state, self.features = result.state, features
-        clear = self._clearance()
-        self.min_clearance_mm = min(self.min_clearance_mm, clear)
-        rec = StepRecord(len(self.history), self.state, features, decision, applied, result.contact, clear,
-                         result.clipped)
-        self.history.append(rec)
-        if result.contact:
+        rec = self.apply(features, decision)
+        if rec.contact:
             self._finish("failed", "retina contact")
         elif decision.phase == "landed":
             self._finish("landed")
@@ -174,6 +166,21 @@ class Session:
             self._finish("failed", LIGHT_NEEDED)
         elif len(self.history) >= self.max_steps:
             self._finish("stuck", f"no landing in {self.max_steps} steps")
+        return rec
+
+    def apply(self, features: Features, decision: Decision) -> StepRecord:
+        """Send a decision the shield has checked to the robot (with its step error), carry the
+        shield's bound through the motion made, and record the step."""
+        before = self.state.needle
+        applied = self.robot.send_command(self.faults.command(decision.command))
+        result = self.robot.last
+        self.shield.moved(before, result.state.needle)
+        self.state, self.features = result.state, features
+        clear = self._clearance()
+        self.min_clearance_mm = min(self.min_clearance_mm, clear)
+        rec = StepRecord(len(self.history), self.state, features, decision, applied, result.contact, clear,
+                         result.clipped)
+        self.history.append(rec)
         return rec
 
     def run(self) -> str:
