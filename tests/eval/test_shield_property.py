@@ -45,7 +45,8 @@ class Scripted:
         return Decision("insertion", None, cmd, {}, "scripted")
 
 
-@settings(max_examples=2000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# Derandomized so the suite is repeatable (the same 2000 examples each run); drop it to draw new ones.
+@settings(max_examples=2000, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 10_000), start_mm=st.floats(0.1, 3.0), fault=faults,
        cmds=st.lists(commands, min_size=1, max_size=STEPS))
 def test_no_random_fault_and_command_sequence_reaches_the_retina(seed, start_mm, fault, cmds):
