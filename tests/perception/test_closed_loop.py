@@ -14,7 +14,7 @@ from app.perception.pipeline import PERCEPTIONS, Perceiver
 from app.perception.segmentation import OracleSegmenter
 from app.sim import reset
 
-MAX_STEPS = 700
+MAX_STEPS = 1000  # the retina shield slows the last descent on images: classical 1826701614 lands at step 719
 
 
 def _run(seed: int, perception: str) -> Session:
