@@ -19,6 +19,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     p.add_argument("--fundus-dir", metavar="DIR", help="fundus photographs to mix with procedural fundi")
     p.add_argument("--imgsz", type=int, metavar="PX", help="render images this many px wide (the same view; saves time and disk for CPU training)")
+    p.add_argument("--crop", type=int, metavar="PX", help="write PX-square crops of the full frame, 1:1, round the needle tip and the light ray beyond it (the fine model's data; default off)")
     return p
 
 
@@ -27,10 +28,14 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--n: {args.n} (allowed: at least 1)")
     if args.imgsz is not None and not 64 <= args.imgsz <= 4096:
         raise UserError(f"--imgsz: {args.imgsz} (allowed: 64 to 4096)")
+    if args.crop is not None and not 64 <= args.crop <= 1024:
+        raise UserError(f"--crop: {args.crop} (allowed: 64 to 1024, the frame's size)")
+    if args.crop is not None and args.imgsz is not None:
+        raise UserError("--crop: crops are 1:1 at the frame's resolution; leave out --imgsz")
     photos_in(args.fundus_dir)  # refuse a bad directory before starting
     make_out_dir(args.out, "directory")
     t0 = time.perf_counter()
-    samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir), total=args.n, unit="img")
+    samples = tqdm(generate(args.n, args.seed, args.imgsz, args.fundus_dir, args.crop), total=args.n, unit="img")
     counts = write_dataset(args.out, samples)
     print(f"wrote {counts['train']} train + {counts['val']} val images to {args.out} "
           f"in {time.perf_counter() - t0:.1f} s ({args.out}/data.yaml)")

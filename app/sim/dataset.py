@@ -3,7 +3,11 @@
 Layout (fixed; the perception engineer trains on it)::
 
     DIR/images/{train,val}/NNNNNN.jpg   DIR/labels/{train,val}/NNNNNN.txt   DIR/data.yaml
-    DIR/manifest.jsonl   one line per image: file, split, scenario_seed, phase
+    DIR/manifest.jsonl   one line per image: file, split, scenario_seed, phase (and crop)
+
+With ``crop_px`` each image is a square crop of the full-resolution frame, 1:1, round the needle
+tip and the light ray beyond it (:func:`app.geometry.crop.training_crop_box`), for the segmenter's
+fine pass; its manifest line carries the box, ``crop: [x0, y0, x1, y1]`` px in the frame.
 
 Labels: one line per connected component of a class mask, ``class x1 y1 x2 y2 ...`` normalised
 to [0, 1]; classes 0 = needle, 1 = needle_shadow.
@@ -13,7 +17,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import cv2
@@ -22,8 +26,9 @@ import yaml
 
 from app.config import CameraConfig, LightConfig, ScenarioConfig
 from app.errors import UserError
+from app.geometry.crop import crop, training_crop_box
 from app.sim.approach import sample_approach_state
-from app.sim.render import Randomization, Renderer
+from app.sim.render import MicroscopeFrame, Randomization, Renderer
 from app.sim.sampling import sample_scenario
 from app.sim.state import reset
 
@@ -69,6 +74,7 @@ class Sample:
     phase: str
     image: np.ndarray
     labels: list[str]
+    crop: list[int] | None = None  # [x0, y0, x1, y1] px of the frame, for a crop
 
 
 def photos_in(fundus_dir: str | None) -> list[str]:
@@ -101,13 +107,15 @@ def downscale(image: np.ndarray, width_px: int | None) -> np.ndarray:
     return cv2.resize(image, (width_px, max(32, round(h * width_px / w))), interpolation=cv2.INTER_AREA)
 
 
-def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None) -> Iterator[Sample]:
+def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None,
+             crop_px: int | None = None) -> Iterator[Sample]:
     """Rendered, randomised, labelled samples, deterministic in ``seed``; ``imgsz`` gives
     ``imgsz``-wide images of the same view (labels are normalised, so they do not change).
 
     Frames are rendered at the camera's full resolution and downscaled, never rendered small:
     the renderer's blur and noise are in pixels, so a small render is blurrier and noisier than
     a downscaled full one, and the model would train on images unlike those it sees at run time.
+    ``crop_px``: square crops of the full frame instead (``imgsz`` is then not used).
     """
     photos = photos_in(fundus_dir)
     renderer = Renderer(randomization=Randomization())
@@ -121,7 +129,19 @@ def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None
         photo = photos[int(rng.integers(len(photos)))] if photos and rng.random() < 0.5 else None
         frame = renderer.render(state, rng, fundus_path=photo)
         split = "val" if (s % 1000) < VAL_FRACTION * 1000 else "train"
-        yield Sample(i, s, split, phase, downscale(frame.image, imgsz), label_lines(frame.masks))
+        if crop_px is None:
+            yield Sample(i, s, split, phase, downscale(frame.image, imgsz), label_lines(frame.masks))
+        else:
+            yield cropped_sample(Sample(i, s, split, phase, frame.image, []), frame, crop_px)
+
+
+def cropped_sample(smp: Sample, frame: MicroscopeFrame, crop_px: int) -> Sample:
+    """``smp`` as a training crop of ``frame`` (its own generator, so the scene draws stay as they were)."""
+    kps = frame.keypoints
+    box = training_crop_box(kps["needle_tip"].px, kps["light_tip"].px, kps["needle_shadow_tip"].px,
+                            frame.image.shape[:2], crop_px, np.random.default_rng([smp.seed, 2]))
+    masks = {name: crop(m, box) for name, m in frame.masks.items()}
+    return replace(smp, image=crop(frame.image, box), labels=label_lines(masks), crop=box.as_list())
 
 
 def write_dataset(out_dir: str | Path, samples: Iterator[Sample]) -> dict[str, int]:
@@ -136,8 +156,8 @@ def write_dataset(out_dir: str | Path, samples: Iterator[Sample]) -> dict[str, i
             img_rel = f"images/{smp.split}/{name}.jpg"
             cv2.imwrite(str(out / img_rel), cv2.cvtColor(smp.image, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_JPEG_QUALITY, 92])
             (out / f"labels/{smp.split}/{name}.txt").write_text("".join(line + "\n" for line in smp.labels))
-            manifest.write(json.dumps({"file": img_rel, "split": smp.split, "scenario_seed": smp.seed,
-                                       "phase": smp.phase}) + "\n")
+            row = {"file": img_rel, "split": smp.split, "scenario_seed": smp.seed, "phase": smp.phase}
+            manifest.write(json.dumps(row if smp.crop is None else {**row, "crop": smp.crop}) + "\n")
             counts[smp.split] += 1
     data = {"path": str(out.resolve()), "train": "images/train", "val": "images/val",
             "names": dict(enumerate(DATASET_CLASSES))}

@@ -1,10 +1,12 @@
 import json
 
+import cv2
 import numpy as np
 import pytest
 import yaml
 
 from app.cli import main
+from app.geometry.crop import CropBox, crop
 from app.sim.dataset import (
     DATASET_CLASSES,
     downscale,
@@ -86,3 +88,44 @@ def test_small_images_are_downscaled_full_renders():
     assert full.shape == (1024, 1024, 3) and small.image.shape == (256, 256, 3)
     assert np.array_equal(small.image, downscale(full, 256))
     assert small.labels == next(generate(1, 4)).labels  # labels come from the full-resolution masks
+
+
+def test_crops_are_one_to_one_round_the_tip_with_cropped_labels(tmp_path):
+    out = tmp_path / "crops"
+    assert main(["dataset", "--n", "8", "--seed", "33", "--crop", "320", "--out", str(out)]) == 0
+    rows = [json.loads(line) for line in (out / "manifest.jsonl").read_text().splitlines()]
+    assert len(rows) == 8
+    offsets = []
+    for r in rows:
+        x0, y0, x1, y1 = r["crop"]
+        assert x1 - x0 == y1 - y0 == 320 and min(x0, y0) >= 0 and max(x1, y1) <= 1024
+        assert cv2.imread(str(out / r["file"])).shape == (320, 320, 3)  # 1:1, not resized
+    # The same frame through the renderer: the crop is its pixels and its masks' polygons.
+    smp = next(generate(1, 33, crop_px=320))
+    assert smp.crop == rows[0]["crop"]
+    full = next(generate(1, 33))  # the full frame of the same scenario, downscaled by nothing
+    x0, y0, x1, y1 = smp.crop
+    assert np.array_equal(smp.image, full.image[y0:y1, x0:x1])
+    for s in generate(8, 33, crop_px=320):
+        offsets.append(s.crop[:2])
+        assert any(line.startswith("0 ") for line in s.labels)  # the needle tip is always in the crop
+    assert len({tuple(o) for o in offsets}) == 8  # placed per image, not fixed
+
+
+def test_crop_labels_are_the_cropped_masks():
+    m = np.zeros((1024, 1024), bool)
+    m[500:520, 100:700] = True  # a bar that runs out of the crop on its left
+    box = CropBox(400, 400, 320)
+    lines = label_lines({"needle": crop(m, box), "needle_shadow": np.zeros((320, 320), bool)})
+    assert len(lines) == 1
+    xy = np.array(lines[0].split()[1:], float).reshape(-1, 2) * 320
+    assert xy[:, 0].min() < 1 and 299 <= xy[:, 0].max() <= 320  # x 400..700 of the frame → 0..300
+    assert 99 <= xy[:, 1].min() <= 101 and 119 <= xy[:, 1].max() <= 121
+
+
+@pytest.mark.parametrize("extra", [["--crop", "32"], ["--crop", "320", "--imgsz", "320"]])
+def test_bad_crop_arguments_are_one_line_errors(tmp_path, capsys, extra):
+    assert main(["dataset", "--n", "1", "--out", str(tmp_path / "d"), *extra]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--crop" in err[0]
+    assert not (tmp_path / "d").exists()
