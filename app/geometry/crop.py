@@ -56,7 +56,7 @@ def box_at(center_px: np.ndarray, size_px: int, frame_hw: tuple[int, int]) -> Cr
 
 def _keep_tip_inside(center: np.ndarray, tip: np.ndarray, size_px: int, margin_px: float) -> np.ndarray:
     """``center`` moved (per axis) the least so that the square round it holds ``tip`` ``margin_px`` in."""
-    half = size_px / 2 - margin_px
+    half = size_px / 2 - margin_px - 1.0  # 1 px for the rounding to whole pixels
     return np.clip(center, tip - half, tip + half)
 
 
