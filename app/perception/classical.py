@@ -28,7 +28,7 @@ from app.perception.past_probe import (
     find_probe,
     needle_past_probe,
 )
-from app.perception.segmentation import Segmentation
+from app.perception.segmentation import Focus, Segmentation
 from app.perception.window import bright_hull, scaled_hull
 
 TINY_DIV = 4  # the illumination and the window are estimated at WORK_PX / TINY_DIV
@@ -90,7 +90,8 @@ class ClassicalSegmenter:
         needle, conf = self._needle(WorkImage.of(image) if work is None else work, _min_needle_area(w))
         return upscale_mask(needle, (h, w)), conf
 
-    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
+                focus: Focus | None = None) -> Segmentation:
         p = self.p
         h, w = image.shape[:2]
         scale = WORK_PX / w

@@ -22,7 +22,7 @@ from app.perception.extract import ExtractConfig, features_from_segmentation, li
 from app.perception.features import Features
 from app.perception.heldout import HeldOut
 from app.perception.oracle import oracle_features
-from app.perception.segmentation import Segmenter
+from app.perception.segmentation import Focus, Segmenter
 from app.sim.state import SimState
 
 SAFETY_REACH_PX = ControllerConfig().sigma_app_px  # a gap read within this, the paper's safety rule backs off
@@ -81,7 +81,8 @@ class FeatureEvaluator:
         self.axis_meet_err_mm: list[float] = []  # insertion left to the retina: from the lines − true
 
     def add(self, smp: HeldOut) -> None:
-        seg = self.segmenter.segment(smp.frame.image, smp.frame.masks)
+        light = smp.frame.keypoints["light_tip"]  # marked by the operator: the fine pass may use it
+        seg = self.segmenter.segment(smp.frame.image, smp.frame.masks, Focus(light.px if light.visible else None))
         for name, ious in self.mask_ious.items():
             truth_mask = smp.frame.masks[name]
             if truth_mask.any():

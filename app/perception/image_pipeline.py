@@ -20,7 +20,7 @@ from app.perception.extract import ExtractConfig, frame_features
 from app.perception.features import Features, Line2D
 from app.perception.memo import MemoSegmenter
 from app.perception.pipeline import MASKS_KIND
-from app.perception.segmentation import Segmenter, make_segmenter
+from app.perception.segmentation import Focus, Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
 from app.sim.render import MicroscopeFrame, Renderer
 from app.sim.state import SimState
@@ -90,11 +90,19 @@ class ImagePerception:
         self.needle.reset()
         self.shadow.reset()
 
+    def _focus(self, frame: MicroscopeFrame) -> Focus:
+        """Where the two-stage segmenter's fine pass may look: the marked light tip, and the last
+        frame's smoothed needle and shadow tips while they are tracked."""
+        light = frame.keypoints["light_tip"]
+        n, s = self.needle.last, self.shadow.last
+        return Focus(light.px if light.visible else None, None if n is None else n.point_px,
+                     None if n is None else n.direction, None if s is None else s.point_px)
+
     def perceive(self, state: SimState, trocar_px: np.ndarray | None = None) -> Features:
         t0 = time.perf_counter()
         frame = _renderer().render(state)
         t1 = time.perf_counter()
-        seg = self.segmenter.segment(frame.image, frame.masks)
+        seg = self.segmenter.segment(frame.image, frame.masks, self._focus(frame))
         t2 = time.perf_counter()
         needle, f = frame_features(seg, frame.keypoints, state.target_type, trocar_px, self.cfg, self.needle.last,
                                    frame.image, self.segmenter.gap_excess_px)

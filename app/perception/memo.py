@@ -14,7 +14,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from app.perception.segmentation import Segmentation, Segmenter
+from app.perception.segmentation import Focus, Segmentation, Segmenter
 
 DEFAULT_SIZE = 4  # frames kept: a limit cycle of the step tuning runs through two
 FINGERPRINT_STEP = 16  # px between the pixels a frame is looked up by
@@ -46,17 +46,20 @@ class MemoSegmenter:
         self.inner, self.size = segmenter, size
         self.name = segmenter.name
         self.gap_excess_px = segmenter.gap_excess_px
+        self.uses_focus = bool(getattr(segmenter, "two_stage", False))  # only a two-stage YOLO reads it
         self._kept: OrderedDict[bytes, tuple[np.ndarray, Segmentation]] = OrderedDict()  # image, its segmentation
         self.reused = False
 
-    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
-        key = fingerprint(image)
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
+                focus: Focus | None = None) -> Segmentation:
+        # The focus picks the fine pass's crop: the same image under another focus is segmented anew.
+        key = fingerprint(image) + (focus.key() if focus is not None and self.uses_focus else b"")
         kept = self._kept.get(key)
         self.reused = kept is not None and np.array_equal(kept[0], image)
         if self.reused:
             seg = kept[1]
         else:
-            seg = self.inner.segment(image, truth)
+            seg = self.inner.segment(image, truth, focus)
             self._kept[key] = (image.copy(), seg)
             if len(self._kept) > self.size:
                 self._kept.popitem(last=False)

@@ -7,6 +7,7 @@ one; asked for ``yolo`` without weights it falls back to ``classical`` with a wa
 
 from __future__ import annotations
 
+import os
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -19,7 +20,30 @@ from app.errors import UserError
 
 SEG_CLASSES = ("needle", "needle_shadow")
 SEGMENTERS = ("yolo", "classical", "oracle")
-DEFAULT_WEIGHTS = Path(__file__).resolve().parents[2] / "models" / "eyels-seg-p.pt"
+MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+DEFAULT_WEIGHTS = MODELS_DIR / "eyels-seg-p.pt"
+# The fine pass's model (two-stage YOLO); absent, the YOLO segmenter runs single-stage. The
+# environment variable names another file, or "off" for single stage.
+DEFAULT_FINE_WEIGHTS = MODELS_DIR / "eyels-seg-fine.pt"
+FINE_ENV = "EYELS_SEG_FINE"
+
+
+@dataclass(frozen=True)
+class Focus:
+    """Where in a frame a segmenter may look closer (the YOLO segmenter's fine pass): the marked
+    light tip, and the last frame's tracked needle tip, needle direction (trocar → tip) and
+    shadow tip, where the track is good (None: not tracked)."""
+
+    light_px: np.ndarray | None
+    needle_tip_px: np.ndarray | None = None
+    needle_dir: np.ndarray | None = None
+    shadow_tip_px: np.ndarray | None = None
+
+    def key(self) -> bytes:
+        """The focus as bytes, rounded to 1/8 px: what a memo of segmentations must key on too."""
+        parts = (self.light_px, self.needle_tip_px, self.needle_dir, self.shadow_tip_px)
+        return b"|".join(b"-" if p is None else np.round(np.asarray(p, float) * 8).astype(np.int64).tobytes()
+                         for p in parts)
 
 
 @dataclass(frozen=True)
@@ -48,8 +72,10 @@ class Segmenter(Protocol):
     # (px, calibrated: ``eyels feat-eval --phase near_shadow``); see Features.gap_excess_px.
     gap_excess_px: float
 
-    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
-        """``image``: (H, W, 3) uint8 RGB. ``truth``: ground-truth masks (read by the oracle only)."""
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
+                focus: Focus | None = None) -> Segmentation:
+        """``image``: (H, W, 3) uint8 RGB. ``truth``: ground-truth masks (read by the oracle only).
+        ``focus``: where to look closer (read by a two-stage YOLO segmenter only)."""
         ...
 
 
@@ -63,15 +89,30 @@ class OracleSegmenter:
     # so 4.0, by the rule of YoloSegmenter.gap_excess_px. For the ``oracle-masks`` perception's loop.
     gap_excess_px = 4.0
 
-    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
+                focus: Focus | None = None) -> Segmentation:
         if truth is None:
             raise ValueError("the oracle segmenter needs the frame's ground-truth masks")
         masks = {c: np.asarray(truth[c], bool) for c in SEG_CLASSES}
         return Segmentation(masks, {c: 1.0 if masks[c].any() else 0.0 for c in SEG_CLASSES}, mask_step_px=1.0)
 
 
-def make_segmenter(kind: str, weights: str | Path | None = None) -> Segmenter:
-    """The segmenter of ``kind``; for ``yolo``, ``weights`` defaults to the shipped model."""
+def fine_weights(choice: str | Path | None = None) -> Path | None:
+    """The fine pass's weights: ``choice`` (a path, or "off"), else $EYELS_SEG_FINE, else the
+    shipped file where there is one. None: single stage. A named file that is missing is an error."""
+    choice = choice if choice is not None else os.environ.get(FINE_ENV)
+    if choice is None:
+        return DEFAULT_FINE_WEIGHTS if DEFAULT_FINE_WEIGHTS.exists() else None
+    if str(choice) == "off":
+        return None
+    if not Path(choice).exists():
+        raise UserError(f"fine weights: no file {choice} (allowed: a weights file, or 'off')")
+    return Path(choice)
+
+
+def make_segmenter(kind: str, weights: str | Path | None = None, fine: str | Path | None = None) -> Segmenter:
+    """The segmenter of ``kind``; for ``yolo``, ``weights`` defaults to the shipped model and
+    ``fine`` (the fine pass's weights, or "off") to :func:`fine_weights`'s choice."""
     if kind not in SEGMENTERS:
         raise UserError(f"segmenter: unknown kind {kind!r} (allowed: {', '.join(SEGMENTERS)})")
     if kind == "oracle":
@@ -81,11 +122,13 @@ def make_segmenter(kind: str, weights: str | Path | None = None) -> Segmenter:
         if path.is_file():
             from app.perception.yolo_seg import YoloSegmenter
 
+            fine_path = fine_weights(fine)
             try:
-                return YoloSegmenter(path)
+                return YoloSegmenter(path, fine_weights=fine_path)
             except Exception as e:  # corrupt, truncated or foreign files fail in many ways inside ultralytics
                 why = (str(e).strip().splitlines() or [type(e).__name__])[0][:160]
-                raise UserError(f"weights: {path} is not a usable YOLO segmentation model ({why})") from None
+                raise UserError(f"weights: {path} (fine: {fine_path}) is not a usable YOLO segmentation "
+                                f"model ({why})") from None
         if weights is not None:
             raise UserError(f"--weights: no weights file {path}")
         warnings.warn(f"no YOLO weights at {path}; falling back to the classical segmenter", stacklevel=2)

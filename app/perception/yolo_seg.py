@@ -1,4 +1,11 @@
-"""The YOLO segmenter: trained weights → needle and shadow masks at the image's full resolution."""
+"""The YOLO segmenter: trained weights → needle and shadow masks at the image's full resolution.
+
+Two stages where a fine model is given (``fine_weights``): the coarse model on the whole frame,
+downscaled to its input; then the fine model on a 1:1 crop of the frame round the needle tip and
+the light ray beyond it (:func:`app.geometry.crop.fine_crop_box`), whose masks replace the coarse
+ones inside the crop. With a tracked needle tip in the :class:`Focus`, the crop is placed there
+and the coarse pass is skipped; a crop that shows no needle (the track lost) falls back to it.
+"""
 
 from __future__ import annotations
 
@@ -9,14 +16,17 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from app.geometry.crop import CropBox, fine_crop_box, paste
 from app.perception.classical import ClassicalParams, ClassicalSegmenter
+from app.perception.extract import extract_needle_and_shadow
 from app.perception.past_probe import WorkImage, cut_probe_from_needle
 from app.perception.refine import refine
-from app.perception.segmentation import SEG_CLASSES, Segmentation
+from app.perception.segmentation import SEG_CLASSES, Focus, Segmentation
 from app.perception.yolo_env import set_cpu_threads, ultralytics
 from app.sim.dataset import downscale
 
 MIN_CONF = 0.25
+FINE_CROP_PX = 320  # the fine model's input: a 1:1 crop of the 1024-px frame
 
 
 def _device() -> str:
@@ -36,13 +46,18 @@ class YoloSegmenter:
     gap_excess_px = 6.0
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
-                 threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True) -> None:
-        ul = ultralytics()
+                 threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True,
+                 fine_weights: str | Path | None = None, skip_coarse_when_tracked: bool = True) -> None:
+        ultralytics()  # configured offline before anything of it is imported
         set_cpu_threads(threads)
         self.weights = Path(weights)
-        self.model = ul.YOLO(str(self.weights), task="segment")
-        train_args = getattr(self.model, "ckpt", {}).get("train_args", {}) if self.model.ckpt else {}
-        self.imgsz = int(imgsz or train_args.get("imgsz", 320))
+        self.model, self.imgsz = load_model(self.weights, imgsz)
+        # The fine pass (None: single stage): its crop is its input, 1:1.
+        self.fine_weights = None if fine_weights is None else Path(fine_weights)
+        self.fine = None if self.fine_weights is None else load_model(self.fine_weights, FINE_CROP_PX)[0]
+        self.skip_coarse_when_tracked = skip_coarse_when_tracked
+        self.last_crop: CropBox | None = None  # the last frame's fine crop (None: single stage)
+        self.coarse_skipped = False  # whether the last frame's coarse pass was skipped
         self.conf = conf
         self.refine_edges = refine_edges
         # Where the model sees no needle at all, the thresholds are asked for one: the model misses
@@ -53,14 +68,21 @@ class YoloSegmenter:
         self.needle_fallbacks = (ClassicalSegmenter(), ClassicalSegmenter(ClassicalParams(min_elongation=1.2))
                                  ) if needle_fallback else ()
         self.device = _device()
-        names = self.model.names
-        self._class_of = {int(i): str(n) for i, n in names.items()}
-        missing = [c for c in SEG_CLASSES if c not in self._class_of.values()]
-        if missing:
-            raise ValueError(f"weights {weights} lack classes {missing} (have {sorted(self._class_of.values())})")
+        self._class_of = class_names(self.model, self.weights)
+        if self.fine is not None and class_names(self.fine, self.fine_weights) != self._class_of:
+            raise ValueError(f"fine weights {fine_weights} have other classes than {weights}")
 
-    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None) -> Segmentation:
-        seg = self._model_masks(image)
+    @property
+    def two_stage(self) -> bool:
+        return self.fine is not None
+
+    def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
+                focus: Focus | None = None) -> Segmentation:
+        seg = self._two_stage_masks(image, focus) if self.fine is not None and focus is not None else None
+        if seg is None:
+            self.last_crop, self.coarse_skipped = None, False
+            seg = self._model_masks(image)
+        seg = self._finish(seg, image)
         work = None  # built once, for the first fallback that is asked
         for fallback in self.needle_fallbacks:
             if seg.masks["needle"].any():
@@ -70,19 +92,50 @@ class YoloSegmenter:
             seg = replace(seg, masks={**seg.masks, "needle": needle}, confidence={**seg.confidence, "needle": conf})
         return seg
 
+    def _two_stage_masks(self, image: np.ndarray, focus: Focus) -> Segmentation | None:
+        """Coarse masks with the fine pass's pasted in its crop (raw, before the redraw); None where
+        the coarse pass finds no needle to place the crop on."""
+        hw = image.shape[:2]
+        if self.skip_coarse_when_tracked and focus.needle_tip_px is not None:
+            box = fine_crop_box(focus.needle_tip_px, focus.light_px, hw, FINE_CROP_PX, focus.shadow_tip_px,
+                                focus.needle_dir)
+            fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
+            if fine.masks["needle"].any():  # the track holds: no coarse pass
+                self.last_crop, self.coarse_skipped = box, True
+                return pasted(Segmentation.empty(hw), fine, box)
+        self.coarse_skipped = False
+        coarse = self._model_masks(image)
+        needle, shadow = extract_needle_and_shadow(coarse, None, light_tip_px=focus.light_px, image=image)
+        if needle is None:
+            return None
+        box = fine_crop_box(needle.tip_px, focus.light_px, hw, FINE_CROP_PX,
+                            None if shadow is None else shadow.tip_px, needle.line.direction)
+        fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
+        if not fine.masks["needle"].any():
+            return None  # the fine model sees no needle where the coarse one put it: keep the coarse
+        self.last_crop = box
+        return pasted(coarse, fine, box)
+
     def _model_masks(self, image: np.ndarray) -> Segmentation:
-        h, w = image.shape[:2]
-        # Downscale as the training images were made (INTER_AREA), predict at that size, and
-        # scale the masks back: thin needles alias less, and the model sees fewer pixels.
-        small = downscale(image, self.imgsz)
-        bgr = np.ascontiguousarray(small[..., ::-1])  # ultralytics reads numpy images as BGR
-        r = self.model.predict(bgr, imgsz=self.imgsz, conf=self.conf, retina_masks=True, verbose=False,
-                               device=self.device)[0]
+        """The coarse model's masks at full resolution, before the redraw.
+
+        Downscale as the training images were made (INTER_AREA), predict at that size, and
+        scale the masks back: thin needles alias less, and the model sees fewer pixels."""
+        return self._predict(self.model, downscale(image, self.imgsz), self.imgsz, image.shape[:2])
+
+    def _predict(self, model, image: np.ndarray, imgsz: int, out_hw: tuple[int, int] | None = None) -> Segmentation:
+        """``model``'s masks of ``image``, at ``out_hw`` (default: the image's own size)."""
+        h, w = out_hw or image.shape[:2]
+        bgr = np.ascontiguousarray(image[..., ::-1])  # ultralytics reads numpy images as BGR
+        r = model.predict(bgr, imgsz=imgsz, conf=self.conf, retina_masks=True, verbose=False,
+                          device=self.device)[0]
         out = Segmentation.empty((h, w))
         if r.masks is None or r.boxes is None or len(r.boxes) == 0:
             return out
         soft = r.masks.data.cpu().numpy().astype(np.float32)
-        masks = np.stack([cv2.resize(m, (w, h), interpolation=cv2.INTER_LINEAR) for m in soft]) > 0.5
+        if soft.shape[1:] != (h, w):
+            soft = np.stack([cv2.resize(m, (w, h), interpolation=cv2.INTER_LINEAR) for m in soft])
+        masks = soft > 0.5
         cls = r.boxes.cls.cpu().numpy().astype(int)
         conf = r.boxes.conf.cpu().numpy()
         for i in np.argsort(-conf):  # union of the instances of a class; confidence of the best
@@ -90,8 +143,39 @@ class YoloSegmenter:
             if name in out.masks and masks[i].shape == (h, w):
                 out.masks[name] |= masks[i]
                 out.confidence[name] = max(out.confidence[name], float(conf[i]))
+        return out
+
+    def _finish(self, out: Segmentation, image: np.ndarray) -> Segmentation:
         # The masks come from prototypes at 1/4 of the model's input (~13 px cells here): their
         # edges are redrawn on the image's pixels (app.perception.refine). Then the probe's glowing
         # end, which the model takes in with a needle tip beside it, is cut out (after the redraw,
         # which would grow the needle back into the grey glow).
         return cut_probe_from_needle(refine(out, image), image) if self.refine_edges else out
+
+
+def load_model(weights: Path, imgsz: int | None):
+    """An Ultralytics model of ``weights`` (a .pt, or an export Ultralytics runs) and its input size
+    in px: ``imgsz``, else the size it was trained at (default 320)."""
+    model = ultralytics().YOLO(str(weights), task="segment")
+    train_args = (getattr(model, "ckpt", None) or {}).get("train_args", {})
+    return model, int(imgsz or train_args.get("imgsz", 320))
+
+
+def class_names(model, weights: Path) -> dict[int, str]:
+    """``model``'s class names by id; it must have every class of :data:`SEG_CLASSES`."""
+    names = {int(i): str(n) for i, n in model.names.items()}
+    missing = [c for c in SEG_CLASSES if c not in names.values()]
+    if missing:
+        raise ValueError(f"weights {weights} lack classes {missing} (have {sorted(names.values())})")
+    return names
+
+
+def pasted(coarse: Segmentation, fine: Segmentation, box: CropBox) -> Segmentation:
+    """``coarse`` with ``fine``'s masks (of the crop ``box``) in place of its own inside the box; a
+    class's confidence is the fine pass's, or the coarse one's where its mask reaches outside the box."""
+    masks, conf = {}, {}
+    for c in SEG_CLASSES:
+        masks[c] = paste(coarse.masks[c], fine.masks[c], box)
+        outside = masks[c].any() and np.count_nonzero(masks[c]) > np.count_nonzero(fine.masks[c])
+        conf[c] = max(fine.confidence[c], coarse.confidence[c] if outside else 0.0)
+    return Segmentation(masks, conf)

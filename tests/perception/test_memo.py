@@ -21,9 +21,9 @@ class Counting(ClassicalSegmenter):
         super().__init__()
         self.calls = 0
 
-    def segment(self, image, truth=None):
+    def segment(self, image, truth=None, focus=None):
         self.calls += 1
-        return super().segment(image, truth)
+        return super().segment(image, truth, focus)
 
 
 @pytest.fixture(scope="module")

@@ -16,7 +16,7 @@ from app.perception.segmentation import OracleSegmenter, Segmentation
 class _Coarse(OracleSegmenter):
     """The same masks, declared of unknown resolution: no cap fit, the offset rule instead."""
 
-    def segment(self, image, truth=None) -> Segmentation:
+    def segment(self, image, truth=None, focus=None) -> Segmentation:
         s = super().segment(image, truth)
         return Segmentation(s.masks, s.confidence)
 

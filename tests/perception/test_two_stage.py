@@ -1,0 +1,96 @@
+"""The two-stage YOLO segmenter's mechanics, with real models: the shipped coarse weights stand in
+for the fine model where no fine weights are shipped (the mechanics do not depend on which)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.errors import UserError
+from app.geometry.crop import FINE_TIP_MARGIN_PX, paste
+from app.perception import segmentation
+from app.perception.memo import MemoSegmenter
+from app.perception.segmentation import DEFAULT_WEIGHTS, Focus, fine_weights
+from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter
+from app.sim.approach import sample_approach_state
+from app.sim.render import Renderer
+from app.sim.sampling import sample_scenario
+from app.sim.state import reset
+
+SEED = 424245  # not a training scenario seed
+
+
+@pytest.fixture(scope="module")
+def two() -> YoloSegmenter:
+    fine = segmentation.DEFAULT_FINE_WEIGHTS
+    return YoloSegmenter(DEFAULT_WEIGHTS, fine_weights=fine if fine.is_file() else DEFAULT_WEIGHTS)
+
+
+@pytest.fixture(scope="module")
+def frame():
+    state, _ = sample_approach_state(reset(sample_scenario(SEED)), np.random.default_rng(3), phase="close")
+    return Renderer().render(state)
+
+
+def test_fine_masks_replace_the_coarse_ones_inside_the_crop_exactly(two, frame) -> None:
+    light = frame.keypoints["light_tip"].px
+    raw = two._two_stage_masks(frame.image, Focus(light))
+    box = two.last_crop
+    assert raw is not None and box is not None and not two.coarse_skipped
+    coarse = two._model_masks(frame.image)
+    fine = two._predict(two.fine, frame.image[box.slices], FINE_CROP_PX)
+    for c in ("needle", "needle_shadow"):
+        assert np.array_equal(raw.masks[c], paste(coarse.masks[c], fine.masks[c], box))
+    # the crop was placed on the needle tip the coarse masks gave, near the true one
+    assert box.contains(frame.keypoints["needle_tip"].px, FINE_TIP_MARGIN_PX - 16)
+    out = two.segment(frame.image, focus=Focus(light))
+    assert out.refined and out.masks["needle"].shape == frame.image.shape[:2]
+
+
+def test_a_good_track_skips_the_coarse_pass(two, frame) -> None:
+    kp = frame.keypoints
+    raw = two._two_stage_masks(frame.image, Focus(kp["light_tip"].px, kp["needle_tip"].px))
+    box = two.last_crop
+    assert two.coarse_skipped and raw.masks["needle"][box.slices].any()
+    outside = np.ones(frame.image.shape[:2], bool)
+    outside[box.slices] = False
+    assert not any(raw.masks[c][outside].any() for c in raw.masks)  # no coarse pass: nothing outside
+
+
+def test_a_lost_track_falls_back_to_the_coarse_pass(two, frame) -> None:
+    kp = frame.keypoints
+    tip = kp["needle_tip"].px
+    far_off = np.array([60.0 if tip[0] > 512 else 960.0, 60.0 if tip[1] > 512 else 960.0])  # no needle there
+    raw = two._two_stage_masks(frame.image, Focus(kp["light_tip"].px, far_off))
+    assert not two.coarse_skipped
+    again = two._two_stage_masks(frame.image, Focus(kp["light_tip"].px))  # placed by the coarse pass
+    assert all(np.array_equal(raw.masks[c], again.masks[c]) for c in raw.masks)
+
+
+def test_no_focus_is_single_stage(two, frame) -> None:
+    single = YoloSegmenter(DEFAULT_WEIGHTS)
+    a, b = two.segment(frame.image), single.segment(frame.image)
+    assert two.last_crop is None and not single.two_stage
+    assert all(np.array_equal(a.masks[c], b.masks[c]) for c in a.masks)
+
+
+def test_memo_keys_on_the_focus_too(two, frame) -> None:
+    memo = MemoSegmenter(two)
+    kp = frame.keypoints
+    memo.segment(frame.image, focus=Focus(kp["light_tip"].px))
+    memo.segment(frame.image, focus=Focus(kp["light_tip"].px))
+    assert memo.reused
+    memo.segment(frame.image, focus=Focus(kp["light_tip"].px, kp["needle_tip"].px))
+    assert not memo.reused
+
+
+def test_fine_weights_are_optional(tmp_path, monkeypatch) -> None:
+    monkeypatch.delenv(segmentation.FINE_ENV, raising=False)
+    monkeypatch.setattr(segmentation, "DEFAULT_FINE_WEIGHTS", tmp_path / "absent.pt")
+    assert fine_weights() is None  # nothing shipped: single stage, as before
+    assert segmentation.make_segmenter("yolo").two_stage is False
+    monkeypatch.setenv(segmentation.FINE_ENV, "off")
+    assert fine_weights() is None and fine_weights(DEFAULT_WEIGHTS) == DEFAULT_WEIGHTS
+    monkeypatch.setenv(segmentation.FINE_ENV, str(tmp_path / "nope.pt"))
+    with pytest.raises(UserError, match="fine weights"):
+        fine_weights()
