@@ -10,7 +10,7 @@ import sys
 from app.errors import USER_ERRORS, UserError
 
 # Subcommand modules, in the order ``eyels --help`` lists them.
-COMMANDS = ["scene", "train-seg", "seg-eval", "feat-eval", "bench-perception", "serve", "render", "dataset", "bench-render", "autorun", "bench", "bench-pool", "faults-sweep"]
+COMMANDS = ["scene", "train-seg", "seg-eval", "seg-runtime", "feat-eval", "bench-perception", "serve", "render", "dataset", "bench-render", "autorun", "bench", "bench-pool", "faults-sweep"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -52,6 +52,8 @@ CASES = [
     (lambda t: ["feat-eval", "--weights", _write(t, "bad.pt", "not a model"), "--n", "1", "--segmenter", "yolo"],
      "weights"),
     (lambda t: ["bench-perception", "--perception", "nope", "--n", "1"], "--perception"),
+    (lambda t: ["seg-runtime", "--weights", str(t / "none.pt")], "--weights"),
+    (lambda t: ["seg-runtime", "--imgsz", "300"], "--imgsz"),
     (lambda t: ["autorun", "--target", "0,0", "--type", "floating"], "--target"),
     (lambda t: ["autorun", "--target", "5.9,0,-11", "--type", "floating"], "target.position_mm"),
     # a target the needle cannot reach from its trocar (insertion range too short)

@@ -3,7 +3,9 @@
 Facts measured with ultralytics 8.4 on a machine without internet: ``YOLO_OFFLINE`` stops the
 online probe, the pip-update check and telemetry; ``YOLO_AUTOINSTALL=0`` stops it pip-installing
 export dependencies; training and validation look for ``Arial.ttf`` under the config dir and try to
-download it even with ``plots=False``, so a local font is put there first.
+download it even with ``plots=False``, so a local font is put there first. OpenVINO (the shipped
+CPU runtime, :mod:`app.perception.runtime`) posts telemetry from a thread while a model loads
+unless ``OPENVINO_TELEMETRY_OPTOUT=1``.
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ def configure_offline(config_dir: Path = CONFIG_DIR) -> None:
     """Set the environment ultralytics reads at import time (idempotent)."""
     os.environ["YOLO_OFFLINE"] = "1"
     os.environ["YOLO_AUTOINSTALL"] = "0"
+    os.environ["OPENVINO_TELEMETRY_OPTOUT"] = "1"
     os.environ["YOLO_VERBOSE"] = os.environ.get("YOLO_VERBOSE", "False")
     os.environ["YOLO_CONFIG_DIR"] = str(config_dir)
     _install_font(config_dir)

@@ -21,6 +21,8 @@ from app.perception.classical import ClassicalParams, ClassicalSegmenter
 from app.perception.extract import extract_needle_and_shadow
 from app.perception.past_probe import WorkImage, cut_probe_from_needle
 from app.perception.refine import refine
+from app.perception.runtime import chosen_runtime
+from app.perception.runtime import load as load_runtime
 from app.perception.segmentation import SEG_CLASSES, Focus, Segmentation
 from app.perception.yolo_env import set_cpu_threads, ultralytics
 from app.sim.dataset import downscale
@@ -47,14 +49,15 @@ class YoloSegmenter:
 
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
                  threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True,
-                 fine_weights: str | Path | None = None, skip_coarse_when_tracked: bool = True) -> None:
+                 fine_weights: str | Path | None = None, skip_coarse_when_tracked: bool = True,
+                 runtime: str | None = None) -> None:
         ultralytics()  # configured offline before anything of it is imported
         set_cpu_threads(threads)
         self.weights = Path(weights)
-        self.model, self.imgsz = load_model(self.weights, imgsz)
+        self.model, self.imgsz, self.runtime = load_model(self.weights, imgsz, runtime, threads)
         # The fine pass (None: single stage): its crop is its input, 1:1.
         self.fine_weights = None if fine_weights is None else Path(fine_weights)
-        self.fine = None if self.fine_weights is None else load_model(self.fine_weights, FINE_CROP_PX)[0]
+        self.fine = None if self.fine_weights is None else load_model(self.fine_weights, FINE_CROP_PX, runtime, threads)[0]
         self.skip_coarse_when_tracked = skip_coarse_when_tracked
         self.last_crop: CropBox | None = None  # the last frame's fine crop (None: single stage)
         self.coarse_skipped = False  # whether the last frame's coarse pass was skipped
@@ -153,12 +156,15 @@ class YoloSegmenter:
         return cut_probe_from_needle(refine(out, image), image) if self.refine_edges else out
 
 
-def load_model(weights: Path, imgsz: int | None):
-    """An Ultralytics model of ``weights`` (a .pt, or an export Ultralytics runs) and its input size
-    in px: ``imgsz``, else the size it was trained at (default 320)."""
-    model = ultralytics().YOLO(str(weights), task="segment")
-    train_args = (getattr(model, "ckpt", None) or {}).get("train_args", {})
-    return model, int(imgsz or train_args.get("imgsz", 320))
+def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, threads: int = 1):
+    """An Ultralytics model of ``weights`` (a ``.pt``) run by ``runtime`` (default: its export where
+    one lies beside it, :func:`app.perception.runtime.chosen_runtime`), and its input size in px:
+    ``imgsz``, else the size it was trained at (default 320); an export must have been made at it."""
+    rt = chosen_runtime(weights, runtime)
+    torch_model = load_runtime(weights, "torch", 0)
+    train_args = (getattr(torch_model, "ckpt", None) or {}).get("train_args", {})
+    size = int(imgsz or train_args.get("imgsz", 320))
+    return (torch_model if rt == "torch" else load_runtime(weights, rt, size, threads)), size, rt
 
 
 def class_names(model, weights: Path) -> dict[int, str]:
