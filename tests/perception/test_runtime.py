@@ -3,11 +3,7 @@ the threads asked for, and its masks the ``.pt``'s on fresh renders."""
 
 from __future__ import annotations
 
-import json
 import shutil
-import subprocess
-import sys
-import textwrap
 
 import numpy as np
 import pytest
@@ -80,29 +76,8 @@ def test_the_export_runs_on_the_threads_asked_for(both) -> None:
         assert int(backend.ov_compiled_model.get_property("INFERENCE_NUM_THREADS")) == 1
 
 
-def test_the_export_loads_and_predicts_offline() -> None:
-    """Sockets blocked before ultralytics is imported; every attempt to connect is recorded."""
-    code = textwrap.dedent(f"""
-        import json, socket
-        attempts = []
-        def refuse(*a, **k):
-            attempts.append(repr(a[1:] if a else k)[:120])
-            raise OSError("network blocked by the offline test")
-        socket.socket.connect = refuse
-        socket.socket.connect_ex = refuse
-        socket.create_connection = refuse
-        socket.getaddrinfo = refuse
-        import numpy as np
-        from app.perception.yolo_seg import YoloSegmenter
-        seg = YoloSegmenter({str(DEFAULT_WEIGHTS)!r}, runtime={DEFAULT_RUNTIME!r})
-        img = (np.random.default_rng(0).random((1024, 1024, 3)) * 255).astype(np.uint8)
-        out = seg.segment(img)
-        print(json.dumps({{"attempts": attempts, "runtime": seg.runtime, "classes": sorted(out.masks)}}))
-    """)
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=180,
-                       cwd=str(DEFAULT_WEIGHTS.parents[1]))
-    assert r.returncode == 0, r.stderr[-2000:]
-    result = json.loads(r.stdout.strip().splitlines()[-1])
+def test_the_export_loads_and_predicts_offline(segment_offline) -> None:
+    result = segment_offline(DEFAULT_WEIGHTS, DEFAULT_RUNTIME)
     assert result == {"attempts": [], "runtime": DEFAULT_RUNTIME, "classes": list(SEG_CLASSES)}
 
 

@@ -2,11 +2,6 @@
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-import textwrap
-
 import numpy as np
 
 from app.perception.feat_eval import mask_iou
@@ -24,29 +19,8 @@ def test_weights_are_shipped() -> None:
     assert DEFAULT_WEIGHTS.stat().st_size < 20_000_000  # a few MB, fit for git
 
 
-def test_nothing_is_fetched_while_loading_and_predicting(tmp_path) -> None:
-    """Sockets blocked before ultralytics is imported; every attempt to connect is recorded."""
-    code = textwrap.dedent(f"""
-        import json, socket
-        attempts = []
-        def refuse(*a, **k):
-            attempts.append(repr(a[1:] if a else k)[:120])
-            raise OSError("network blocked by the offline test")
-        socket.socket.connect = refuse
-        socket.socket.connect_ex = refuse
-        socket.create_connection = refuse
-        socket.getaddrinfo = refuse
-        import numpy as np
-        from app.perception.yolo_seg import YoloSegmenter
-        seg = YoloSegmenter({str(DEFAULT_WEIGHTS)!r})
-        img = (np.random.default_rng(0).random((1024, 1024, 3)) * 255).astype(np.uint8)
-        out = seg.segment(img)
-        print(json.dumps({{"attempts": attempts, "classes": sorted(out.masks)}}))
-    """)
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
-                       cwd=str(DEFAULT_WEIGHTS.parents[1]))
-    assert r.returncode == 0, r.stderr[-2000:]
-    result = json.loads(r.stdout.strip().splitlines()[-1])
+def test_nothing_is_fetched_while_loading_and_predicting(segment_offline) -> None:
+    result = segment_offline(DEFAULT_WEIGHTS)
     assert result["attempts"] == []
     assert result["classes"] == ["needle", "needle_shadow"]
 
