@@ -28,7 +28,7 @@ import numpy as np
 
 from app.control.base import LIGHT_NEEDED, Decision
 from app.control.gap import GapNoise, read_gap
-from app.control.guard import Z_FRAME, gain_bound
+from app.control.guard import gain_bound
 from app.control.height import MODEL_REL
 from app.control.overlap import maybe_met
 from app.control.watchdog import WatchdogConfig, shadow_implausible
@@ -37,6 +37,7 @@ from app.sim.state import NeedleCommand, Pose
 
 MAX_AGE_FRAMES = 20  # the most camera latency (frames) a reading is carried over
 NEAR_TARGET_PX = 220.0  # a gap reading counts only with the tip this near the target (~4 mm here)
+READING_Z = 3.0  # noise deviations taken off one frame's gap
 SETTLE_FRAMES = 10  # gap readings before the image noise is known well enough to trust one
 MAX_TILT_DEG = 45.0  # and with the retina under the tip tilted at most this much from the view axis
 # The gap per mm of height where those hold, above all the light placements allow: 49 px/mm seen at
@@ -228,7 +229,7 @@ class RetinaShield:
 
     def _clearance_low_mm(self, captured: Pose, s: GapSample) -> float | None:
         """A conservative clearance (mm) at the captured pose from one gap reading: the gap less
-        ``Z_FRAME`` noise deviations over the smallest gain bound at hand (the shield's own fit, the
+        ``READING_Z`` noise deviations over the smallest gain bound at hand (the shield's own fit, the
         controller's, else the prior), less the shaft's radius; None above ``READ_CEILING_MM``."""
         tip = self._tip(captured)
         self.gain.add(tip, self.eye.clearance_mm(tip, self.shaft_radius_mm), s.gap_px)
@@ -236,7 +237,7 @@ class RetinaShield:
         k_hi = min([SHIELD_PRIOR_K_PX_PER_MM, *measured])  # each an upper bound: the least holds
         excess_px = s.excess_px if k_hi < SHIELD_PRIOR_K_PX_PER_MM else 0.0  # the prior has that slack built in
         est_mm = (s.gap_px - excess_px) / k_hi - self.shaft_radius_mm
-        noise_mm = Z_FRAME * s.sigma_px / k_hi
+        noise_mm = READING_Z * s.sigma_px / k_hi
         # Far from the retina the gap follows the light ray's run to a curved retina, no longer the
         # clearance: such readings can overstate it, and the registered eye bounds it there anyway.
         if est_mm - noise_mm > READ_CEILING_MM:
@@ -251,7 +252,7 @@ class RetinaShield:
         if len(carried) < AVG_MIN_FRAMES:
             return -math.inf
         mid = float(np.median([c for c, _ in carried]))
-        kept = [(c, n) for c, n in carried if abs(c - mid) <= n]  # within Z_FRAME deviations of the median
+        kept = [(c, n) for c, n in carried if abs(c - mid) <= n]  # within READING_Z deviations of the median
         if len(kept) < AVG_MIN_FRAMES:
             return -math.inf
         return float(np.mean([c for c, _ in kept]) - np.mean([n for _, n in kept]) / math.sqrt(len(kept)))
