@@ -107,19 +107,29 @@ class GainFit:
         tol = 0.25 * abs(gap_px) + abs_tol_px
         if not lo - tol <= gap_px <= hi + tol:
             return None
-        n = len(pts)
-        mx, my = sum(x for x, _ in pts) / n, sum(g for _, g in pts) / n
-        sxx = sum((x - mx) ** 2 for x, _ in pts)
-        if sxx <= 1e-12:
+        line = line_fit(pts, noise_px)
+        if line is None:
             return None
-        slope = sum((x - mx) * (g - my) for x, g in pts) / sxx
-        floor = noise_px * noise_px
-        if n >= 3:
-            resid = sum((g - my - slope * (x - mx)) ** 2 for x, g in pts) / (n - 2)
-            var = max(resid, floor)
-        else:
-            var = floor
-        return -slope, math.sqrt(var / sxx), self.moves
+        slope, se, _ = line
+        return -slope, se, self.moves
+
+
+def line_fit(pts, noise_px: float) -> tuple[float, float, float] | None:
+    """The least-squares slope of ``(x, y)`` points, its standard error (the residual scatter, never
+    below the measured noise ``noise_px`` in y) and the spread Σ(x − x̄)²; None when x does not vary."""
+    n = len(pts)
+    mx, my = sum(x for x, _ in pts) / n, sum(g for _, g in pts) / n
+    sxx = sum((x - mx) ** 2 for x, _ in pts)
+    if sxx <= 1e-12:
+        return None
+    slope = sum((x - mx) * (g - my) for x, g in pts) / sxx
+    floor = noise_px * noise_px
+    if n >= 3:
+        resid = sum((g - my - slope * (x - mx)) ** 2 for x, g in pts) / (n - 2)
+        var = max(resid, floor)
+    else:
+        var = floor
+    return slope, math.sqrt(var / sxx), sxx
 
 
 def descent_rate(motion_ratio: float, tip_px: tuple[float, float], dir_px: tuple[float, float],

@@ -29,7 +29,7 @@ import numpy as np
 from app.control.base import LIGHT_NEEDED, Decision
 from app.control.gap import GapNoise, read_gap
 from app.control.guard import gain_bound
-from app.control.height import MODEL_REL
+from app.control.height import MODEL_REL, line_fit
 from app.control.overlap import maybe_met
 from app.control.watchdog import WatchdogConfig, shadow_implausible
 from app.perception.features import Features
@@ -172,23 +172,19 @@ class ShieldGain:
         n = len(near)
         if n < GAIN_MIN_FRAMES:
             return None
-        tips = np.array([p[0] for p in near])
-        xs = np.array([p[1] for p in near])
-        gs = np.array([p[2] for p in near])
-        dx = xs - xs.mean()
-        sxx = float(dx @ dx)
+        line = line_fit([(c, g) for _, c, g in near], sigma_px)
+        if line is None:
+            return None
+        slope, se, sxx = line
         # The frames must differ mostly in clearance, not in where the tip is under the light: the
         # tip's spread off the clearance change (its total spread less the clearance part) is capped.
+        tips = np.array([t for t, _, _ in near])
         spread = tips - tips.mean(axis=0)
         across = max(float(np.sum(spread * spread)) - sxx, 0.0)
         if sxx < n * GAIN_MIN_SPREAD_MM**2 or across > GAIN_MAX_ACROSS**2 * sxx:
             return None
-        slope = float(dx @ (gs - gs.mean())) / sxx
         if slope <= 1.0:  # the gap does not follow the clearance here
             return None
-        resid = gs - gs.mean() - slope * dx
-        var = max(float(resid @ resid) / (n - 2), sigma_px * sigma_px)
-        se = math.sqrt(var / sxx)
         return (slope + GAIN_Z * se) * (1.0 + MODEL_REL) * (1.0 + self.slack_rel)
 
 

@@ -117,7 +117,7 @@ class Session:
         self.shield: RetinaShield = shield_for(self.state.scene)
         self.shield_reader = ShieldReader(self.controller_config.sigma_app_px)
 
-    def shielded(self, features: Features, decision: Decision) -> Decision:
+    def shielded(self, decision: Decision) -> Decision:
         """``decision`` as the retina shield lets it be sent from the needle's pose now."""
         return self.shield.check(self.state.needle, decision)
 
@@ -149,12 +149,12 @@ class Session:
             # The shield sees the controller's command before the light corrector does: a stop for
             # the light that the shield asks for is answered like the controller's own.
             own = self.controller.decide(features)
-            decision = self.shielded(features, own)
+            decision = self.shielded(own)
             if decision.command != own.command:
                 tell_sent_instead(self.controller, decision.command)
             if lc is not None:
                 decision = auto_light_decision(self, lc, features, decision)
-        decision = self.shielded(features, decision)  # the last word, whatever the source
+        decision = self.shielded(decision)  # the last word, whatever the source
         rec = self.apply(features, decision)
         if rec.contact:
             self._finish("failed", "retina contact")
