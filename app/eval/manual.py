@@ -40,12 +40,10 @@ def jog(session: Session, cmd: NeedleCommand) -> StepRecord:
     when it was refused, and the decision's explanation says why)."""
     check_jog(session, cmd)
     features = session.perceiver.perceive(session.state)
-    before = session.state.needle
-    session.shield.observe(before, session.shield_reader.sample(features, session.controller),
-                           age_frames=session.faults.config.latency_frames)
+    session.show_shield(features)
     asked = Decision(MANUAL, None, cmd, {}, f"Manual jog Δr {cmd.dr_mm:+.3f} mm, Δθh {cmd.dh_deg:+.2f}°, "
                                           f"Δθv {cmd.dv_deg:+.2f}°.")
-    checked = session.shield.check(before, asked)
+    checked = session.shielded(asked)
     if checked.command != cmd and not _same_direction(checked.command, cmd):
         checked = Decision(MANUAL, "safety", NeedleCommand(), checked.numbers,
                            f"Manual jog refused: {checked.explanation}")

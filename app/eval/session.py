@@ -117,6 +117,11 @@ class Session:
         self.shield: RetinaShield = shield_for(self.state.scene)
         self.shield_reader = ShieldReader(self.controller_config.sigma_app_px)
 
+    def show_shield(self, features: Features) -> None:
+        """Give the retina shield this frame: the needle's pose and the frame's trusted reading."""
+        self.shield.observe(self.state.needle, self.shield_reader.sample(features, self.controller),
+                            age_frames=self.faults.config.latency_frames)
+
     def shielded(self, decision: Decision) -> Decision:
         """``decision`` as the retina shield lets it be sent from the needle's pose now."""
         return self.shield.check(self.state.needle, decision)
@@ -140,9 +145,7 @@ class Session:
         features = self.perceiver.perceive(self.state)
         if not self._clean:  # FaultConfig.clean builds a pydantic model: not worth it every step
             features = self.faults.features(features)
-        before = self.state.needle
-        self.shield.observe(before, self.shield_reader.sample(features, self.controller),
-                            age_frames=self.faults.config.latency_frames)
+        self.show_shield(features)
         lc = self.light_corrector
         decision = auto_light_decision(self, lc, features, None) if lc is not None and lc.active else None
         if decision is None:
