@@ -97,51 +97,54 @@ class EyeLSPlusController(PlusEstimates, PaperController):
                 self._noisy_retinal = "its stand-off estimate did not settle at this retinal target (a retry made no progress)"
         return self._noisy_retinal or None
 
-    def _paper_decide_in_noise(self, f: Features) -> Decision:
-        """The paper's decision, its distance-based alignment band widened to the tip's image noise
-        (a band narrower than the noise is met only by chance, and the needle turns to and fro)."""
-        saved = self.config
+    def _noisy(self) -> bool:
+        """A noisy image (gap noise ≥ ``NOISY_PX`` once known) or a noisy robot."""
+        settled = self.tip_h.noise.frames >= NOISE_FRAMES
+        return settled and (self.tip_h.sigma_px >= NOISY_PX or self.motion_rel_sd >= NOISY_MOTION)
+
+    def alignment_band_px(self) -> float:
+        """The paper's distance-based alignment band, widened to the tip's image noise (a band
+        narrower than the noise is met only by chance, and the needle turns to and fro). Only the
+        paper's rules read it: eyels+'s own align on the heading."""
         tip_noise_px = self.tip_h.noise.sigma_px / math.sqrt(2.0)
-        band_px = max(saved.sigma_align_dis_px, ALIGN_Z * tip_noise_px)
-        if band_px == saved.sigma_align_dis_px:
-            return PaperController.decide(self, f)
-        self.config = saved.model_copy(update={"sigma_align_dis_px": band_px})
-        try:
-            return PaperController.decide(self, f)
-        finally:
-            self.config = saved
+        return max(self.config.sigma_align_dis_px, ALIGN_Z * tip_noise_px)
 
     def sent_instead(self, cmd: NeedleCommand) -> None:
         super().sent_instead(cmd)
         if self._held:
             self._held[-1] = True
 
-    def _safe_limit_landing(self, f: Features) -> Decision | None:
-        """The hand-off of a retinal approach in a noisy image: the tip on the target and the
-        clearance known from this frame (the retina guard's conservative reading) down to
-        ``SAFE_LIMIT_MM``, so no descent is left that the guard and the shield would let through.
-        (The paper's rule waits for the tip's shadow on the target, which under the conservative
-        bound of a noisy gap comes only by chance.)"""
+    def _safe_limit_landing(self, f: Features, sigma_px: float, blocked_why: str | None, rules: str) -> Decision | None:
+        """The hand-off of an approach in a noisy image once no safe descent is left: the tip on the
+        target (the paper's window σ_app) and the clearance known from this frame (the retina
+        guard's conservative reading) down to ``SAFE_LIMIT_MM``, the shield changing
+        ``HELD_TO_LAND`` of the recent commands, or ``blocked_why`` (eyels+'s own bound stopping the
+        descent). Nearer would take a better gain than a noisy image gives in the steps there are;
+        iOCT takes the rest. ``rules`` names the rules that brought the tip here (for the reason)."""
         reading = read_gap(f)
         if reading is None or not f.needle_visible:
             return None
-        sigma_px = self.tip_h.noise.update(reading)  # eyels+'s estimates are not fed on this path
         c = self.config
         m = measure(f)
-        if m.d_n_t_px > c.sigma_app_px:  # the paper's window: its trajectory ends on the target
+        if m.d_n_t_px > c.sigma_app_px:
             return None
         k_hi, _, measured = gain_bound(self, f)
         low_mm = height_low_mm(f, reading.gap_px, sigma_px, k_hi, measured) - c.needle_radius_mm
         held = sum(self._held)
-        if low_mm > SAFE_LIMIT_MM and held < HELD_TO_LAND:
+        if held >= HELD_TO_LAND:
+            why = f"the retina shield changed {held} of the last {len(self._held)} commands"
+        elif low_mm <= SAFE_LIMIT_MM:
+            why = f"the image noise ({sigma_px:.1f} px) leaves only {max(low_mm, 0.0):.2f} mm of clearance known"
+        elif blocked_why is not None:
+            why = blocked_why
+        else:
             return None
-        why = (f"the retina shield changed {held} of the last {len(self._held)} commands" if held >= HELD_TO_LAND
-               else f"the image noise ({sigma_px:.1f} px) leaves only {max(low_mm, 0.0):.2f} mm of clearance known")
         return Decision(
-            "landed", "f", STOP, {**m.numbers(), "clearance_low_mm": low_mm, "gap_noise_px": sigma_px,
-                                  "shield_held": float(held)},
+            "landed", "f" if f.target_type == "retinal" else "e", STOP,
+            {**m.numbers(), "clearance_low_mm": low_mm, "gap_noise_px": sigma_px, "shield_held": float(held),
+             "safe_limit": 1.0},
             f"Tip on the target ({m.d_n_t_px:.1f} px) and no safe descent left: {why}, so handing off "
-            "to iOCT here (eyels+ on the paper's rules at a noisy retinal target).",
+            f"to iOCT here (eyels+ on {rules} at a noisy {f.target_type} target).",
             done=True,
         )
 
@@ -160,10 +163,15 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         self._held.append(False)
         paper_why = self._paper_rules_why(f)
         if paper_why is not None:
-            d = self._safe_limit_landing(f) if self._noisy_retinal else None
+            d = None
+            if self._noisy_retinal:
+                reading = read_gap(f)  # eyels+'s estimates are not fed on this path
+                seen = reading is not None and f.needle_visible
+                sigma_px = self.tip_h.noise.update(reading) if seen else self.tip_h.sigma_px
+                d = self._safe_limit_landing(f, sigma_px, None, "the paper's rules")
             if d is not None:
                 return d
-            d = self._paper_decide_in_noise(f)
+            d = PaperController.decide(self, f)
             return replace(d, numbers={**d.numbers, "paper_rules": 1.0},
                            explanation=f"{d.explanation} (eyels+ on the paper's rules: {paper_why})")
         if not f.needle_visible:
@@ -261,6 +269,10 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             believed = self.tip_h.carried() is not None or m.d_n_t_px <= c.sigma_close_px
             unsafe = coarse or (believed and h_low_now is not None and h_low_now < floor_mm)
             landing = self.plus_landing(f, m, h)
+            if landing is None and not retinal and self._noisy():
+                landing = self._safe_limit_landing(
+                    f, self.tip_h.sigma_px, "its own bound on the tip height is at its floor" if unsafe else None,
+                    "its own rules")
             if landing is not None:
                 return landing
             if unsafe:

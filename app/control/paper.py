@@ -163,6 +163,10 @@ class PaperController:
                "shadow as met, retracting and rotating up.")
         return Decision("safety", "safety", NeedleCommand(-c.step_r_mm, 0.0, c.step_v_deg), m.numbers(), why)
 
+    def alignment_band_px(self) -> float:
+        """The distance-based alignment band σ_align^dis, px."""
+        return self.config.sigma_align_dis_px
+
     def horizontal(self, m: Measures) -> Decision | None:
         c = self.config
         angle_stage = m.trocar_based and m.d_n_t_px > c.sigma_close_px
@@ -187,7 +191,7 @@ class PaperController:
                 return None
             why = f"Needle heads {m.angle_deg:+.1f}° off the target: rotating horizontally."
         else:
-            if abs(m.line_offset_px) <= c.sigma_align_dis_px:
+            if abs(m.line_offset_px) <= self.alignment_band_px():
                 return None
             why = f"Target is {m.line_offset_px:+.1f} px off the needle line: rotating horizontally."
         err = m.angle_deg if m.d_n_t_px > c.sigma_close_px or not m.trocar_based else m.line_offset_px

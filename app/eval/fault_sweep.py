@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from app.eval.bench import EpisodeTask, run_episodes
 from app.eval.cluster import Cluster
 from app.eval.faults import FaultConfig, parse_faults
@@ -54,6 +56,21 @@ def sweep_row(label: str, records: list[dict]) -> dict:
         "perception_lost": reasons.count("perception_lost"),
         "contacts": sum(bool(r["contact"]) for r in records),
         "min_clearance_mm": min((r["min_clearance_mm"] for r in records), default=math.nan),
+        **handoff_quality(records),
+    }
+
+
+def handoff_quality(records: list[dict]) -> dict:
+    """Where the landed episodes handed off: xy error p95, a floating target's mean |depth error|,
+    and a retinal target's median clearance at the hand-off (mm; NaN with none of the kind)."""
+    landed = [r for r in records if r["outcome"] == "landed"]
+    xy = [r["xy_error_mm"] for r in landed]
+    floating = [abs(r["depth_error_mm"]) for r in landed if r["target_type"] == "floating"]
+    retinal = [r["final_clearance_mm"] for r in landed if r["target_type"] == "retinal"]
+    return {
+        "xy_p95_mm": float(np.percentile(xy, 95)) if xy else math.nan,
+        "floating_dz_mean_mm": float(np.mean(floating)) if floating else math.nan,
+        "retinal_clearance_p50_mm": float(np.median(retinal)) if retinal else math.nan,
     }
 
 

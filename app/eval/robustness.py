@@ -37,4 +37,12 @@ def robustness_markdown(rows: dict[str, list[dict]]) -> str:
             cells += [f"{r['landed']}/{r['n']} ({100 * r['landing_rate']:.1f} %)", str(r["contacts"]),
                       f"{r['min_clearance_mm']:.3f}"]
         lines.append(f"| {first['faults']} | " + " | ".join(cells) + " |")
+    lines += ["", "Where the landed episodes handed off (mm): xy error p95, a floating target's mean |depth "
+              "error|, a retinal target's median clearance at the hand-off.", "",
+              "| faults | " + " | ".join(f"{c}: xy p95 | {c}: floating abs dz | {c}: retinal clearance" for c in names)
+              + " |", rule]
+    for i, first in enumerate(rows[names[0]]):
+        cells = [f"{rows[c][i][k]:.3f}" for c in names
+                 for k in ("xy_p95_mm", "floating_dz_mean_mm", "retinal_clearance_p50_mm")]
+        lines.append(f"| {first['faults']} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

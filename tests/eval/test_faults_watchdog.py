@@ -11,7 +11,13 @@ from app.control.watchdog import LOST, Watchdog, WatchdogConfig, shadow_implausi
 from app.eval.bench import episode_seeds, episode_tasks
 from app.eval.cluster import Cluster
 from app.eval.episode import scenario_for
-from app.eval.fault_sweep import default_levels, parse_levels, run_sweep, sweep_table
+from app.eval.fault_sweep import (
+    default_levels,
+    handoff_quality,
+    parse_levels,
+    run_sweep,
+    sweep_table,
+)
 from app.eval.faults import FaultConfig, FaultInjector
 from app.eval.run_dir import RunDir
 from app.eval.session import Session
@@ -144,6 +150,18 @@ def test_sweep_rows_and_table():
     assert sweep_table(rows).count("\n") == 4
     kinds = {next(iter(k for k, v in lv.model_dump().items() if v), "none") for lv in default_levels()}
     assert kinds == {"none", *FaultConfig.model_fields}
+
+
+def test_handoff_quality_reads_only_landed_episodes_of_each_kind():
+    def rec(outcome, kind, xy, dz, clear):
+        return {"outcome": outcome, "target_type": kind, "xy_error_mm": xy, "depth_error_mm": dz,
+                "final_clearance_mm": clear}
+    q = handoff_quality([rec("landed", "floating", 0.1, -0.2, 0.5), rec("landed", "retinal", 0.3, 0.4, 0.2),
+                         rec("landed", "retinal", 0.2, 0.6, 0.4), rec("stuck", "floating", 9.0, 9.0, 9.0)])
+    assert q["floating_dz_mean_mm"] == pytest.approx(0.2)
+    assert q["retinal_clearance_p50_mm"] == pytest.approx(0.3)
+    assert q["xy_p95_mm"] == pytest.approx(np.percentile([0.1, 0.3, 0.2], 95))
+    assert np.isnan(handoff_quality([rec("failed", "retinal", 1, 1, 1)])["xy_p95_mm"])
 
 
 def test_faults_sweep_cli(capsys, tmp_path):

@@ -118,6 +118,19 @@ def test_eyels_plus_lands_under_one_and_two_px_of_jitter():
             assert s.outcome == "landed", (jitter, seed, s.reason)
 
 
+def test_eyels_plus_hands_off_at_the_safe_limit_above_a_low_floating_target():
+    # A floating target ~0.55 mm above the retina (tip centre; the shaft's surface 0.23 mm): with
+    # 2 px of jitter no layer can confirm that low a clearance, so the hand-off comes above it.
+    seed = 1848146648
+    s = Session(scenario_for(seed), "eyels+", faults=FaultConfig(jitter_px=2.0), fault_seed=seed, auto_light=True)
+    seen = _run(s)
+    _assert_shielded(s, seen)
+    assert s.outcome == "landed", s.reason
+    last = s.history[-1].decision
+    assert last.numbers.get("safe_limit") == 1.0 and "no safe descent left" in last.explanation
+    assert last.numbers["d_n_t_px"] <= s.controller_config.sigma_app_px
+
+
 def test_a_user_controller_object_runs_unsupervised_but_shielded():
     s = Session(scenario_for(3), Reckless(), max_steps=5)
     assert s.controller.name == "reckless"
