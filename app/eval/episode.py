@@ -16,6 +16,7 @@ from app.eval.session import DEFAULT_MAX_STEPS, Session
 from app.geometry.eye import retina_point_below, vertical_clearance_mm
 from app.sim.observe import needle_shadow_tip_mm, target_shadow_mm
 from app.sim.sampling import sample_scenario
+from app.sim.state import SimState
 
 
 def _r(v, nd: int = 5) -> list[float]:
@@ -97,6 +98,12 @@ def run_episode(
         s.step()
         if keep_z:
             z.append((float(s.state.needle_tip_mm[2]), float(needle_shadow_tip_mm(s.state)[2])))
+    return EpisodeResult(episode_record(s, start, seed, controller, perception, auto_light), z if keep_z else None)
+
+
+def episode_record(s: Session, start: SimState, seed: int, controller: str, perception: str,
+                   auto_light: bool) -> dict:
+    """The benchmark's record of a finished session that began in ``start`` (truth read for scoring)."""
     end = s.state
     sc = end.scene
     tip, target = end.needle_tip_mm, end.target_mm
@@ -104,7 +111,7 @@ def run_episode(
     cam = sc.camera
     uv, _ = cam.project(np.stack([ns, ts]))
     last = s.history[-1]
-    record = {
+    return {
         "seed": seed,
         "controller": controller,
         "perception": perception,
@@ -131,4 +138,3 @@ def run_episode(
         "light_rotated_deg": round(s.light_corrector.total_deg, 3) if s.light_corrector else 0.0,
         "phases": phase_counts(s.history),
     }
-    return EpisodeResult(record, z if keep_z else None)

@@ -21,6 +21,7 @@ from app.eval.faults import FaultConfig, FaultInjector
 from app.eval.light_assist import auto_light_decision
 from app.perception.features import Features
 from app.perception.pipeline import Perceiver
+from app.sim.render import MicroscopeFrame, render
 from app.sim.scene import scene_of
 from app.sim.state import LightCommand, NeedleCommand, SimState, reset
 from app.sim.step import StepResult, clearance_mm, move_light
@@ -105,6 +106,7 @@ class Session:
         if self.light_corrector is not None:
             self.light_corrector.reset()
         self.features: Features | None = None
+        self._frame: tuple[SimState, MicroscopeFrame] | None = None
         self.history: list[StepRecord] = []
         self.outcome: str | None = None
         self.reason: str | None = None
@@ -126,6 +128,12 @@ class Session:
         """``decision`` as the retina shield lets it be sent from the needle's pose now."""
         return self.shield.check(self.state.needle, decision)
 
+    def frame(self) -> MicroscopeFrame:
+        """The microscope frame of the state now, rendered once however often it is asked for."""
+        if self._frame is None or self._frame[0] is not self.state:
+            self._frame = (self.state, render(self.state))
+        return self._frame[1]
+
     @property
     def done(self) -> bool:
         return self.outcome is not None
@@ -142,10 +150,24 @@ class Session:
         """perceive → decide → robot; once done it does nothing and returns the last record."""
         if self.done:
             return self.history[-1] if self.history else None
-        features = self.perceiver.perceive(self.state)
+        features = self.observe()
+        return self.send(features, self.decide(features))
+
+    def observe(self) -> Features:
+        """This frame's features (faults included), shown to the retina shield: the first third of
+        :meth:`step`, which the Gymnasium environment makes once per observation."""
+        # The frame already rendered for this state (the environment's observation) is shared;
+        # otherwise an image perception renders it, and times that.
+        shown = self._frame[1] if self._frame is not None and self._frame[0] is self.state else None
+        features = self.perceiver.perceive(self.state) if shown is None else self.perceiver.perceive(self.state, shown)
         if not self._clean:  # FaultConfig.clean builds a pydantic model: not worth it every step
             features = self.faults.features(features)
         self.show_shield(features)
+        return features
+
+    def decide(self, features: Features) -> Decision:
+        """The decision for this frame: the light corrector's or the controller's, as the shield
+        lets it be sent."""
         lc = self.light_corrector
         decision = auto_light_decision(self, lc, features, None) if lc is not None and lc.active else None
         if decision is None:
@@ -157,7 +179,12 @@ class Session:
                 tell_sent_instead(self.controller, decision.command)
             if lc is not None:
                 decision = auto_light_decision(self, lc, features, decision)
-        decision = self.shielded(decision)  # the last word, whatever the source
+        return decision
+
+    def send(self, features: Features, decision: Decision) -> StepRecord:
+        """Send ``decision`` (the shield has the last word, whatever its source), record the step
+        and decide the outcome."""
+        decision = self.shielded(decision)
         rec = self.apply(features, decision)
         if rec.contact:
             self._finish("failed", "retina contact")

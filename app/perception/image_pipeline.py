@@ -98,9 +98,11 @@ class ImagePerception:
         return Focus(light.px if light.visible else None, None if n is None else n.point_px,
                      None if n is None else n.direction, None if s is None else s.point_px)
 
-    def perceive(self, state: SimState, trocar_px: np.ndarray | None = None) -> Features:
+    def perceive(self, state: SimState, trocar_px: np.ndarray | None = None,
+                 frame: MicroscopeFrame | None = None) -> Features:
         t0 = time.perf_counter()
-        frame = _renderer().render(state)
+        if frame is None:
+            frame = _renderer().render(state)
         t1 = time.perf_counter()
         seg = self.segmenter.segment(frame.image, frame.masks, self._focus(frame))
         t2 = time.perf_counter()

@@ -41,11 +41,18 @@ class Perceiver:
         if self.image is not None:
             self.image.reset()
 
-    def perceive(self, state: SimState) -> Features:
+    @property
+    def needs_image(self) -> bool:
+        """Whether this kind reads the microscope image (the oracle reads the scene instead)."""
+        return self.image is not None
+
+    def perceive(self, state: SimState, frame=None) -> Features:
+        """This frame's features; ``frame``: the state's rendered frame where one is at hand
+        (image kinds render it themselves otherwise)."""
         if self.image is None:
             features = oracle_features(state)
         else:
-            features = self.image.perceive(state, self.trocar.estimate_px)
+            features = self.image.perceive(state, self.trocar.estimate_px, frame)
         line = features.needle_line if self.image is None else self.image.free_needle_line
         # A stub at the window's rim gives no line to locate the trocar by (Features.needle_entering):
         # its lines all cross by the stub itself, and the estimate would stay there.

@@ -13,7 +13,7 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from app.geometry.kinematics import pose_from_tip, wrap_angle_rad
-from app.sim.state import NeedleCommand, SimState
+from app.sim.state import NeedleCommand, Pose, SimState
 from app.sim.step import StepResult, step
 
 
@@ -36,6 +36,20 @@ class SimRobot(Robot):
         self.last = step(self.state, cmd)
         self.state = self.last.state
         return self.last.applied
+
+    # -- the robot driver protocol (app.devices.Robot) ----------------------------------------
+    def connect(self) -> None:
+        """Nothing to connect to in simulation."""
+
+    def disconnect(self) -> None:
+        """Nothing to release in simulation."""
+
+    def get_observation(self) -> Pose:
+        """The needle's joint readings (r mm, θh °, θv °)."""
+        return self.state.needle
+
+    def send_action(self, cmd: NeedleCommand) -> NeedleCommand:
+        return self.send_command(cmd)
 
 
 def _frame(pose_h_deg: float, pose_v_deg: float) -> np.ndarray:
