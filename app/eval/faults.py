@@ -18,6 +18,7 @@ from app.errors import UserError
 from app.perception.features import Features, Line2D
 from app.sim.robot import OffsetPivotRobot, SimRobot
 from app.sim.state import NeedleCommand, SimState
+from app.sim.world import SimWorld
 
 
 class FaultConfig(BaseModel):
@@ -140,8 +141,9 @@ class FaultInjector:
         self.rng = frame_rng
         self.perception = PerceptionFaults(self.config, frame_rng)
 
-    def robot(self, state: SimState) -> SimRobot:
-        return OffsetPivotRobot(state, self.pivot_offset_mm) if self.config.trocar_offset_mm else SimRobot(state)
+    def robot(self, world: SimWorld | SimState) -> SimRobot:
+        """The simulated robot of this episode in ``world`` (pivot offset included)."""
+        return OffsetPivotRobot(world, self.pivot_offset_mm) if self.config.trocar_offset_mm else SimRobot(world)
 
     def features(self, f: Features) -> Features:
         return self.perception.apply(f)

@@ -6,6 +6,7 @@ perceive → decide → robot, one step at a time, with the outcome decided here
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -16,15 +17,17 @@ from app.control.config import ControllerConfig
 from app.control.light_correction import LightCorrector
 from app.control.shield import RetinaShield, ShieldReader, shield_for
 from app.control.watchdog import WatchdogConfig, make_supervised
+from app.devices import Camera, Robot
 from app.errors import UserError
 from app.eval.faults import FaultConfig, FaultInjector
 from app.eval.light_assist import auto_light_decision
 from app.perception.features import Features
 from app.perception.pipeline import Perceiver
-from app.sim.render import MicroscopeFrame, render
+from app.sim.render import MicroscopeFrame
 from app.sim.scene import scene_of
 from app.sim.state import LightCommand, NeedleCommand, SimState, reset
 from app.sim.step import StepResult, clearance_mm, move_light
+from app.sim.world import SimCamera, SimWorld
 
 OUTCOMES = ("landed", "failed", "stuck")
 DEFAULT_MAX_STEPS = 3000
@@ -73,6 +76,8 @@ class Session:
         faults: FaultConfig | None = None,
         fault_seed: int = 0,
         auto_light: bool = False,
+        robot: Callable[[SimWorld], Robot] | None = None,
+        camera: Callable[[SimWorld], Camera] | None = None,
     ) -> None:
         if max_steps <= 0:
             raise UserError(f"max_steps: {max_steps} must be positive")
@@ -82,6 +87,11 @@ class Session:
         self.stop_on_light_correction = stop_on_light_correction
         # Issue 7: seeded faults, the automatic light correction, and the perception watchdog.
         self.faults = FaultInjector(faults, fault_seed)
+        # The hardware boundary (app.devices): the robot driver and the camera, each made for the
+        # episode's simulated world. By default the simulated ones (the robot with the faults' pivot).
+        self._make_robot = robot or self.faults.robot
+        self._make_camera = camera or SimCamera
+        self.robot: Robot | None = None
         self._clean = self.faults.config.clean
         self.light_corrector = LightCorrector() if auto_light else None
         self.watchdog_config = WatchdogConfig(latency_frames=self.faults.config.latency_frames)  # known latency
@@ -99,20 +109,38 @@ class Session:
     def reset(self, scenario: ScenarioConfig | None = None) -> None:
         if scenario is not None:
             self.scenario = scenario
-        self.state: SimState = reset(self.scenario)
+        # The simulator's truth: read to score and record, never to move or to see.
+        self.world = SimWorld(reset(self.scenario))
         self.faults.reset()
-        self.robot = self.faults.robot(self.state)
+        if self.robot is not None:
+            self.robot.disconnect()
+        self.robot = self._make_robot(self.world)
+        self.robot.connect()
+        self.camera = self._make_camera(self.world)
         self._new_shield()
         if self.light_corrector is not None:
             self.light_corrector.reset()
         self.features: Features | None = None
-        self._frame: tuple[SimState, MicroscopeFrame] | None = None
         self.history: list[StepRecord] = []
         self.outcome: str | None = None
         self.reason: str | None = None
         self.min_clearance_mm = self._clearance()
         self.controller.reset()
         self.perceiver.reset()
+
+    def close(self) -> None:
+        """Disconnect the robot driver."""
+        if self.robot is not None:
+            self.robot.disconnect()
+
+    @property
+    def state(self) -> SimState:
+        """The simulated world's state now (the truth)."""
+        return self.world.state
+
+    @state.setter
+    def state(self, value: SimState) -> None:
+        self.world.state = value
 
     def _new_shield(self) -> None:
         """The retina shield of the current scene (the outermost part of the control stack)."""
@@ -121,18 +149,16 @@ class Session:
 
     def show_shield(self, features: Features) -> None:
         """Give the retina shield this frame: the needle's pose and the frame's trusted reading."""
-        self.shield.observe(self.state.needle, self.shield_reader.sample(features, self.controller),
+        self.shield.observe(self.robot.get_observation(), self.shield_reader.sample(features, self.controller),
                             age_frames=self.faults.config.latency_frames)
 
     def shielded(self, decision: Decision) -> Decision:
         """``decision`` as the retina shield lets it be sent from the needle's pose now."""
-        return self.shield.check(self.state.needle, decision)
+        return self.shield.check(self.robot.get_observation(), decision)
 
     def frame(self) -> MicroscopeFrame:
-        """The microscope frame of the state now, rendered once however often it is asked for."""
-        if self._frame is None or self._frame[0] is not self.state:
-            self._frame = (self.state, render(self.state))
-        return self._frame[1]
+        """The simulated camera's frame now (rendered once per state)."""
+        return self.camera.frame()
 
     @property
     def done(self) -> bool:
@@ -156,10 +182,12 @@ class Session:
     def observe(self) -> Features:
         """This frame's features (faults included), shown to the retina shield: the first third of
         :meth:`step`, which the Gymnasium environment makes once per observation."""
-        # The frame already rendered for this state (the environment's observation) is shared;
-        # otherwise an image perception renders it, and times that.
-        shown = self._frame[1] if self._frame is not None and self._frame[0] is self.state else None
-        features = self.perceiver.perceive(self.state) if shown is None else self.perceiver.perceive(self.state, shown)
+        # An image perception reads the camera's frame (grabbed once per state: the environment's
+        # observation shows the same one); the oracle reads the simulator's truth.
+        if getattr(self.perceiver, "needs_image", False):
+            features = self.perceiver.perceive(self.state, self.camera.frame())
+        else:
+            features = self.perceiver.perceive(self.state)
         if not self._clean:  # FaultConfig.clean builds a pydantic model: not worth it every step
             features = self.faults.features(features)
         self.show_shield(features)
@@ -201,15 +229,16 @@ class Session:
     def apply(self, features: Features, decision: Decision) -> StepRecord:
         """Send a decision the shield has checked to the robot (with its step error), carry the
         shield's bound through the motion made, and record the step."""
-        before = self.state.needle
-        applied = self.robot.send_command(self.faults.command(decision.command))
-        result = self.robot.last
-        self.shield.moved(before, result.state.needle)
-        self.state, self.features = result.state, features
+        before = self.robot.get_observation()
+        self.world.last = None
+        applied = self.robot.send_action(self.faults.command(decision.command))
+        self.shield.moved(before, self.robot.get_observation())
+        self.features = features
+        result = self.world.last  # the simulator's account of the motion (None: nothing moved it)
+        contact, clipped = (False, None) if result is None else (result.contact, result.clipped)
         clear = self._clearance()
         self.min_clearance_mm = min(self.min_clearance_mm, clear)
-        rec = StepRecord(len(self.history), self.state, features, decision, applied, result.contact, clear,
-                         result.clipped)
+        rec = StepRecord(len(self.history), self.state, features, decision, applied, contact, clear, clipped)
         self.history.append(rec)
         return rec
 
@@ -227,7 +256,6 @@ class Session:
         if float(result.state.light_tip_mm[2]) <= float(self.state.target_mm[2]):
             return StepResult(self.state, NeedleCommand(), False, "light must stay above the target")
         self.state = result.state
-        self.robot.state = self.state
         self.shield.light_moved()
         # The approach can resume after a stop for the light, or a controller's stop for the
         # surgeon (a cycle no tuning broke): a moved light casts other shadows.
@@ -249,7 +277,6 @@ class Session:
         self.scenario = new_cfg
         self.state = replace(s, scene=scene_of(new_cfg), target_mm=np.asarray(target.position_mm, dtype=float),
                              target_type=target.type, contact=False)
-        self.robot.state = self.state
         self.outcome = self.reason = None
         self.controller.reset()
 

@@ -1,41 +1,44 @@
-"""The hardware boundary: one small abstract robot (lerobot style) and its simulated twin.
+"""The simulated needle robot, a driver of the :class:`app.devices.Robot` kind over a :class:`SimWorld`.
 
-A controller's command goes through :meth:`Robot.send_command`, which returns what was actually
-applied after the safety clipping (joint limits, the retina stop). A real robot driver would
-implement the same class.
+A command goes through :meth:`SimRobot.send_action`, which returns what was actually applied after
+the simulator's clipping (joint limits, the retina stop).
 """
 
 from __future__ import annotations
 
 import math
-from abc import ABC, abstractmethod
 
 import numpy as np
 
 from app.geometry.kinematics import pose_from_tip, wrap_angle_rad
 from app.sim.state import NeedleCommand, Pose, SimState
 from app.sim.step import StepResult, step
+from app.sim.world import SimWorld
 
 
-class Robot(ABC):
-    """Moves the needle about its trocar."""
+class SimRobot:
+    """The simulated needle robot: :func:`app.sim.step.step` on its world's state (a world of its
+    own when given a bare state)."""
 
-    @abstractmethod
+    def __init__(self, world: SimWorld | SimState) -> None:
+        self.world = world if isinstance(world, SimWorld) else SimWorld(world)
+
+    @property
+    def state(self) -> SimState:
+        return self.world.state
+
+    @state.setter
+    def state(self, value: SimState) -> None:
+        self.world.state = value
+
+    @property
+    def last(self) -> StepResult | None:
+        return self.world.last
+
     def send_command(self, cmd: NeedleCommand) -> NeedleCommand:
-        """Apply one motion; returns the command actually applied after safety clipping."""
-
-
-class SimRobot(Robot):
-    """The simulated needle robot: :func:`app.sim.step.step` over an explicit state."""
-
-    def __init__(self, state: SimState) -> None:
-        self.state = state
-        self.last: StepResult | None = None
-
-    def send_command(self, cmd: NeedleCommand) -> NeedleCommand:
-        self.last = step(self.state, cmd)
-        self.state = self.last.state
-        return self.last.applied
+        result = self.world.last = step(self.state, cmd)
+        self.state = result.state
+        return result.applied
 
     # -- the robot driver protocol (app.devices.Robot) ----------------------------------------
     def connect(self) -> None:
@@ -65,8 +68,8 @@ class OffsetPivotRobot(SimRobot):
     its tip where the robot's rigid motion put it; the controller's motions are distorted by that.
     """
 
-    def __init__(self, state: SimState, pivot_offset_mm: np.ndarray) -> None:
-        super().__init__(state)
+    def __init__(self, world: SimWorld | SimState, pivot_offset_mm: np.ndarray) -> None:
+        super().__init__(world)
         self.pivot_offset_mm = np.asarray(pivot_offset_mm, dtype=float)
 
     def effective_command(self, cmd: NeedleCommand) -> NeedleCommand:

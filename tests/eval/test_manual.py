@@ -16,7 +16,6 @@ def _near_retina(s: Session, clearance_mm: float) -> None:
     while s._clearance() > clearance_mm:
         pose = pose.moved(NeedleCommand(0.02, 0.0, 0.0))
         s.state = replace(s.state, needle=pose)
-    s.robot.state = s.state
 
 
 def test_a_jog_away_from_the_retina_is_applied():
@@ -50,7 +49,6 @@ def test_repeated_jogs_into_the_retina_never_reach_it():
 def test_a_bad_jog_says_which_field_and_changes_nothing(cmd, field):
     s = Session(scenario_for(3), "eyels+")
     s.state = replace(s.state, needle=replace(s.state.needle, r_mm=1.0))
-    s.robot.state = s.state
     pose, n = s.state.needle, len(s.history)
     with pytest.raises(UserError, match=field):
         jog(s, cmd)

@@ -55,7 +55,7 @@ def test_no_random_fault_and_command_sequence_reaches_the_retina(seed, start_mm,
     while s._clearance() > start_mm:  # start near the retina, along the needle's axis
         pose = pose.moved(NeedleCommand(0.1, 0.0, 0.0))
         s.state = replace(s.state, needle=pose)
-    s.robot = s.faults.robot(s.state)
+    s.robot = s.faults.robot(s.world)
     while not s.done:
         rec = s.step()
         assert not rec.contact

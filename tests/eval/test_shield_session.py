@@ -103,7 +103,7 @@ def test_shadow_vanishing_near_the_retina():
 @pytest.mark.parametrize("seed", [3, 19])
 def test_step_errors_at_the_limit(seed):
     s = Session(scenario_for(seed), Reckless(), max_steps=400, faults=FaultConfig(jitter_px=2), fault_seed=seed)
-    s.robot = OvershootingRobot(s.state, s.shield.config.overshoot)
+    s.robot = OvershootingRobot(s.world, s.shield.config.overshoot)
     _assert_shielded(s, _run(s))
 
 
