@@ -24,20 +24,13 @@ class SimRobot:
         self.world = world if isinstance(world, SimWorld) else SimWorld(world)
 
     @property
-    def state(self) -> SimState:
-        return self.world.state
-
-    @state.setter
-    def state(self, value: SimState) -> None:
-        self.world.state = value
-
-    @property
     def last(self) -> StepResult | None:
         return self.world.last
 
     def send_command(self, cmd: NeedleCommand) -> NeedleCommand:
-        result = self.world.last = step(self.state, cmd)
-        self.state = result.state
+        w = self.world
+        result = w.last = step(w.state, cmd)
+        w.state = result.state
         return result.applied
 
     # -- the robot driver protocol (app.devices.Robot) ----------------------------------------
@@ -49,7 +42,7 @@ class SimRobot:
 
     def get_observation(self) -> Pose:
         """The needle's joint readings (r mm, θh °, θv °)."""
-        return self.state.needle
+        return self.world.state.needle
 
     def send_action(self, cmd: NeedleCommand) -> NeedleCommand:
         return self.send_command(cmd)
@@ -74,7 +67,7 @@ class OffsetPivotRobot(SimRobot):
 
     def effective_command(self, cmd: NeedleCommand) -> NeedleCommand:
         """The motion about the trocar that the robot's motion about its own pivot amounts to."""
-        s = self.state
+        s = self.world.state
         rcm, pose = s.scene.needle_rcm_mm, s.needle
         pivot = rcm + self.pivot_offset_mm
         new = pose.moved(cmd)

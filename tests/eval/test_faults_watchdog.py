@@ -119,7 +119,7 @@ def test_offset_pivot_distorts_motion_and_zero_offset_does_not():
     assert abs(applied.dh_deg - cmd.dh_deg) > 1e-3 or abs(applied.dr_mm - cmd.dr_mm) > 1e-4
     # the tip is where the robot's rigid rotation about its own pivot put it
     pivot = state.scene.needle_rcm_mm + robot.pivot_offset_mm
-    assert np.linalg.norm(robot.state.needle_tip_mm - pivot) == pytest.approx(
+    assert np.linalg.norm(robot.world.state.needle_tip_mm - pivot) == pytest.approx(
         np.linalg.norm(state.needle_tip_mm - pivot) + 0.1, abs=0.02)
 
 

@@ -19,7 +19,7 @@ def test_sim_robot_returns_what_was_applied_after_clipping():
     assert robot.send_command(NeedleCommand(0.1, 0.5, -0.2)) == NeedleCommand(0.1, 0.5, -0.2)
     applied = robot.send_command(NeedleCommand(dr_mm=50.0))  # far past r_max and the retina
     assert applied.dr_mm < 50.0 and robot.last.clipped is not None
-    assert robot.state.needle.r_mm == pytest.approx(state.needle.r_mm + 0.1 + applied.dr_mm)
+    assert robot.world.state.needle.r_mm == pytest.approx(state.needle.r_mm + 0.1 + applied.dr_mm)
 
 
 def test_session_steps_are_deterministic_and_recorded():
