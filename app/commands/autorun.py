@@ -12,8 +12,8 @@ from app.errors import UserError
 from app.eval.episode import parse_target, reach_problem, scenario_for
 from app.eval.faults import parse_faults
 from app.eval.light_assist import apply_due_moves, parse_light_moves
+from app.eval.perceive import PERCEPTIONS
 from app.eval.session import Session
-from app.perception.pipeline import PERCEPTIONS
 
 
 def add_parser(sub) -> argparse.ArgumentParser:

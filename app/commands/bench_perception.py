@@ -16,8 +16,8 @@ from app.errors import UserError
 from app.eval.bench import OutcomeBar, episode_seeds
 from app.eval.cluster import Cluster, add_cluster_args, check_workers
 from app.eval.episode import scenario_for
+from app.eval.perceive import PERCEPTIONS
 from app.eval.session import Session
-from app.perception.pipeline import PERCEPTIONS
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -66,9 +66,9 @@ def run_perception_episode(task: PerceptionTask) -> dict:
     # (The step limit is the Session's own: --max-steps has never reached it here.)
     s = Session(scenario_for(task.seed), task.controller, "oracle" if task.kind == "oracle" else task.kind)
     if task.weights and task.kind == "yolo":
-        from app.perception.pipeline import Perceiver
+        from app.eval.perceive import ScenePerceiver
 
-        s.perceiver = Perceiver("yolo", task.weights)
+        s.perceiver = ScenePerceiver("yolo", task.weights)
     s.controller.decide = _Timed(s.controller.decide, lat["decide"])
     s.perceiver.perceive = _Timed(s.perceiver.perceive, lat["perceive"] if task.kind == "oracle" else [])
     while not s.done:
@@ -77,7 +77,8 @@ def run_perception_episode(task: PerceptionTask) -> dict:
         if img is not None and img.reused:
             reused += 1  # a frame seen before (a limit cycle) is not segmented again: no model latency
         elif img is not None:
-            for k in ("render", "segment", "features", "perceive"):
+            lat["render"].append(s.camera.render_ms)  # the camera renders the frame perception reads
+            for k in ("segment", "features", "perceive"):
                 lat[k].append(img.timings_ms[k])
     landed = s.outcome == "landed"
     tip, tgt = s.state.needle_tip_mm, s.state.target_mm

@@ -10,8 +10,10 @@ from collections.abc import Iterator
 from tqdm import tqdm
 
 from app.eval.cluster import Cluster, add_cluster_args
-from app.perception.feat_eval import FeatureEvaluator
-from app.perception.heldout import (
+from app.eval.feat_eval import FeatureEvaluator
+from app.perception.segmentation import SEGMENTERS, make_segmenter
+from app.sim.approach import PHASES
+from app.sim.heldout import (
     HeldOut,
     HeldOutTask,
     default_training_sets,
@@ -19,8 +21,6 @@ from app.perception.heldout import (
     manifest_seeds,
     render_heldout,
 )
-from app.perception.segmentation import SEGMENTERS, make_segmenter
-from app.sim.approach import PHASES
 
 
 def add_heldout_args(p: argparse.ArgumentParser) -> None:

@@ -10,8 +10,8 @@ from pathlib import Path
 from app.commands.feat_eval import add_heldout_args, heldout_from_args, heldout_renders
 from app.errors import UserError
 from app.eval.cluster import Cluster
-from app.perception.feat_eval import FeatureEvaluator
-from app.perception.seg_eval import format_metrics, yolo_metrics
+from app.eval.feat_eval import FeatureEvaluator
+from app.eval.seg_eval import format_metrics, yolo_metrics
 from app.perception.segmentation import DEFAULT_WEIGHTS, make_segmenter
 
 

@@ -8,11 +8,10 @@ from pathlib import Path
 import numpy as np
 
 from app.errors import UserError
-from app.geometry.crop import crop, fine_crop_box
-from app.perception.heldout import heldout_frames
+from app.geometry.crop import crop, downscale, fine_crop_box
 from app.perception.runtime import RUNTIMES, export, exported_path, time_runtimes
 from app.perception.segmentation import DEFAULT_WEIGHTS
-from app.sim.dataset import downscale
+from app.sim.heldout import heldout_frames
 
 
 def add_parser(sub) -> argparse.ArgumentParser:

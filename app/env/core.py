@@ -24,12 +24,13 @@ from app.control.config import ControllerConfig
 from app.errors import UserError
 from app.eval.faults import FaultConfig
 from app.eval.manual import MAX_JOG_DEG, MAX_JOG_R_MM
+from app.eval.perceive import PERCEPTIONS
 from app.eval.session import DEFAULT_MAX_STEPS, Session
 from app.perception.features import Features
-from app.sim.observe import KeyPoint
+from app.perception.marks import MARK_NAMES, Mark
 from app.sim.state import NeedleCommand
 
-MARKS = ("target", "target_shadow", "light_tip")  # what the operator marks in the image, in this order
+MARKS = MARK_NAMES  # what the operator marks in the image, in this order
 # The largest increment one action may ask for (the manual jog's bounds): (Δr mm, Δθh °, Δθv °).
 ACTION_HIGH = np.array([MAX_JOG_R_MM, MAX_JOG_DEG, MAX_JOG_DEG])
 POLICY = "policy"  # the phase of a step that a plain action (no explanation) made
@@ -77,6 +78,8 @@ class EyeLSEnv(gym.Env):
             raise UserError(f"image_size: {image_size!r} must be (height, width) within 16..4096 px")
         if max_steps <= 0:
             raise UserError(f"max_steps: {max_steps} must be positive")
+        if perception not in PERCEPTIONS:
+            raise UserError(f"perception: unknown {perception!r} (allowed: {', '.join(PERCEPTIONS)})")
         self.perception, self.image_size, self.max_steps = perception, (h, w), max_steps
         self.render_mode, self.controller_config = render_mode, controller_config
         self.reward_config, self.auto_light = reward or RewardConfig(), auto_light
@@ -130,13 +133,13 @@ class EyeLSEnv(gym.Env):
         s.send(self.features, s.decide(self.features))
         terminated = s.outcome in ("landed", "failed") or (s.outcome == "stuck" and s.reason != self._limit_reason)
         truncated = s.outcome == "stuck" and s.reason == self._limit_reason
-        obs = self._observe() if not s.done else self._observation(s.frame())
+        obs = self._observe() if not s.done else self._observation(s.camera.grab())
         reward = self._reward(before)
         return obs, reward, terminated, truncated, self._info()
 
     def render(self):
         if self.render_mode == "rgb_array" and self.session is not None:
-            return self.session.frame().image
+            return self.session.camera.grab()
         return None
 
     # -- the policy's explanation -------------------------------------------------------------
@@ -164,17 +167,17 @@ class EyeLSEnv(gym.Env):
         return f"no landing in {self.max_steps} steps"
 
     def _observe(self) -> dict:
-        frame = self.session.frame()  # rendered first, so an image perception reads this very frame
+        image = self.session.camera.grab()  # grabbed once per state: an image perception reads this very one
         self.features = self.session.observe()
-        return self._observation(frame)
+        return self._observation(image)
 
-    def _observation(self, frame) -> dict:
-        image = frame.image
+    def _observation(self, image: np.ndarray) -> dict:
         h, w = self.image_size
         scale = np.array([w / image.shape[1], h / image.shape[0]])
         if image.shape[:2] != (h, w):
             image = cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
-        marks = [self._mark(frame.keypoints[name]) for name in MARKS]
+        points = self.session.operator.marks().points
+        marks = [self._mark(points[name]) for name in MARKS]
         pose = self.session.robot.get_observation()
         return {
             "image": image,
@@ -184,7 +187,7 @@ class EyeLSEnv(gym.Env):
         }
 
     @staticmethod
-    def _mark(kp: KeyPoint) -> tuple[np.ndarray, bool]:
+    def _mark(kp: Mark) -> tuple[np.ndarray, bool]:
         return np.asarray(kp.px, dtype=np.float64), bool(kp.visible and np.all(np.isfinite(kp.px)))
 
     def _distance_mm(self) -> float:

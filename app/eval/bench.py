@@ -23,8 +23,8 @@ from app.errors import UserError
 from app.eval.cluster import Cluster, check_workers
 from app.eval.episode import run_episode
 from app.eval.faults import FaultConfig
+from app.eval.perceive import PERCEPTIONS
 from app.eval.run_dir import RunDir
-from app.perception.pipeline import PERCEPTIONS
 
 SPLITS = ("dev", "test")
 # Test-split seeds come from their own stream and lie at or above 2**32: the dev stream draws below

@@ -39,7 +39,7 @@ def jog(session: Session, cmd: NeedleCommand) -> StepRecord:
     """Apply one manual jog through the retina shield; returns its record (``applied`` is zero
     when it was refused, and the decision's explanation says why)."""
     check_jog(session, cmd)
-    features = session.perceiver.perceive(session.state)
+    features = session.perceive()
     session.show_shield(features)
     asked = Decision(MANUAL, None, cmd, {}, f"Manual jog Δr {cmd.dr_mm:+.3f} mm, Δθh {cmd.dh_deg:+.2f}°, "
                                           f"Δθv {cmd.dv_deg:+.2f}°.")

@@ -21,9 +21,10 @@ from app.devices import Camera, Robot
 from app.errors import UserError
 from app.eval.faults import FaultConfig, FaultInjector
 from app.eval.light_assist import auto_light_decision
+from app.eval.perceive import ScenePerceiver, SimOperator
 from app.perception.features import Features
-from app.perception.pipeline import Perceiver
-from app.sim.render import MicroscopeFrame
+from app.perception.marks import Operator
+from app.perception.pipeline import MASKS_KIND, Perceiver
 from app.sim.scene import scene_of
 from app.sim.state import LightCommand, NeedleCommand, SimState, reset
 from app.sim.step import StepResult, clearance_mm, move_light
@@ -69,7 +70,7 @@ class Session:
         self,
         scenario: ScenarioConfig,
         controller: str | Controller = "paper",
-        perception: str = "oracle",
+        perception: str | Perceiver = "oracle",
         controller_config: ControllerConfig | None = None,
         max_steps: int = DEFAULT_MAX_STEPS,
         stop_on_light_correction: bool = True,
@@ -78,6 +79,7 @@ class Session:
         auto_light: bool = False,
         robot: Callable[[SimWorld], Robot] | None = None,
         camera: Callable[[SimWorld], Camera] | None = None,
+        operator: Callable[[SimWorld], Operator] | None = None,
     ) -> None:
         if max_steps <= 0:
             raise UserError(f"max_steps: {max_steps} must be positive")
@@ -91,6 +93,7 @@ class Session:
         # episode's simulated world. By default the simulated ones (the robot with the faults' pivot).
         self._make_robot = robot or self.faults.robot
         self._make_camera = camera or SimCamera
+        self._make_operator = operator or SimOperator  # the marks: target, its shadow, the light tip
         self.robot: Robot | None = None
         self._clean = self.faults.config.clean
         self.light_corrector = LightCorrector() if auto_light else None
@@ -100,7 +103,8 @@ class Session:
             # see app.control.base.Controller) runs as it is. The retina shield holds for either.
             self.controller = (make_supervised(controller, self.controller_config, self.watchdog_config)
                                if isinstance(controller, str) else controller)
-            self.perceiver = Perceiver(perception)
+            self.perceiver = (ScenePerceiver(perception) if isinstance(perception, str)
+                              else ScenePerceiver(perceiver=perception))
         except ValueError as e:
             raise _user_error(e) from None
         self.reset(scenario)
@@ -117,6 +121,7 @@ class Session:
         self.robot = self._make_robot(self.world)
         self.robot.connect()
         self.camera = self._make_camera(self.world)
+        self.operator = self._make_operator(self.world)
         self._new_shield()
         if self.light_corrector is not None:
             self.light_corrector.reset()
@@ -156,9 +161,15 @@ class Session:
         """``decision`` as the retina shield lets it be sent from the needle's pose now."""
         return self.shield.check(self.robot.get_observation(), decision)
 
-    def frame(self) -> MicroscopeFrame:
-        """The simulated camera's frame now (rendered once per state)."""
-        return self.camera.frame()
+    def perceive(self) -> Features:
+        """The features of the frame now, without faults: an image perception reads the camera's
+        image and the operator's marks; the oracle reads the simulator's truth."""
+        p = self.perceiver
+        if not getattr(p, "needs_image", False):
+            return p.perceive(self.state)
+        # The true masks reach the oracle-masks kind only (a simulation's ceiling for segmenters).
+        masks = self.camera.frame().masks if p.kind == MASKS_KIND else None
+        return p.perceive_image(self.camera.grab(), self.operator.marks(), masks)
 
     @property
     def done(self) -> bool:
@@ -182,12 +193,7 @@ class Session:
     def observe(self) -> Features:
         """This frame's features (faults included), shown to the retina shield: the first third of
         :meth:`step`, which the Gymnasium environment makes once per observation."""
-        # An image perception reads the camera's frame (grabbed once per state: the environment's
-        # observation shows the same one); the oracle reads the simulator's truth.
-        if getattr(self.perceiver, "needs_image", False):
-            features = self.perceiver.perceive(self.state, self.camera.frame())
-        else:
-            features = self.perceiver.perceive(self.state)
+        features = self.perceive()
         if not self._clean:  # FaultConfig.clean builds a pydantic model: not worth it every step
             features = self.faults.features(features)
         self.show_shield(features)
@@ -296,7 +302,7 @@ class Session:
 
     def set_perception(self, name: str) -> None:
         try:
-            self.perceiver = Perceiver(name)
+            self.perceiver = ScenePerceiver(name)
         except ValueError as e:
             raise _user_error(e) from None
 

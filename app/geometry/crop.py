@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 TIP_MARGIN_PX = 6.0  # a training crop keeps the tip at least this far inside its edge
@@ -115,3 +116,12 @@ def paste(full: np.ndarray, part: np.ndarray, box: CropBox) -> np.ndarray:
     out = full.copy()
     out[box.slices] = part
     return out
+
+
+def downscale(image: np.ndarray, width_px: int | None) -> np.ndarray:
+    """``image`` resized to ``width_px`` wide (aspect kept) with INTER_AREA: the one way both the
+    training images and the YOLO segmenter's inputs are made from full-resolution frames."""
+    h, w = image.shape[:2]
+    if width_px is None or width_px == w:
+        return image
+    return cv2.resize(image, (width_px, max(32, round(h * width_px / w))), interpolation=cv2.INTER_AREA)

@@ -17,6 +17,7 @@ from app.perception.blobs import disc
 from app.perception.candidates import Candidate, ChoiceConfig, angle_deg, choose_needle
 from app.perception.features import Features, Line2D
 from app.perception.lit import tip_light_share
+from app.perception.marks import Mark
 from app.perception.mask_features import (
     MaskFeature,
     ShapeLimits,
@@ -30,7 +31,6 @@ from app.perception.shadow_end import light_beyond_end
 from app.perception.target_rim import apart_from_target_rim
 from app.perception.target_shadow import apart_from_target_shadow
 from app.perception.window import depth_in_hull_px, rim_span_share, window_hull
-from app.sim.observe import KeyPoint
 
 # The shadow's axis crosses the light ray at no shallower angle than this (sine) to place the tip
 # there: nearer parallel, a px of error across the axis moves the crossing by more than two.
@@ -186,7 +186,7 @@ def light_ray(needle: MaskFeature | None, light_tip_px: np.ndarray | None) -> tu
     return None if u is None else (needle.tip_px, u)
 
 
-def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
+def frame_features(seg: Segmentation, kps: Mapping[str, Mark], target_type: str,
                    trocar_px: np.ndarray | None = None, cfg: ExtractConfig = ExtractConfig(),
                    prior: Line2D | None = None, image: np.ndarray | None = None,
                    gap_excess_px: float = 0.0) -> tuple[MaskFeature | None, Features]:
@@ -219,7 +219,7 @@ def frame_features(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: 
     return needle, f
 
 
-def features_from_segmentation(seg: Segmentation, kps: Mapping[str, KeyPoint], target_type: str,
+def features_from_segmentation(seg: Segmentation, kps: Mapping[str, Mark], target_type: str,
                                trocar_px: np.ndarray | None = None,
                                cfg: ExtractConfig = ExtractConfig(), prior: Line2D | None = None,
                                image: np.ndarray | None = None, gap_excess_px: float = 0.0) -> Features:
@@ -244,7 +244,7 @@ def shadow_pull_px(seg: Segmentation, cfg: ExtractConfig = ExtractConfig()) -> f
     return 0.0 if step <= 1.0 else cfg.shadow_pull_per_step * step
 
 
-def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mapping[str, KeyPoint],
+def assemble(needle: MaskFeature | None, shadow: MaskFeature | None, kps: Mapping[str, Mark],
              target_type: str, cfg: ExtractConfig = ExtractConfig(), pull_px: float = 0.0,
              gap_excess_px: float = 0.0) -> Features:
     """One frame's :class:`Features` from its needle and shadow and the operator-marked points;

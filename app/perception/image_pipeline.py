@@ -1,10 +1,10 @@
-"""Image-based perception of one frame: render → segment → masks to features → smoothing.
+"""Image-based perception of one frame: segment → masks to features → smoothing.
 
 Used by :class:`app.perception.pipeline.Perceiver` for the ``classical``, ``yolo`` and ``oracle-masks``
-kinds (the last segments with the renderer's own masks: what a perfect segmentation model would give
-through the same features, smoothing and controller — the ceiling of any model). The
-static points (target, its shadow, the light tip) are what an operator marks in the image, so
-they come from the frame's key points; needle and shadow only from the segmentation.
+kinds (the last segments with the frame's true masks, given by the simulation: what a perfect
+segmentation model would give through the same features, smoothing and controller — the ceiling of
+any model) and for a segmenter of your own. The static points (target, its shadow, the light tip)
+are the operator's marks (:mod:`app.perception.marks`); needle and shadow come only from the image.
 """
 
 from __future__ import annotations
@@ -18,23 +18,17 @@ import numpy as np
 
 from app.perception.extract import ExtractConfig, frame_features
 from app.perception.features import Features, Line2D
+from app.perception.marks import Marks
 from app.perception.memo import MemoSegmenter
 from app.perception.pipeline import MASKS_KIND
 from app.perception.segmentation import Focus, Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
-from app.sim.render import MicroscopeFrame, Renderer
-from app.sim.state import SimState
 
 
 @lru_cache(maxsize=4)
 def cached_segmenter(kind: str, weights: str | None) -> Segmenter:
     """Loading YOLO weights takes a while; every episode of a benchmark shares one model."""
     return make_segmenter(kind, weights)
-
-
-@lru_cache(maxsize=2)
-def _renderer() -> Renderer:
-    return Renderer()
 
 
 class _Track:
@@ -64,10 +58,13 @@ class ImagePerception:
     """Per-frame image perception with smoothing across frames; ``timings_ms`` of the last frame."""
 
     def __init__(self, kind: str, weights: str | Path | None = None, smooth: bool = True,
-                 cfg: ExtractConfig | None = None) -> None:
+                 cfg: ExtractConfig | None = None, segmenter: Segmenter | None = None) -> None:
         # The model is shared by every episode; the frames it has just segmented are this one's.
         # The oracle segmenter reads the frame's truth masks, not only its image: it is not memoised.
-        if kind == MASKS_KIND:
+        if segmenter is not None:  # your own (app.perception.segmentation.Segmenter), as it is
+            self.segmenter = segmenter
+            self.kind = segmenter.name
+        elif kind == MASKS_KIND:
             self.segmenter: Segmenter | MemoSegmenter = cached_segmenter("oracle", None)
             self.kind = MASKS_KIND
         else:
@@ -77,7 +74,7 @@ class ImagePerception:
         self.cfg = cfg or ExtractConfig()
         self.needle, self.shadow = _Track(), _Track()
         self.timings_ms: dict[str, float] = {}
-        self.last_frame: MicroscopeFrame | None = None
+        self.last_image: np.ndarray | None = None  # the last frame's image, for the dashboard
         self.last_masks: dict[str, np.ndarray] | None = None  # the segmenter's, for the dashboard
         self.free_needle_line: Line2D | None = None  # this frame's, unsmoothed and unconstrained
 
@@ -90,24 +87,23 @@ class ImagePerception:
         self.needle.reset()
         self.shadow.reset()
 
-    def _focus(self, frame: MicroscopeFrame) -> Focus:
+    def _focus(self, marks: Marks) -> Focus:
         """Where the two-stage segmenter's fine pass may look: the marked light tip, and the last
         frame's smoothed needle and shadow tips while they are tracked."""
-        light = frame.keypoints["light_tip"]
+        light = marks.points["light_tip"]
         n, s = self.needle.last, self.shadow.last
         return Focus(light.px if light.visible else None, None if n is None else n.point_px,
                      None if n is None else n.direction, None if s is None else s.point_px)
 
-    def perceive(self, state: SimState, trocar_px: np.ndarray | None = None,
-                 frame: MicroscopeFrame | None = None) -> Features:
-        t0 = time.perf_counter()
-        if frame is None:
-            frame = _renderer().render(state)
+    def perceive(self, image: np.ndarray, marks: Marks, trocar_px: np.ndarray | None = None,
+                 masks: dict[str, np.ndarray] | None = None) -> Features:
+        """One frame's features: ``image`` (H, W, 3) uint8 RGB, the operator's ``marks``, the trocar
+        estimate so far; ``masks``: the frame's true masks (read by the ``oracle-masks`` kind only)."""
         t1 = time.perf_counter()
-        seg = self.segmenter.segment(frame.image, frame.masks, self._focus(frame))
+        seg = self.segmenter.segment(image, masks, self._focus(marks))
         t2 = time.perf_counter()
-        needle, f = frame_features(seg, frame.keypoints, state.target_type, trocar_px, self.cfg, self.needle.last,
-                                   frame.image, self.segmenter.gap_excess_px)
+        needle, f = frame_features(seg, marks.points, marks.target_type, trocar_px, self.cfg, self.needle.last,
+                                   image, self.segmenter.gap_excess_px)
         # The trocar estimator must see the line as the mask gives it, not one already forced
         # through its own estimate.
         self.free_needle_line = None if needle is None else needle.free_line or needle.line
@@ -119,8 +115,7 @@ class ImagePerception:
         else:
             self.needle.last = f.needle_line
         t3 = time.perf_counter()
-        self.last_frame = frame
+        self.last_image = image
         self.last_masks = seg.masks
-        self.timings_ms = {"render": (t1 - t0) * 1e3, "segment": (t2 - t1) * 1e3, "features": (t3 - t2) * 1e3,
-                           "perceive": (t3 - t1) * 1e3}
+        self.timings_ms = {"segment": (t2 - t1) * 1e3, "features": (t3 - t2) * 1e3, "perceive": (t3 - t1) * 1e3}
         return f

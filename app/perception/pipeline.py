@@ -1,61 +1,56 @@
-"""A perception pipeline: one source of per-frame features plus what is tracked over frames.
+"""Perception from images: a microscope image and the operator's marks in, :class:`Features` out.
 
 The trocar estimate lives here because it needs the history of needle lines; the controller
-receives it inside :class:`Features` like any other image measurement.
+receives it inside :class:`Features` like any other image measurement. Nothing here renders or
+reads the simulator: the session gives the camera's image (:mod:`app.eval.perceive`).
 """
 
 from __future__ import annotations
 
-from app.perception.features import Features
-from app.perception.oracle import oracle_features
-from app.perception.trocar import TrocarEstimator
-from app.sim.state import SimState
+import numpy as np
 
-# The image kind that segments with the renderer's own masks (the ceiling of any segmentation model).
+from app.perception.features import Features, Line2D
+from app.perception.marks import Marks
+from app.perception.segmentation import Segmenter
+from app.perception.trocar import TrocarEstimator
+
+# The image kind that segments with the frame's true masks (the ceiling of any segmentation model).
 MASKS_KIND = "oracle-masks"
-PERCEPTIONS = ("oracle", "classical", "yolo", MASKS_KIND)
+IMAGE_PERCEPTIONS = ("classical", "yolo", MASKS_KIND)
+
+
+def with_trocar(trocar: TrocarEstimator, features: Features, line: Line2D | None) -> Features:
+    """``features`` with the trocar estimate, after ``line`` (the frame's needle line) is added to it."""
+    # A stub at the window's rim gives no line to locate the trocar by (Features.needle_entering):
+    # its lines all cross by the stub itself, and the estimate would stay there.
+    if line is not None and features.needle_line is not None and not features.needle_entering:
+        trocar.add(line)
+    return features.with_trocar(trocar.estimate_px)
 
 
 class Perceiver:
-    """Turns simulator states (through images, for image-based kinds) into :class:`Features`.
+    """Segments each image (``classical``, ``yolo``, ``oracle-masks``, or your own ``segmenter``:
+    :class:`app.perception.segmentation.Segmenter`), turns the masks and the operator's marks into
+    features and smooths them over frames. ``weights`` picks the YOLO model (default: the shipped
+    one; without any, classical is used)."""
 
-    ``classical`` and ``yolo`` render every frame and segment it (:mod:`app.perception.image_pipeline`);
-    ``oracle-masks`` renders it too but takes the renderer's masks for the segmentation, so that
-    only the masks → features step and the controller stand between it and ``oracle``. ``weights``
-    picks the YOLO model (default: the shipped one; without any, classical is used).
-    """
+    needs_image = True
 
-    def __init__(self, kind: str = "oracle", weights: str | None = None) -> None:
-        if kind not in PERCEPTIONS:
-            raise ValueError(f"perception: unknown kind {kind!r} (allowed: {', '.join(PERCEPTIONS)})")
-        self.kind = kind
+    def __init__(self, kind: str = "classical", weights: str | None = None,
+                 segmenter: Segmenter | None = None) -> None:
+        if segmenter is None and kind not in IMAGE_PERCEPTIONS:
+            raise ValueError(f"perception: unknown image kind {kind!r} (allowed: {', '.join(IMAGE_PERCEPTIONS)})")
+        from app.perception.image_pipeline import ImagePerception
+
+        self.kind = kind if segmenter is None else segmenter.name
         self.trocar = TrocarEstimator()
-        self.image = None
-        if kind != "oracle":
-            from app.perception.image_pipeline import ImagePerception
-
-            self.image = ImagePerception(kind, weights)
+        self.image = ImagePerception(kind, weights, segmenter=segmenter)
 
     def reset(self) -> None:
         self.trocar.reset()
-        if self.image is not None:
-            self.image.reset()
+        self.image.reset()
 
-    @property
-    def needs_image(self) -> bool:
-        """Whether this kind reads the microscope image (the oracle reads the scene instead)."""
-        return self.image is not None
-
-    def perceive(self, state: SimState, frame=None) -> Features:
-        """This frame's features; ``frame``: the state's rendered frame where one is at hand
-        (image kinds render it themselves otherwise)."""
-        if self.image is None:
-            features = oracle_features(state)
-        else:
-            features = self.image.perceive(state, self.trocar.estimate_px, frame)
-        line = features.needle_line if self.image is None else self.image.free_needle_line
-        # A stub at the window's rim gives no line to locate the trocar by (Features.needle_entering):
-        # its lines all cross by the stub itself, and the estimate would stay there.
-        if line is not None and features.needle_line is not None and not features.needle_entering:
-            self.trocar.add(line)
-        return features.with_trocar(self.trocar.estimate_px)
+    def perceive(self, image: np.ndarray, marks: Marks, masks: dict[str, np.ndarray] | None = None) -> Features:
+        """``image``: (H, W, 3) uint8 RGB; ``masks``: the frame's true masks, for ``oracle-masks``."""
+        f = self.image.perceive(image, marks, self.trocar.estimate_px, masks)
+        return with_trocar(self.trocar, f, self.image.free_needle_line)

@@ -16,7 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from app.geometry.crop import CropBox, fine_crop_box, paste
+from app.geometry.crop import CropBox, downscale, fine_crop_box, paste
 from app.perception.classical import ClassicalParams, ClassicalSegmenter
 from app.perception.extract import extract_needle_and_shadow
 from app.perception.past_probe import WorkImage, cut_probe_from_needle
@@ -25,7 +25,6 @@ from app.perception.runtime import chosen_runtime
 from app.perception.runtime import load as load_runtime
 from app.perception.segmentation import SEG_CLASSES, Focus, Segmentation
 from app.perception.yolo_env import set_cpu_threads, ultralytics
-from app.sim.dataset import downscale
 
 MIN_CONF = 0.25
 FINE_CROP_PX = 320  # the fine model's input: a 1:1 crop of the 1024-px frame

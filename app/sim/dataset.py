@@ -27,7 +27,7 @@ import yaml
 
 from app.config import CameraConfig, LightConfig, ScenarioConfig
 from app.errors import UserError
-from app.geometry.crop import crop, training_crop_box
+from app.geometry.crop import crop, downscale, training_crop_box
 from app.sim.approach import sample_approach_state
 from app.sim.render import MicroscopeFrame, cached_renderer
 from app.sim.sampling import sample_scenario
@@ -97,15 +97,6 @@ def scaled_camera(camera: CameraConfig, width_px: int | None) -> CameraConfig:
     k = width_px / camera.width_px
     return camera.model_copy(update={"width_px": width_px, "height_px": round(camera.height_px * k),
                                      "focal_px": camera.focal_px * k, "ortho_px_per_mm": camera.ortho_px_per_mm * k})
-
-
-def downscale(image: np.ndarray, width_px: int | None) -> np.ndarray:
-    """``image`` resized to ``width_px`` wide (aspect kept) with INTER_AREA: the one way both the
-    training images and the YOLO segmenter's inputs are made from full-resolution frames."""
-    h, w = image.shape[:2]
-    if width_px is None or width_px == w:
-        return image
-    return cv2.resize(image, (width_px, max(32, round(h * width_px / w))), interpolation=cv2.INTER_AREA)
 
 
 def generate(n: int, seed: int, imgsz: int | None = None, fundus_dir: str | None = None,

@@ -6,6 +6,8 @@ motion goes through a robot driver and images through a camera (:mod:`app.device
 
 from __future__ import annotations
 
+import time
+
 from app.sim.render import MicroscopeFrame, render
 from app.sim.state import SimState
 from app.sim.step import StepResult
@@ -27,11 +29,14 @@ class SimCamera:
     def __init__(self, world: SimWorld) -> None:
         self.world = world
         self._frame: tuple[SimState, MicroscopeFrame] | None = None
+        self.render_ms = 0.0  # how long the last frame took to render
 
     def frame(self) -> MicroscopeFrame:
         state = self.world.state
         if self._frame is None or self._frame[0] is not state:
+            t0 = time.perf_counter()
             self._frame = (state, render(state))
+            self.render_ms = (time.perf_counter() - t0) * 1e3
         return self._frame[1]
 
     def grab(self):

@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 
 from app.control.base import CONTROLLERS
-from app.perception.pipeline import PERCEPTIONS
+from app.eval.perceive import PERCEPTIONS
 
 DEFAULT_HOST, DEFAULT_PORT = "127.0.0.1", 8080
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import viser
 
 from app.control.base import CONTROLLERS
-from app.perception.pipeline import PERCEPTIONS
+from app.eval.perceive import PERCEPTIONS
 from app.ui.control_lock import Guard, notify
 from app.ui.loop import MAX_SPEED_STEPS_PER_S, SessionLoop
 

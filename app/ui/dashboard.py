@@ -130,11 +130,11 @@ class Dashboard:
     def _seen_by_perception(self):
         """(image, masks) an image-based perception last segmented, if any (call under the lock)."""
         image_perception = getattr(self.loop.session.perceiver, "image", None)
-        frame = getattr(image_perception, "last_frame", None)
+        image = getattr(image_perception, "last_image", None)
         masks = getattr(image_perception, "last_masks", None)
-        if frame is None or masks is None or not self.loop.session.history:
+        if image is None or masks is None or not self.loop.session.history:
             return None
-        return frame.image, masks
+        return image, masks
 
     def publish(self, new_episode: bool = False) -> None:
         """Draw the latest state (or the replayed step) everywhere."""

@@ -83,3 +83,5 @@ def test_bad_options_name_the_field():
         env.reset(seed=0, options={"scenery": {}})
     with pytest.raises(UserError, match="image_size"):
         EyeLSEnv(image_size=(4, 4))
+    with pytest.raises(UserError, match="perception"):
+        EyeLSEnv(perception="sonar")

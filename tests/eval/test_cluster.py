@@ -25,7 +25,7 @@ from distributed import Client, LocalCluster
 
 from app.cli import main
 from app.eval.cluster import Cluster
-from app.perception.heldout import heldout_frames, heldout_tasks, render_heldout
+from app.sim.heldout import heldout_frames, heldout_tasks, render_heldout
 
 ROOT = Path(__file__).resolve().parents[2]
 N = "20"

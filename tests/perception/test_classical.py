@@ -29,7 +29,7 @@ def overlap_render(seed: int) -> tuple[SimState, MicroscopeFrame]:
 
 
 def heldout_render(scenario_seed: int) -> tuple[SimState, MicroscopeFrame]:
-    """One randomised held-out frame, drawn exactly as app.perception.heldout draws it."""
+    """One randomised held-out frame, drawn exactly as app.sim.heldout draws it."""
     rng = np.random.default_rng([scenario_seed, 1])
     base = ScenarioConfig(light=LightConfig(cone_half_angle_deg=float(rng.uniform(30.0, 50.0))))
     state, _ = sample_approach_state(reset(sample_scenario(scenario_seed, base)), rng)

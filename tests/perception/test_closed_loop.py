@@ -8,11 +8,12 @@ import pytest
 from app.control.overlap import DARK_TIP_SHARE
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
+from app.eval.oracle import oracle_features
+from app.eval.perceive import PERCEPTIONS, ScenePerceiver
 from app.eval.session import Session
-from app.perception.oracle import oracle_features
-from app.perception.pipeline import PERCEPTIONS, Perceiver
 from app.perception.segmentation import OracleSegmenter
 from app.sim import reset
+from app.sim.render import render
 
 MAX_STEPS = 1000  # the retina shield slows the last descent on images: classical 1826701614 lands at step 719
 
@@ -34,15 +35,15 @@ def _yolo_run(seed: int) -> Session:
 def test_image_kinds_are_offered() -> None:
     assert {"oracle", "classical", "yolo", "oracle-masks"} <= set(PERCEPTIONS)
     with pytest.raises(ValueError, match="allowed"):
-        Perceiver("sonar")
+        ScenePerceiver("sonar")
 
 
 def test_classical_perceiver_sees_what_the_oracle_sees() -> None:
     state = reset(scenario_for(episode_seeds(0, 1)[0]))
-    p, o = Perceiver("classical"), Perceiver("oracle")
+    p, o = ScenePerceiver("classical"), ScenePerceiver("oracle")
     f, g = p.perceive(state), o.perceive(state)
-    assert p.image.last_frame is not None  # it did render a frame
-    assert set(p.image.timings_ms) >= {"render", "segment", "features"}
+    assert p.image.last_image is not None  # it did render a frame
+    assert set(p.image.timings_ms) >= {"segment", "features"}
     assert f.needle_visible and g.needle_visible
     assert np.linalg.norm(f.needle_tip_px - g.needle_tip_px) < 5.0
     assert np.allclose(f.target_px, g.target_px)  # operator-marked static points
@@ -52,9 +53,9 @@ def test_oracle_masks_perceiver_takes_features_from_the_renderers_masks() -> Non
     # The ceiling of any segmentation model: the frame is rendered and its features are taken from
     # masks as for classical and yolo, but the masks are the renderer's own.
     state = reset(scenario_for(episode_seeds(0, 1)[0]))
-    p = Perceiver("oracle-masks")
+    p = ScenePerceiver("oracle-masks")
     f, g = p.perceive(state), oracle_features(state)
-    frame = p.image.last_frame
+    frame = render(state)
     for name in ("needle", "needle_shadow"):
         assert np.array_equal(p.image.last_masks[name], frame.masks[name])
     assert not p.image.reused  # truth masks are never taken from another frame's

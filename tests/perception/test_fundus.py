@@ -7,7 +7,7 @@ import numpy as np
 
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
-from app.perception.pipeline import Perceiver
+from app.eval.perceive import ScenePerceiver
 from app.sim.render import Renderer
 from app.sim.state import reset
 
@@ -19,9 +19,9 @@ def test_perceiver_renders_the_scenario_fundus(tmp_path) -> None:
     cv2.imwrite(str(path), photo)
     base = scenario_for(episode_seeds(0, 1)[0])
     with_photo = reset(base.model_copy(update={"fundus_path": str(path)}))
-    p = Perceiver("classical")
+    p = ScenePerceiver("classical")
     p.perceive(with_photo)
-    seen = p.image.last_frame.image
+    seen = p.image.last_image
     photo_render = Renderer(fundus_path=str(path)).render(with_photo).image
     procedural = Renderer().render(reset(base)).image
     assert np.array_equal(seen, photo_render)

@@ -6,11 +6,12 @@ import numpy as np
 import pytest
 
 from app.eval.episode import scenario_for
+from app.eval.perceive import scene_marks
 from app.perception.classical import ClassicalSegmenter
 from app.perception.image_pipeline import ImagePerception
 from app.perception.memo import MemoSegmenter
 from app.perception.segmentation import OracleSegmenter
-from app.sim.render import Renderer
+from app.sim.render import Renderer, render
 from app.sim.state import reset
 
 
@@ -90,8 +91,10 @@ def test_the_oracle_segmenter_and_a_zero_size_are_refused():
 def test_the_closed_loop_perceives_a_repeated_state_the_same_and_says_it_reused_it():
     perception = ImagePerception("classical", smooth=False)
     state = reset(scenario_for(3))
-    first = perception.perceive(state)
+    frame = render(state)
+    marks = scene_marks(state)
+    first = perception.perceive(frame.image, marks)
     assert not perception.segmenter.reused
-    again = perception.perceive(state)
+    again = perception.perceive(render(state).image, marks)
     assert perception.segmenter.reused
     assert first.to_json() == again.to_json()

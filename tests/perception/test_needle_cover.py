@@ -12,9 +12,9 @@ import pytest
 
 from app.perception.extract import assemble, features_from_segmentation, needle_cover_px
 from app.perception.features import Line2D
-from app.perception.heldout import heldout_frames
 from app.perception.mask_features import MaskFeature
 from app.perception.segmentation import make_segmenter
+from app.sim.heldout import heldout_frames
 from app.sim.observe import KeyPoint, lit, needle_shadow_tip_mm
 
 TIP = np.array([500.0, 500.0])

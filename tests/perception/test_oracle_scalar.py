@@ -3,11 +3,11 @@
 import numpy as np
 
 from app.eval.episode import scenario_for
+from app.eval.oracle import LINE_BASE_MM, oracle_features
 from app.eval.session import Session
 from app.geometry.camera import visible_through_limbus
 from app.geometry.shadow import cast_shadow
-from app.perception import line_through, oracle_features
-from app.perception.oracle import LINE_BASE_MM
+from app.perception import line_through
 from app.sim.observe import lit
 
 

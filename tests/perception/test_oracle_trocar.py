@@ -1,7 +1,9 @@
 import numpy as np
 
 from app.config import ScenarioConfig
-from app.perception import Line2D, Perceiver, line_through, oracle_features
+from app.eval.oracle import oracle_features
+from app.eval.perceive import ScenePerceiver
+from app.perception import Line2D, line_through
 from app.sim import NeedleCommand, keypoints, reset, step
 
 
@@ -26,7 +28,7 @@ def test_oracle_features_match_keypoints():
 
 def test_trocar_estimate_converges_to_projected_trocar():
     state = reset(ScenarioConfig())
-    perceiver = Perceiver("oracle")
+    perceiver = ScenePerceiver("oracle")
     true_px = keypoints(state)["needle_trocar"].px
     assert perceiver.perceive(state).needle_trocar_px is None  # one line locates nothing
     errors = []

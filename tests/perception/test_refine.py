@@ -6,8 +6,8 @@ import cv2
 import numpy as np
 import pytest
 
+from app.eval.oracle import oracle_features
 from app.perception.extract import features_from_segmentation
-from app.perception.oracle import oracle_features
 from app.perception.refine import RefineConfig, _redraw, refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
 from app.sim.approach import sample_approach_state

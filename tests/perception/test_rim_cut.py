@@ -124,10 +124,10 @@ def test_on_a_render_the_stub_classical_found_is_dropped() -> None:
     window; classical's mask keeps the stub at the rim, whose line read 147° off the truth."""
     from itertools import islice
 
+    from app.eval.oracle import oracle_features
     from app.perception.extract import line_angle_deg
-    from app.perception.heldout import heldout_frames
-    from app.perception.oracle import oracle_features
     from app.perception.segmentation import make_segmenter
+    from app.sim.heldout import heldout_frames
 
     smp = next(islice(heldout_frames(141, 9001), 140, None))
     assert smp.seed == 3079550283

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from app.errors import UserError
-from app.perception.feat_eval import mask_iou
+from app.eval.feat_eval import mask_iou
 from app.perception.runtime import DEFAULT_RUNTIME, RUNTIME_ENV, chosen_runtime, exported_path
 from app.perception.segmentation import DEFAULT_WEIGHTS, SEG_CLASSES
 from app.perception.yolo_seg import YoloSegmenter

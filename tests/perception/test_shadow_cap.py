@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from app.errors import UserError
+from app.eval.feat_eval import FeatureEvaluator
 from app.perception import extract
 from app.perception.classical import ClassicalSegmenter
-from app.perception.feat_eval import FeatureEvaluator
-from app.perception.heldout import heldout_frames
 from app.perception.segmentation import OracleSegmenter, Segmentation
+from app.sim.heldout import heldout_frames
 
 
 class _Coarse(OracleSegmenter):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.perception.feat_eval import mask_iou
+from app.eval.feat_eval import mask_iou
 from app.perception.segmentation import DEFAULT_WEIGHTS, make_segmenter
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer

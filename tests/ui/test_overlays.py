@@ -1,8 +1,8 @@
 import numpy as np
 
 from app.config import ScenarioConfig
+from app.eval.oracle import oracle_features
 from app.perception.features import Features, line_through
-from app.perception.oracle import oracle_features
 from app.sim import reset
 from app.ui.overlays import OverlayToggles, draw_overlays, expected_shadow_point_px
 

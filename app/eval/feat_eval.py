@@ -17,12 +17,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.control.config import ControllerConfig
+from app.eval.oracle import oracle_features
 from app.geometry.shadow import ray_sphere_far
 from app.perception.extract import ExtractConfig, features_from_segmentation, line_angle_deg
 from app.perception.features import Features
-from app.perception.heldout import HeldOut
-from app.perception.oracle import oracle_features
 from app.perception.segmentation import Focus, Segmenter
+from app.sim.heldout import HeldOut
 from app.sim.state import SimState
 
 SAFETY_REACH_PX = ControllerConfig().sigma_app_px  # a gap read within this, the paper's safety rule backs off

@@ -6,10 +6,10 @@ import tempfile
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
-from app.perception.heldout import HeldOut
 from app.perception.segmentation import SEG_CLASSES
 from app.perception.yolo_env import PROJECT_ROOT, set_cpu_threads, ultralytics
 from app.sim.dataset import Sample, label_lines, write_dataset
+from app.sim.heldout import HeldOut
 
 METRIC_NAMES = ("P", "R", "mAP50", "mAP50-95")
 
