@@ -3,7 +3,7 @@
 Names are imported on first use, so that ``app.ui.args`` (the CLI options) stays light.
 """
 
-from importlib import import_module
+from app.lazy import lazy_getattr
 
 _EXPORTS = {
     "Dashboard": "app.ui.dashboard",
@@ -14,9 +14,4 @@ _EXPORTS = {
     "start_dashboard": "app.ui.server",
 }
 __all__ = sorted(_EXPORTS)
-
-
-def __getattr__(name: str):
-    if name in _EXPORTS:
-        return getattr(import_module(_EXPORTS[name]), name)
-    raise AttributeError(f"module 'app.ui' has no attribute {name!r}")
+__getattr__ = lazy_getattr("app.ui", _EXPORTS)
