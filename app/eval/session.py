@@ -6,6 +6,7 @@ perceive → decide → robot, one step at a time, with the outcome decided here
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -16,14 +17,18 @@ from app.control.config import ControllerConfig
 from app.control.light_correction import LightCorrector
 from app.control.shield import RetinaShield, ShieldReader, shield_for
 from app.control.watchdog import WatchdogConfig, make_supervised
+from app.devices import Camera, Robot
 from app.errors import UserError
 from app.eval.faults import FaultConfig, FaultInjector
 from app.eval.light_assist import auto_light_decision
+from app.eval.perceive import ScenePerceiver, SimOperator
 from app.perception.features import Features
-from app.perception.pipeline import Perceiver
+from app.perception.marks import Operator
+from app.perception.pipeline import MASKS_KIND, Perceiver
 from app.sim.scene import scene_of
 from app.sim.state import LightCommand, NeedleCommand, SimState, reset
 from app.sim.step import StepResult, clearance_mm, move_light
+from app.sim.world import SimCamera, SimWorld
 
 OUTCOMES = ("landed", "failed", "stuck")
 DEFAULT_MAX_STEPS = 3000
@@ -65,13 +70,16 @@ class Session:
         self,
         scenario: ScenarioConfig,
         controller: str | Controller = "paper",
-        perception: str = "oracle",
+        perception: str | Perceiver = "oracle",
         controller_config: ControllerConfig | None = None,
         max_steps: int = DEFAULT_MAX_STEPS,
         stop_on_light_correction: bool = True,
         faults: FaultConfig | None = None,
         fault_seed: int = 0,
         auto_light: bool = False,
+        robot: Callable[[SimWorld], Robot] | None = None,
+        camera: Callable[[SimWorld], Camera] | None = None,
+        operator: Callable[[SimWorld], Operator] | None = None,
     ) -> None:
         if max_steps <= 0:
             raise UserError(f"max_steps: {max_steps} must be positive")
@@ -81,6 +89,12 @@ class Session:
         self.stop_on_light_correction = stop_on_light_correction
         # Issue 7: seeded faults, the automatic light correction, and the perception watchdog.
         self.faults = FaultInjector(faults, fault_seed)
+        # The hardware boundary (app.devices): the robot driver and the camera, each made for the
+        # episode's simulated world. By default the simulated ones (the robot with the faults' pivot).
+        self._make_robot = robot or self.faults.robot
+        self._make_camera = camera or SimCamera
+        self._make_operator = operator or SimOperator  # the marks: target, its shadow, the light tip
+        self.robot: Robot | None = None
         self._clean = self.faults.config.clean
         self.light_corrector = LightCorrector() if auto_light else None
         self.watchdog_config = WatchdogConfig(latency_frames=self.faults.config.latency_frames)  # known latency
@@ -89,7 +103,8 @@ class Session:
             # see app.control.base.Controller) runs as it is. The retina shield holds for either.
             self.controller = (make_supervised(controller, self.controller_config, self.watchdog_config)
                                if isinstance(controller, str) else controller)
-            self.perceiver = Perceiver(perception)
+            self.perceiver = (ScenePerceiver(perception) if isinstance(perception, str)
+                              else ScenePerceiver(perceiver=perception))
         except ValueError as e:
             raise _user_error(e) from None
         self.reset(scenario)
@@ -98,9 +113,15 @@ class Session:
     def reset(self, scenario: ScenarioConfig | None = None) -> None:
         if scenario is not None:
             self.scenario = scenario
-        self.state: SimState = reset(self.scenario)
+        # The simulator's truth: read to score and record, never to move or to see.
+        self.world = SimWorld(reset(self.scenario))
         self.faults.reset()
-        self.robot = self.faults.robot(self.state)
+        if self.robot is not None:
+            self.robot.disconnect()
+        self.robot = self._make_robot(self.world)
+        self.robot.connect()
+        self.camera = self._make_camera(self.world)
+        self.operator = self._make_operator(self.world)
         self._new_shield()
         if self.light_corrector is not None:
             self.light_corrector.reset()
@@ -112,6 +133,20 @@ class Session:
         self.controller.reset()
         self.perceiver.reset()
 
+    def close(self) -> None:
+        """Disconnect the robot driver."""
+        if self.robot is not None:
+            self.robot.disconnect()
+
+    @property
+    def state(self) -> SimState:
+        """The simulated world's state now (the truth)."""
+        return self.world.state
+
+    @state.setter
+    def state(self, value: SimState) -> None:
+        self.world.state = value
+
     def _new_shield(self) -> None:
         """The retina shield of the current scene (the outermost part of the control stack)."""
         self.shield: RetinaShield = shield_for(self.state.scene)
@@ -119,12 +154,22 @@ class Session:
 
     def show_shield(self, features: Features) -> None:
         """Give the retina shield this frame: the needle's pose and the frame's trusted reading."""
-        self.shield.observe(self.state.needle, self.shield_reader.sample(features, self.controller),
+        self.shield.observe(self.robot.get_observation(), self.shield_reader.sample(features, self.controller),
                             age_frames=self.faults.config.latency_frames)
 
     def shielded(self, decision: Decision) -> Decision:
         """``decision`` as the retina shield lets it be sent from the needle's pose now."""
-        return self.shield.check(self.state.needle, decision)
+        return self.shield.check(self.robot.get_observation(), decision)
+
+    def perceive(self) -> Features:
+        """The features of the frame now, without faults: an image perception reads the camera's
+        image and the operator's marks; the oracle reads the simulator's truth."""
+        p = self.perceiver
+        if not getattr(p, "needs_image", False):
+            return p.perceive(self.state)
+        # The true masks reach the oracle-masks kind only (a simulation's ceiling for segmenters).
+        masks = self.camera.frame().masks if p.kind == MASKS_KIND else None
+        return p.perceive_image(self.camera.grab(), self.operator.marks(), masks)
 
     @property
     def done(self) -> bool:
@@ -142,10 +187,21 @@ class Session:
         """perceive → decide → robot; once done it does nothing and returns the last record."""
         if self.done:
             return self.history[-1] if self.history else None
-        features = self.perceiver.perceive(self.state)
+        features = self.observe()
+        return self.send(features, self.decide(features))
+
+    def observe(self) -> Features:
+        """This frame's features (faults included), shown to the retina shield: the first third of
+        :meth:`step`, which the Gymnasium environment makes once per observation."""
+        features = self.perceive()
         if not self._clean:  # FaultConfig.clean builds a pydantic model: not worth it every step
             features = self.faults.features(features)
         self.show_shield(features)
+        return features
+
+    def decide(self, features: Features) -> Decision:
+        """The decision for this frame: the light corrector's or the controller's, as the shield
+        lets it be sent."""
         lc = self.light_corrector
         decision = auto_light_decision(self, lc, features, None) if lc is not None and lc.active else None
         if decision is None:
@@ -157,7 +213,12 @@ class Session:
                 tell_sent_instead(self.controller, decision.command)
             if lc is not None:
                 decision = auto_light_decision(self, lc, features, decision)
-        decision = self.shielded(decision)  # the last word, whatever the source
+        return decision
+
+    def send(self, features: Features, decision: Decision) -> StepRecord:
+        """Send ``decision`` (the shield has the last word, whatever its source), record the step
+        and decide the outcome."""
+        decision = self.shielded(decision)
         rec = self.apply(features, decision)
         if rec.contact:
             self._finish("failed", "retina contact")
@@ -174,15 +235,16 @@ class Session:
     def apply(self, features: Features, decision: Decision) -> StepRecord:
         """Send a decision the shield has checked to the robot (with its step error), carry the
         shield's bound through the motion made, and record the step."""
-        before = self.state.needle
-        applied = self.robot.send_command(self.faults.command(decision.command))
-        result = self.robot.last
-        self.shield.moved(before, result.state.needle)
-        self.state, self.features = result.state, features
+        before = self.robot.get_observation()
+        self.world.last = None
+        applied = self.robot.send_action(self.faults.command(decision.command))
+        self.shield.moved(before, self.robot.get_observation())
+        self.features = features
+        result = self.world.last  # the simulator's account of the motion (None: nothing moved it)
+        contact, clipped = (False, None) if result is None else (result.contact, result.clipped)
         clear = self._clearance()
         self.min_clearance_mm = min(self.min_clearance_mm, clear)
-        rec = StepRecord(len(self.history), self.state, features, decision, applied, result.contact, clear,
-                         result.clipped)
+        rec = StepRecord(len(self.history), self.state, features, decision, applied, contact, clear, clipped)
         self.history.append(rec)
         return rec
 
@@ -200,7 +262,6 @@ class Session:
         if float(result.state.light_tip_mm[2]) <= float(self.state.target_mm[2]):
             return StepResult(self.state, NeedleCommand(), False, "light must stay above the target")
         self.state = result.state
-        self.robot.state = self.state
         self.shield.light_moved()
         # The approach can resume after a stop for the light, or a controller's stop for the
         # surgeon (a cycle no tuning broke): a moved light casts other shadows.
@@ -222,7 +283,6 @@ class Session:
         self.scenario = new_cfg
         self.state = replace(s, scene=scene_of(new_cfg), target_mm=np.asarray(target.position_mm, dtype=float),
                              target_type=target.type, contact=False)
-        self.robot.state = self.state
         self.outcome = self.reason = None
         self.controller.reset()
 
@@ -242,7 +302,7 @@ class Session:
 
     def set_perception(self, name: str) -> None:
         try:
-            self.perceiver = Perceiver(name)
+            self.perceiver = ScenePerceiver(name)
         except ValueError as e:
             raise _user_error(e) from None
 
