@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from app.control.base import Decision
+from app.control.gap import read_gap
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
 from app.eval.faults import FaultConfig
@@ -55,6 +56,42 @@ class ShadowVanishesNearRetina:
         if self.session._clearance() < self.within_mm:
             f = replace(f, needle_shadow_tip_px=None, needle_shadow_line=None)
         return f
+
+
+class LengthenedGap:
+    """A stack part that "corrects" the gap it passes on: the needle's shadow tip moved this many px
+    farther along the light ray, so everything inside it reads the needle higher than it is."""
+
+    def __init__(self, inner, extra_px: float) -> None:
+        self.inner, self.extra_px, self.name = inner, extra_px, "lengthened"
+
+    def reset(self) -> None:
+        self.inner.reset()
+
+    def decide(self, f):
+        if f.needle_shadow_tip_px is not None and f.needle_tip_px is not None:
+            ray = np.asarray(f.needle_tip_px, dtype=float) - np.asarray(f.light_tip_px, dtype=float)
+            ray /= max(float(np.linalg.norm(ray)), 1e-9)
+            f = replace(f, needle_shadow_tip_px=np.asarray(f.needle_shadow_tip_px) + self.extra_px * ray)
+        return self.inner.decide(f)
+
+
+class GapTrusting:
+    """A command source that descends while the gap it is given reads over ``stop_px``."""
+
+    name = "gap-trusting"
+
+    def __init__(self, stop_px: float = 12.0) -> None:
+        self.stop_px = stop_px
+
+    def reset(self) -> None:
+        pass
+
+    def decide(self, f) -> Decision:
+        reading = read_gap(f)
+        if reading is not None and reading.gap_px <= self.stop_px:
+            return Decision("landed", "f", NeedleCommand(), {}, "The gap is short: handing off.", done=True)
+        return Decision("insertion", None, NeedleCommand(0.1, 0.0, -0.1), {}, "The gap is long: descending.")
 
 
 def _run(s: Session) -> list[tuple[float, float]]:
@@ -129,6 +166,16 @@ def test_eyels_plus_hands_off_at_the_safe_limit_above_a_low_floating_target():
     last = s.history[-1].decision
     assert last.numbers.get("safe_limit") == 1.0 and "no safe descent left" in last.explanation
     assert last.numbers["d_n_t_px"] <= s.controller_config.sigma_app_px
+
+
+@pytest.mark.parametrize("seed", episode_seeds(77, 2, split="test"))
+def test_the_shield_goes_by_the_raw_gap_when_a_correction_lengthens_it(seed):
+    # The gap read 30 px long by a part of the stack takes the command source into the retina (it
+    # does, unshielded); the shield reads the raw gap, so the needle stops short of it.
+    s = Session(scenario_for(seed), LengthenedGap(GapTrusting(), extra_px=30.0), max_steps=800)
+    seen = _run(s)
+    _assert_shielded(s, seen)
+    assert s.shield.interventions > 0
 
 
 def test_a_user_controller_object_runs_unsupervised_but_shielded():
