@@ -5,21 +5,42 @@ needle's pose), then the jog. The shield may shrink it to what fits; a jog it wo
 retraction, a hold or a stop for the light is refused instead (the operator asked for a motion, not
 for another one), and nothing moves. Every jog, applied or refused, is recorded in the session's
 history with its explanation.
+
+The operator also ends an episode by hand: the hand-off to iOCT (landed by hand, with the landing
+errors recorded) or the abort (a retraction along the needle axis to the trocar's safe depth).
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from app.config import InstrumentPose
 from app.control.base import Decision
 from app.errors import UserError
 from app.eval.session import Session, StepRecord
+from app.geometry.eye import vertical_clearance_mm
+from app.geometry.kinematics import pose_from_tip
+from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
 MAX_JOG_R_MM = 2.0  # the largest manual insertion or retraction in one jog
 MAX_JOG_DEG = 10.0  # the largest manual rotation in one jog
 MANUAL = "manual"
+# Where "retract to safe depth" and the abort take the tip: this far past the trocar along the
+# needle axis, well inside the eye's wall and far from the retina.
+SAFE_DEPTH_MM = 2.0
+HANDED_OFF_BY_HAND = "handed off to iOCT by hand"
+ABORTED = "aborted by the operator"
+STILL_OPEN = (None, "stuck")  # outcomes the operator may still act on (a stop for the surgeon)
+
+
+def check_open(session: Session, what: str) -> None:
+    """Raise :class:`UserError` when the episode is over (landed or failed): press Reset."""
+    if session.outcome not in STILL_OPEN:
+        detail = f", {session.reason}" if session.reason else ""
+        raise UserError(f"{what}: the episode is over ({session.outcome}{detail}); press Reset")
 
 
 def check_jog(session: Session, cmd: NeedleCommand) -> None:
@@ -35,19 +56,107 @@ def check_jog(session: Session, cmd: NeedleCommand) -> None:
         raise UserError(f"jog: it would put the needle at {why} (the joint limits)")
 
 
-def jog(session: Session, cmd: NeedleCommand) -> StepRecord:
-    """Apply one manual jog through the retina shield; returns its record (``applied`` is zero
-    when it was refused, and the decision's explanation says why)."""
-    check_jog(session, cmd)
+def fresh_frame(session: Session) -> Features:
+    """Perceive the scene now and show that frame to the retina shield (before any check)."""
     features = session.perceiver.perceive(session.state)
     session.show_shield(features)
-    asked = Decision(MANUAL, None, cmd, {}, f"Manual jog Δr {cmd.dr_mm:+.3f} mm, Δθh {cmd.dh_deg:+.2f}°, "
-                                          f"Δθv {cmd.dv_deg:+.2f}°.")
+    return features
+
+
+def jog(session: Session, cmd: NeedleCommand, features: Features | None = None,
+        phase: str = MANUAL) -> StepRecord:
+    """Apply one manual jog through the retina shield; returns its record (``applied`` is zero
+    when it was refused, and the decision's explanation says why).
+
+    ``features``: a frame of the needle's pose now that the shield has already been shown
+    (:func:`fresh_frame`); without it a fresh one is perceived. ``phase`` labels the record
+    (the shared-control mode the jog came from)."""
+    check_open(session, "jog")
+    check_jog(session, cmd)
+    if features is None:
+        features = fresh_frame(session)
+    asked = Decision(phase, None, cmd, {}, f"Manual jog Δr {cmd.dr_mm:+.3f} mm, Δθh {cmd.dh_deg:+.2f}°, "
+                                           f"Δθv {cmd.dv_deg:+.2f}°.")
     checked = session.shielded(asked)
     if checked.command != cmd and not _same_direction(checked.command, cmd):
-        checked = Decision(MANUAL, "safety", NeedleCommand(), checked.numbers,
+        checked = Decision(phase, "safety", NeedleCommand(), checked.numbers,
                            f"Manual jog refused: {checked.explanation}")
-    return session.apply(features, checked)
+    return _applied(session, features, checked)
+
+
+def retract_to_safe_depth(session: Session, phase: str = MANUAL) -> StepRecord | None:
+    """Retract along the needle axis until the tip is :data:`SAFE_DEPTH_MM` past the trocar
+    (None when it is there or shallower already: nothing to do). A retraction only gains
+    clearance, so the shield lets it pass whole; it goes through the shield all the same."""
+    check_open(session, "retract")
+    r_mm = session.state.needle.r_mm
+    safe_mm = max(SAFE_DEPTH_MM, session.state.config.needle.limits.r_min_mm)
+    if r_mm <= safe_mm:
+        return None
+    features = fresh_frame(session)
+    back = NeedleCommand(safe_mm - r_mm, 0.0, 0.0)
+    asked = Decision(phase, "safety", back, {}, f"Retracting {r_mm - safe_mm:.2f} mm along the needle "
+                                                 f"to the safe depth ({safe_mm:g} mm past the trocar).")
+    return _applied(session, features, session.shielded(asked))
+
+
+def abort(session: Session) -> StepRecord | None:
+    """End the episode as failed ("aborted by the operator") after retracting to the safe depth."""
+    rec = retract_to_safe_depth(session, phase="abort")
+    if session.outcome in STILL_OPEN:  # a retraction never touches the retina, but say so if it did
+        session.outcome, session.reason = "failed", ABORTED
+    return rec
+
+
+def landing_errors(session: Session) -> dict[str, float]:
+    """Where the tip is against the target now: xy and depth errors, clearance (mm)."""
+    s = session.state
+    tip, target = s.needle_tip_mm, s.target_mm
+    last = session.history[-1].clearance_mm if session.history else session.min_clearance_mm
+    return {
+        "xy_error_mm": round(float(np.hypot(*(tip[:2] - target[:2]))), 5),
+        "depth_error_mm": round(float(tip[2] - target[2]), 5),
+        "depth_to_retina_mm": round(float(vertical_clearance_mm(tip, s.scene.eye_radius_mm)), 5),
+        "clearance_mm": round(float(last), 5),
+    }
+
+
+def hand_off(session: Session) -> dict:
+    """End the episode as landed by hand (the operator hands off to iOCT); returns its record:
+    the step it happened at, the target's type and the landing errors."""
+    check_open(session, "hand-off")
+    record = {"step": len(session.history), "target_type": session.state.target_type,
+              **landing_errors(session)}
+    session.outcome, session.reason = "landed", HANDED_OFF_BY_HAND
+    return record
+
+
+def jog_toward(session: Session, tip_mm: np.ndarray, max_dr_mm: float = MAX_JOG_R_MM,
+               max_deg: float = MAX_JOG_DEG, tol_mm: float = 0.005, tol_deg: float = 0.02) -> NeedleCommand:
+    """A scripted operator's next jog toward putting the tip at ``tip_mm`` (zero once there):
+    one joint at a time, each within the given step sizes; a retraction first, then θh, θv, and
+    the insertion last (the tip comes in along the axis, never sideways near the retina)."""
+    r_mm, th_rad, tv_rad = (float(v) for v in pose_from_tip(session.state.scene.needle_rcm_mm, tip_mm))
+    now = session.state.needle
+    dr = r_mm - now.r_mm
+    dh = (math.degrees(th_rad) - now.theta_h_deg + 180.0) % 360.0 - 180.0
+    dv = math.degrees(tv_rad) - now.theta_v_deg
+    if dr < -tol_mm:
+        return NeedleCommand(max(dr, -max_dr_mm), 0.0, 0.0)
+    if abs(dh) > tol_deg:
+        return NeedleCommand(0.0, float(np.clip(dh, -max_deg, max_deg)), 0.0)
+    if abs(dv) > tol_deg:
+        return NeedleCommand(0.0, 0.0, float(np.clip(dv, -max_deg, max_deg)))
+    if dr > tol_mm:
+        return NeedleCommand(min(dr, max_dr_mm), 0.0, 0.0)
+    return NeedleCommand()
+
+
+def _applied(session: Session, features: Features, checked: Decision) -> StepRecord:
+    rec = session.apply(features, checked)
+    if rec.contact:  # the shield makes this unreachable; the episode would end as a step's does
+        session.outcome, session.reason = "failed", "retina contact"
+    return rec
 
 
 def _same_direction(shrunk: NeedleCommand, cmd: NeedleCommand) -> bool:
