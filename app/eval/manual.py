@@ -13,6 +13,7 @@ errors recorded) or the abort (a retraction along the needle axis to the trocar'
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 
@@ -29,8 +30,9 @@ MAX_JOG_R_MM = 2.0  # the largest manual insertion or retraction in one jog
 MAX_JOG_DEG = 10.0  # the largest manual rotation in one jog
 MANUAL = "manual"
 # Where "retract to safe depth" and the abort take the tip: this far past the trocar along the
-# needle axis, well inside the eye's wall and far from the retina.
-SAFE_DEPTH_MM = 2.0
+# needle axis, far from the retina under it. Near the trocar the eye's wall is near too, and the
+# shield (which keeps its margin from the whole sphere) may stop the retraction a little deeper.
+SAFE_DEPTH_MM = 3.0
 HANDED_OFF_BY_HAND = "handed off to iOCT by hand"
 ABORTED = "aborted by the operator"
 STILL_OPEN = (None, "stuck")  # outcomes the operator may still act on (a stop for the surgeon)
@@ -85,9 +87,8 @@ def jog(session: Session, cmd: NeedleCommand, features: Features | None = None,
 
 
 def retract_to_safe_depth(session: Session, phase: str = MANUAL) -> StepRecord | None:
-    """Retract along the needle axis until the tip is :data:`SAFE_DEPTH_MM` past the trocar
-    (None when it is there or shallower already: nothing to do). A retraction only gains
-    clearance, so the shield lets it pass whole; it goes through the shield all the same."""
+    """Retract along the needle axis until the tip is :data:`SAFE_DEPTH_MM` past the trocar, or
+    as far as the shield allows toward it (None when the tip is there or shallower already)."""
     check_open(session, "retract")
     r_mm = session.state.needle.r_mm
     safe_mm = max(SAFE_DEPTH_MM, session.state.config.needle.limits.r_min_mm)
@@ -150,6 +151,43 @@ def jog_toward(session: Session, tip_mm: np.ndarray, max_dr_mm: float = MAX_JOG_
     if dr > tol_mm:
         return NeedleCommand(min(dr, max_dr_mm), 0.0, 0.0)
     return NeedleCommand()
+
+
+def scripted_approach(session: Session, send: Callable[[NeedleCommand], StepRecord],
+                      start_height_mm: float = 2.0, lowest_height_mm: float = 0.5, fine_mm: float = 0.1,
+                      fine_deg: float = 1.0, max_jogs: int = 200) -> int:
+    """A scripted operator's approach by jogs alone (``send`` makes one: a dashboard click or
+    :meth:`SharedControl.jog`); returns the number of jogs sent.
+
+    The tip goes in large jogs to ``start_height_mm`` straight above the target, then down in
+    ``fine_mm`` jogs (which give the shield frames to read the shadow by) to ``lowest_height_mm``;
+    when the shield shrinks or refuses a jog, the operator settles straight above the target at
+    the height reached, and stops there: the hand-off is the operator's to make."""
+    target = np.asarray(session.state.target_mm, dtype=float)
+    sent = 0
+
+    def go(height_mm: float, max_dr_mm: float, max_deg: float) -> bool:
+        """Jog to ``height_mm`` above the target; False when the shield or the limits cut a jog."""
+        nonlocal sent
+        aim = target + np.array([0.0, 0.0, height_mm])
+        while sent < max_jogs:
+            cmd = jog_toward(session, aim, max_dr_mm, max_deg)
+            if cmd.is_zero():
+                return True
+            rec = send(cmd)
+            sent += 1
+            if rec.clipped or "Retina shield" in rec.decision.explanation:
+                return False
+        return False
+
+    height = start_height_mm
+    reached = go(height, MAX_JOG_R_MM, MAX_JOG_DEG)
+    while reached and height - fine_mm >= lowest_height_mm - 1e-9:
+        reached = go(height - fine_mm, fine_mm, fine_deg)
+        height -= fine_mm
+    if not reached:  # straight above the target at the height the shield allowed
+        go(float(session.state.needle_tip_mm[2] - target[2]) + 0.02, fine_mm, fine_deg)
+    return sent
 
 
 def _applied(session: Session, features: Features, checked: Decision) -> StepRecord:
