@@ -18,14 +18,20 @@ from app.ui.controls import SessionControls
 from app.ui.episode_panel import EpisodePanel
 from app.ui.light_panel import LightPanel
 from app.ui.loop import SessionLoop
-from app.ui.microscope import MicroscopePanel, compose
+from app.ui.microscope import MicroscopePanel, compose, fit_aspect, hud_lines
+from app.ui.overlays import draw_hud
 from app.ui.scene3d import Scene3D
 from app.ui.status import PlotsPanel, StatusPanel
 from app.ui.target_panel import TargetPanel
+from app.ui.teleop_panel import TeleopPanel
 
 # Viewer camera poses in mm: an oblique overview, and (almost) straight down like the microscope.
 OVERVIEW_CAMERA = ((0.0, -27.0, 19.0), (0.0, 0.0, -4.0))
 MICROSCOPE_CAMERA = ((0.0, -0.01, 48.0), (0.0, 0.0, -12.0))
+# The main view: the 3D scene, or the surgeon's view (the microscope image filling the viewport,
+# as its background, with the 3D scene hidden).
+SCENE_VIEW, MICROSCOPE_VIEW = "3D scene", "Microscope image"
+BACKGROUND_JPEG_QUALITY = 80
 
 
 class Dashboard:
@@ -39,6 +45,7 @@ class Dashboard:
         # No HDRI and no shadow maps: both cost a software-rendered (GPU-less) browser seconds.
         server.scene.configure_environment_map(hdri=None)
         server.scene.configure_default_lights(cast_shadow=False)
+        self.eye_root = server.scene.add_frame("/eye", show_axes=False)  # hides the whole scene at once
         self.scene3d = Scene3D(server.scene)
         # Both panels docked, so nothing covers the 3D view in the middle and notifications open
         # beside the left panel, never over STOP.
@@ -48,10 +55,14 @@ class Dashboard:
         # Left: STOP, the microscope and the status, always in view together.
         with self.side.add_tab("Microscope", icon=viser.Icon.EYE):
             self.controls = SessionControls(server, loop, guard)
+            self.main_view = gui.add_dropdown("Main view", (SCENE_VIEW, MICROSCOPE_VIEW), initial_value=SCENE_VIEW,
+                                              hint="The 3D scene, or the microscope image at full size")
+            self.main_view.on_update(lambda _e: self._show_main_view())
             self.microscope = MicroscopePanel(gui, on_toggle=self.mark_dirty)
             self.status = StatusPanel(gui)
         # Right, the main panel: everything the operator changes, and the plots.
         self.controls.add_approach_folder(gui)
+        self.teleop = TeleopPanel(server, loop, guard)
         self.plots = PlotsPanel(gui)
         self.light = LightPanel(server, loop, guard)
         self.target = TargetPanel(server, loop, guard)
@@ -109,8 +120,23 @@ class Dashboard:
         self._dirty.set()
 
     def _frame_of(self, record: StepRecord):
-        return compose(record.state, record.features, self.microscope.toggles,
-                       self.loop.session.controller_config)
+        """One frame of the exported video, with who drove and the gap and clearance on it."""
+        frame = compose(record.state, record.features, self.microscope.toggles, self.loop.session.controller_config)
+        return draw_hud(frame, hud_lines(record.decision.phase, record.features, record.clearance_mm))
+
+    def _show_main_view(self) -> None:
+        surgeon = self.main_view.value == MICROSCOPE_VIEW
+        self.eye_root.visible = not surgeon
+        if not surgeon:
+            self.server.scene.set_background_image(None)
+        self._dirty.set()
+
+    def _show_background(self) -> None:
+        """The microscope frame as the viewport's background, padded to the viewport's shape."""
+        clients = list(self.server.get_clients().values())
+        aspect = clients[0].camera.aspect if clients else 1.0
+        self.server.scene.set_background_image(fit_aspect(self.microscope.last_full, aspect), format="jpeg",
+                                               jpeg_quality=BACKGROUND_JPEG_QUALITY)
 
     def _refresh(self) -> None:
         shown_reset = self._last_reset
@@ -144,6 +170,7 @@ class Dashboard:
             state, features = s.state, s.features
             running, stopped = self.loop.running, self.loop.stopped
             seen = self._seen_by_perception()
+            mode = self.loop.shared.mode
         rec = history[-1] if history else None
         records, replaying = history, False
         recording = self.episode.recorder.last
@@ -152,13 +179,21 @@ class Dashboard:
             records = recording.records[: self._replay_index + 1]
             rec = records[-1]
             state, features, seen = rec.state, rec.features, None
+        t0 = time.perf_counter()
+        clear = rec.clearance_mm if rec is not None else s.min_clearance_mm
+        self.microscope.show(state, features, s.controller_config, seen,
+                             hud=hud_lines(rec.decision.phase if rec else None, features, clear))
+        self.loop.times.add("render", 1e3 * (time.perf_counter() - t0))
+        if self.main_view.value == MICROSCOPE_VIEW:
+            self._show_background()
         with self.server.atomic():
             self.scene3d.show(state, new_episode=new_episode)
-            self.status.show(s, rec, len(records), running, stopped, replaying)
+            self.status.show(s, rec, len(records), running, stopped, replaying,
+                             extra=[f"Mode: {mode}", self.loop.times.summary()])
         self.plots.show(s, records)  # outside atomic(): a uPlot scale change inside it froze the chart
-        self.microscope.show(state, features, s.controller_config, seen)
         if not replaying:
             self.light.sync()
+            self.teleop.sync()
         self.published += 1
 
     def close(self) -> None:

@@ -46,12 +46,13 @@ class EpisodePanel:
             if what == "reset":  # a new episode: keep the old one, start afresh
                 self._stop_recording()
                 self._start_recording()
-            elif self.loop.session.history:
-                self.recorder.add(self.loop.session.history[-1])
+            else:  # a step, a jog, or an operator event (logged by the shared control)
+                history = self.loop.session.history
+                self.recorder.add(history[-1] if history else None)
 
     def _start_recording(self) -> None:
         s = self.loop.session
-        self.recorder.start(s.scenario, s.state)
+        self.recorder.start(s.scenario, s.state, self.loop.shared.events)
 
     def _stop_recording(self) -> Recording | None:
         rec = self.recorder.stop()

@@ -1,8 +1,9 @@
 """The session loop thread: the one place that steps a :class:`Session`.
 
-Every operator action (step, run, pause, STOP, reset, light, target, switching kinds) goes through
-:class:`SessionLoop`, under one lock, so an autorun step and an operator change never interleave.
-STOP clears the run flag under that lock: no step starts after STOP returns.
+Every operator action (step, run, pause, STOP, reset, light, target, switching kinds, the shared
+control's mode, jogs, hand-off and abort) goes through :class:`SessionLoop`, under one lock, so an
+autorun step and an operator change never interleave. STOP clears the run flag under that lock: no
+step starts after STOP returns, and a held jog button stops repeating until it is pressed afresh.
 """
 
 from __future__ import annotations
@@ -15,8 +16,10 @@ from app.config import ScenarioConfig, TargetConfig
 from app.control.base import LIGHT_NEEDED
 from app.errors import UserError
 from app.eval.session import Session, StepRecord
-from app.sim.state import LightCommand
+from app.eval.shared_control import AUTO, SharedControl
+from app.sim.state import LightCommand, NeedleCommand
 from app.sim.step import StepResult
+from app.ui.latency import StepTimes
 
 MIN_SPEED_STEPS_PER_S, MAX_SPEED_STEPS_PER_S = 1.0, 1000.0
 
@@ -33,7 +36,10 @@ class SessionLoop:
         self._running = threading.Event()
         self._thread: threading.Thread | None = None
         self.steps_per_s = steps_per_s
-        self.stopped = False  # latched by STOP until the next Run / Step / Reset
+        self.stopped = False  # latched by STOP until the next Run / Step / Reset / fresh jog
+        self.shared = SharedControl(session)
+        self.times = StepTimes()
+        self.times.instrument(session)
 
     # -- listeners ----------------------------------------------------------------------------
     def subscribe(self, listener: Listener) -> None:
@@ -60,18 +66,25 @@ class SessionLoop:
         return self._running.is_set()
 
     # -- stepping -----------------------------------------------------------------------------
+    def _check_auto(self, what: str) -> None:
+        if self.shared.mode != AUTO:
+            raise UserError(f"{what}: the mode is {self.shared.mode} (the operator drives); "
+                            "switch the mode to auto first")
+
     def step_once(self) -> StepRecord | None:
         with self.lock:
+            self._check_auto("step")
             if self.running:
                 raise UserError("step: autorun is on; pause it first")
             self.stopped = False
-            rec = self.session.step()
+            rec = self.times.step(self.session)
         self._notify("step")
         return rec
 
     def run(self) -> bool:
         """Start autorun in the background; False when the episode is already over."""
         with self.lock:
+            self._check_auto("run")
             if self.session.done:
                 return False
             self.stopped = False
@@ -105,7 +118,7 @@ class SessionLoop:
                 if self.session.done:
                     self._running.clear()
                     break
-                rec = self.session.step()
+                rec = self.times.step(self.session)
                 if rec is not None and rec.decision.phase == LIGHT_NEEDED:
                     self._running.clear()  # the operator's turn: move the light, then Run again
             self._notify("step")
@@ -132,8 +145,46 @@ class SessionLoop:
         self.stop()
         with self.lock:
             self.session.reset(scenario)
+            self.shared.reset()
             self.stopped = False
         self._notify("reset")
+
+    # -- shared control -----------------------------------------------------------------------
+    def set_mode(self, mode: str) -> None:
+        """Switch who drives; leaving auto pauses autorun first (the needle stays where it is)."""
+        with self.lock:
+            if mode != AUTO:
+                self._running.clear()
+            self.shared.set_mode(mode)
+        self._notify("mode")
+
+    def jog(self, cmd: NeedleCommand, fresh: bool = True) -> StepRecord:
+        """One operator jog (manual or assist mode). ``fresh``: a new press, not a held button's
+        repeat; after STOP only a new press moves the needle again."""
+        with self.lock:
+            if self.stopped and not fresh:
+                raise UserError("jog: STOP was pressed; release the button and press it again to jog")
+            rec = self.times.timed(lambda: self.shared.jog(cmd))
+            self.stopped = False
+        self._notify("jog")
+        return rec
+
+    def _operator(self, what: str, action):
+        """An operator action that ends or interrupts the approach: autorun stops first."""
+        with self.lock:
+            self._running.clear()
+            result = action()
+        self._notify(what)
+        return result
+
+    def retract_to_safe_depth(self) -> StepRecord | None:
+        return self._operator("retract", self.shared.retract_to_safe_depth)
+
+    def abort(self) -> StepRecord | None:
+        return self._operator("abort", self.shared.abort)
+
+    def hand_off(self) -> dict:
+        return self._operator("hand_off", self.shared.hand_off)
 
     def move_light(self, cmd: LightCommand) -> StepResult:
         with self.lock:
@@ -149,9 +200,13 @@ class SessionLoop:
     def set_controller(self, name: str) -> None:
         with self.lock:
             self.session.set_controller(name)
+            self.times.instrument(self.session)
+            self.shared.refresh()
         self._notify("controller")
 
     def set_perception(self, name: str) -> None:
         with self.lock:
             self.session.set_perception(name)
+            self.times.instrument(self.session)
+            self.shared.refresh()
         self._notify("perception")

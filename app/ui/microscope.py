@@ -10,7 +10,7 @@ from app.control.config import ControllerConfig
 from app.perception.features import Features
 from app.sim.render import render
 from app.sim.state import SimState
-from app.ui.overlays import OverlayToggles, draw_overlays
+from app.ui.overlays import OverlayToggles, draw_hud, draw_overlays, gap_px
 
 Seen = tuple[np.ndarray, dict[str, np.ndarray]]
 DISPLAY_PX = 640  # sent to browsers as JPEG; full resolution stays for the video export
@@ -40,6 +40,27 @@ def compose(state: SimState, features: Features | None, toggles: OverlayToggles,
     return draw_overlays(image, features, toggles, masks, controller.sigma_app_px, controller.sigma_close_px)
 
 
+def hud_lines(phase: str | None, features: Features | None, clearance_mm: float) -> list[str]:
+    """What the surgeon reads on the image: who drives (the step's phase), the tip-shadow gap and
+    the clearance. Plain ASCII: cv2's font has no Greek or arrows."""
+    gap = gap_px(features)
+    driver = "MANUAL" if phase in ("manual", "assist", "abort") else "AUTO"
+    return [f"{driver}  {phase or 'ready'}",
+            f"tip-shadow gap {'-' if gap is None else f'{gap:.0f} px'}   clearance {clearance_mm:.3f} mm"]
+
+
+def fit_aspect(image: np.ndarray, aspect: float) -> np.ndarray:
+    """``image`` padded with black to width / height = ``aspect`` (a viewport's), centred."""
+    h, w = image.shape[:2]
+    if not np.isfinite(aspect) or aspect <= 0:
+        return image
+    if w / h < aspect:
+        pad = round(h * aspect) - w
+        return cv2.copyMakeBorder(image, 0, 0, pad // 2, pad - pad // 2, cv2.BORDER_CONSTANT)
+    pad = round(w / aspect) - h
+    return cv2.copyMakeBorder(image, pad // 2, pad - pad // 2, 0, 0, cv2.BORDER_CONSTANT)
+
+
 class MicroscopePanel:
     def __init__(self, gui: viser.GuiApi, on_toggle) -> None:
         self.toggles = OverlayToggles()
@@ -59,8 +80,10 @@ class MicroscopePanel:
         on_toggle()
 
     def show(self, state: SimState, features: Features | None, controller: ControllerConfig,
-             seen: Seen | None = None) -> None:
+             seen: Seen | None = None, hud: list[str] | None = None) -> None:
         full = compose(state, features, self.toggles, controller, seen)
+        if hud:
+            full = draw_hud(full, hud)
         self.last_full = full
         h, w = full.shape[:2]
         size = (DISPLAY_PX, max(1, round(DISPLAY_PX * h / w)))

@@ -121,3 +121,24 @@ def draw_overlays(
     if toggles.trocar and _finite(f.needle_trocar_px) and np.all(np.abs(f.needle_trocar_px) < 1e6):
         cv2.drawMarker(img, _pt(f.needle_trocar_px), C_TROCAR, cv2.MARKER_SQUARE, 16 * th, th)
     return img
+
+
+def draw_hud(img: np.ndarray, lines: list[str]) -> np.ndarray:
+    """``img`` with text lines at its top left, white on a dark outline (readable on any fundus)."""
+    out = np.ascontiguousarray(img).copy()
+    scale = max(0.5, out.shape[0] / 1000.0)
+    th = max(1, round(2 * scale))
+    y = round(34 * scale)
+    for line in lines:
+        org = (round(14 * scale), y)
+        cv2.putText(out, line, org, cv2.FONT_HERSHEY_SIMPLEX, scale, (0, 0, 0), th + 3, cv2.LINE_AA)
+        cv2.putText(out, line, org, cv2.FONT_HERSHEY_SIMPLEX, scale, (255, 255, 255), th, cv2.LINE_AA)
+        y += round(36 * scale)
+    return out
+
+
+def gap_px(f: Features | None) -> float | None:
+    """The needle tip to its shadow's tip in the image (px), when both are seen."""
+    if f is None or not _finite(f.needle_tip_px) or not _finite(f.needle_shadow_tip_px):
+        return None
+    return float(np.hypot(*(np.asarray(f.needle_tip_px) - np.asarray(f.needle_shadow_tip_px))))

@@ -15,6 +15,7 @@ import numpy as np
 from app.config import ScenarioConfig
 from app.errors import UserError
 from app.eval.session import StepRecord
+from app.eval.shared_control import ControlEvent
 from app.sim.state import SimState
 
 # mp4v plays almost everywhere; MJPG in .avi is the fallback every OpenCV build can write.
@@ -23,18 +24,22 @@ CODECS = (("mp4v", ".mp4"), ("MJPG", ".avi"))
 
 @dataclass
 class Recording:
-    """One recorded stretch of an episode: where it started and every step after."""
+    """One recorded stretch of an episode: where it started, every step after (manual jogs are
+    steps too, their decision's phase the mode they came from), and the operator's events (mode
+    switches, hand-off, retraction, abort: :class:`app.eval.shared_control.ControlEvent`)."""
 
     scenario: ScenarioConfig
     initial: SimState
     records: list[StepRecord] = field(default_factory=list)
+    events: list[ControlEvent] = field(default_factory=list)
 
     def __len__(self) -> int:
         return len(self.records)
 
     def to_json(self) -> dict:
         return {"scenario": self.scenario.model_dump(mode="json"),
-                "steps": [r.to_json() for r in self.records]}
+                "steps": [r.to_json() for r in self.records],
+                "events": [e.to_json() for e in self.events]}
 
     def save(self, path: str | Path) -> Path:
         p = Path(path)
@@ -49,20 +54,31 @@ class Recorder:
     def __init__(self) -> None:
         self.current: Recording | None = None
         self.last: Recording | None = None
+        self._log: list[ControlEvent] = []
+        self._log_from = 0
 
     @property
     def recording(self) -> bool:
         return self.current is not None
 
-    def start(self, scenario: ScenarioConfig, state: SimState) -> None:
+    def start(self, scenario: ScenarioConfig, state: SimState, events: list[ControlEvent] | None = None) -> None:
+        """Start recording; ``events`` is the operator's event log (a list that grows), whose new
+        entries are recorded too."""
         self.current = Recording(scenario, state)
+        self._log = events if events is not None else []
+        self._log_from = len(self._log)
 
     def add(self, record: StepRecord | None) -> None:
         cur = self.current
-        if cur is not None and record is not None and (not cur.records or cur.records[-1] is not record):
+        if cur is None:
+            return
+        cur.events = self._log[self._log_from:]
+        if record is not None and (not cur.records or cur.records[-1] is not record):
             cur.records.append(record)
 
     def stop(self) -> Recording | None:
+        if self.current is not None:
+            self.current.events = self._log[self._log_from:]
         rec, self.current = self.current, None
         if rec is not None and rec.records:
             self.last = rec

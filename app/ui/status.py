@@ -7,6 +7,7 @@ import viser
 import viser.uplot as uplot
 
 from app.control.base import LIGHT_NEEDED, STUCK
+from app.eval.manual import HANDED_OFF_BY_HAND
 from app.eval.session import Session, StepRecord
 
 SITUATIONS = {  # the paper's Fig. case_analysis, as app.control.paper uses the letters
@@ -34,11 +35,14 @@ PLOT_COLORS = ("#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4")
 
 
 def status_markdown(session: Session, rec: StepRecord | None, n_steps: int, running: bool,
-                    stopped: bool, replaying: bool = False) -> str:
-    """The status block as Markdown (also what the browser tests read); ``rec`` is the step shown."""
+                    stopped: bool, replaying: bool = False, extra: list[str] | None = None) -> str:
+    """The status block as Markdown (also what the browser tests read); ``rec`` is the step shown;
+    ``extra`` lines (the mode, the rate and latency) follow the controller's line."""
     state_now = rec.state if rec is not None else session.state
     sc = state_now.scene
-    if session.outcome == "landed":
+    if session.outcome == "landed" and session.reason == HANDED_OFF_BY_HAND:
+        state = "**LANDED BY HAND** — handed off to iOCT by the operator"
+    elif session.outcome == "landed":
         state = "**LANDED** — handed off to iOCT"
     elif session.outcome == "stuck" and session.reason == STUCK:  # the controller's own stop
         state = "**STOPPED FOR THE SURGEON** — move the light probe, then Run (or hand off to iOCT by hand)"
@@ -58,6 +62,7 @@ def status_markdown(session: Session, rec: StepRecord | None, n_steps: int, runn
         f"Steps: {n_steps}",
         f"Clearance to retina: {clear:.3f} mm",
         f"Controller: {session.controller.name} · perception: {session.perceiver.kind}",
+        *(extra or []),
         f"Target: {state_now.target_type} at "
         f"({', '.join(f'{v:.2f}' for v in state_now.target_mm)}) mm, eye R {sc.eye_radius_mm:g} mm",
     ]
@@ -68,7 +73,8 @@ def status_markdown(session: Session, rec: StepRecord | None, n_steps: int, runn
                   f"Decision: ΔR {d.command.dr_mm:+.3f} mm, ΔH {d.command.dh_deg:+.2f}°, "
                   f"ΔV {d.command.dv_deg:+.2f}° — {d.explanation}"]
         lines += [f"- {k} = {v:.2f}" for k, v in d.numbers.items()]
-    return "\n\n".join(lines[:8]) + ("\n" + "\n".join(lines[8:]) if len(lines) > 8 else "")
+    head = 8 + len(extra or [])  # the decision's numbers after these, as a tight list
+    return "\n\n".join(lines[:head]) + ("\n" + "\n".join(lines[head:]) if len(lines) > head else "")
 
 
 def _series(label: str, color: str) -> uplot.Series:
@@ -81,8 +87,8 @@ class StatusPanel:
             self.text = gui.add_markdown("Status: starting")
 
     def show(self, session: Session, rec: StepRecord | None, n_steps: int, running: bool, stopped: bool,
-             replaying: bool = False) -> None:
-        self.text.content = status_markdown(session, rec, n_steps, running, stopped, replaying)
+             replaying: bool = False, extra: list[str] | None = None) -> None:
+        self.text.content = status_markdown(session, rec, n_steps, running, stopped, replaying, extra)
 
 
 class PlotsPanel:
