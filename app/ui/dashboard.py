@@ -194,6 +194,7 @@ class Dashboard:
         if not replaying:
             self.light.sync()
             self.teleop.sync()
+        self.server.flush()  # send now, not at the next 60 Hz window: a jog's frame is due at once
         self.published += 1
 
     def close(self) -> None:

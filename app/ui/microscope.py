@@ -87,4 +87,4 @@ class MicroscopePanel:
         self.last_full = full
         h, w = full.shape[:2]
         size = (DISPLAY_PX, max(1, round(DISPLAY_PX * h / w)))
-        self.image.image = cv2.resize(full, size, interpolation=cv2.INTER_AREA)
+        self.image.image = cv2.resize(full, size, interpolation=cv2.INTER_LINEAR)  # INTER_AREA: 10 ms more

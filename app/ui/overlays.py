@@ -124,11 +124,12 @@ def draw_overlays(
 
 
 def draw_hud(img: np.ndarray, lines: list[str]) -> np.ndarray:
-    """``img`` with text lines at its top left, white on a dark outline (readable on any fundus)."""
+    """``img`` with text lines at its bottom left (notifications open at the top), white on a dark
+    outline (readable on any fundus)."""
     out = np.ascontiguousarray(img).copy()
     scale = max(0.5, out.shape[0] / 1000.0)
     th = max(1, round(2 * scale))
-    y = round(34 * scale)
+    y = out.shape[0] - round((36 * (len(lines) - 1) + 20) * scale)
     for line in lines:
         org = (round(14 * scale), y)
         cv2.putText(out, line, org, cv2.FONT_HERSHEY_SIMPLEX, scale, (0, 0, 0), th + 3, cv2.LINE_AA)

@@ -25,6 +25,9 @@ from app.ui.loop import SessionLoop
 JOG_REPEAT_HZ = 4.0  # a held jog button repeats this often
 # A hold event this long after the last one of its button is a new press (not a repeat).
 NEW_PRESS_GAP_S = 2.5 / JOG_REPEAT_HZ
+# Repeats start this long after the press (as a key's autorepeat does): a click, even a slow one
+# on a loaded browser, is one jog.
+REPEAT_DELAY_S = 0.6
 DEFAULT_STEP_MM, DEFAULT_STEP_DEG = 0.2, 1.0
 # (label, key, the unit command: which joint and which way; its size is the step size)
 JOGS = (
@@ -59,12 +62,12 @@ class TeleopPanel:
     def __init__(self, server: viser.ViserServer, loop: SessionLoop, guard: Guard) -> None:
         self.loop, self.guard = loop, guard
         self._last_hold: dict[tuple[int, str], float] = {}
+        self._pressed_at: dict[tuple[int, str], float] = {}
         gui = server.gui
         with gui.add_folder("Needle teleoperation"):
             self.mode = gui.add_dropdown("Mode", MODES, initial_value=loop.shared.mode,
                                          hint="auto: the controller drives; manual: you jog (the controller "
                                               "only suggests); assist: you jog, the controller keeps θh aligned")
-            self.suggestion = gui.add_markdown("")
             self.step_mm = gui.add_number("Jog Δr step (mm)", initial_value=DEFAULT_STEP_MM, min=0.001,
                                           max=MAX_JOG_R_MM, step=0.001)
             self.step_deg = gui.add_number("Jog angle step (°)", initial_value=DEFAULT_STEP_DEG, min=0.01,
@@ -88,6 +91,8 @@ class TeleopPanel:
             self.abort.on_click(guard(self._abort))
             self.gizmo_on = gui.add_checkbox("Tip drag gizmo", initial_value=False,
                                              hint="Drag the needle tip in 3D (moves about the trocar, one jog per drag event)")
+            # Text that changes size goes last, so that the buttons above never move under a pointer.
+            self.suggestion = gui.add_markdown("")
             self.last = gui.add_markdown("")
         self.mode.on_update(guard(self._mode, revert=self.sync))
         self.gizmo = server.scene.add_transform_controls(
@@ -105,6 +110,10 @@ class TeleopPanel:
         key = (event.client_id, label)
         fresh = now - self._last_hold.get(key, -1e9) > NEW_PRESS_GAP_S
         self._last_hold[key] = now
+        if fresh:
+            self._pressed_at[key] = now
+        elif now - self._pressed_at.get(key, now) < REPEAT_DELAY_S:
+            return  # the autorepeat delay
         self._jog(event, self._sized(unit), fresh)
 
     def _jog(self, event, cmd: NeedleCommand, fresh: bool = True) -> None:
