@@ -7,6 +7,7 @@ import pytest
 from app.config import ScenarioConfig
 from app.errors import UserError
 from app.eval.session import Session
+from app.sim.state import NeedleCommand
 from app.ui.loop import SessionLoop
 from app.ui.recorder import Player, Recorder, export_video
 
@@ -55,3 +56,21 @@ def test_video_export_writes_readable_frames(tmp_path):
 def test_video_of_nothing_is_refused(tmp_path):
     with pytest.raises(UserError, match="no frames"):
         export_video([], tmp_path / "ep")
+
+
+def test_a_recording_keeps_manual_jogs_and_mode_switches(tmp_path):
+    loop = SessionLoop(Session(ScenarioConfig(), stop_on_light_correction=False))
+    rec = Recorder()
+    rec.start(loop.session.scenario, loop.session.state, loop.shared.events)
+    loop.subscribe(lambda what: rec.add(loop.session.history[-1] if loop.session.history else None))
+    loop.step_once()
+    loop.set_mode("manual")
+    loop.jog(NeedleCommand(0.0, 1.0, 0.0))
+    loop.set_mode("auto")
+    loop.hand_off()
+    data = json.loads(rec.stop().save(tmp_path / "ep.json").read_text())
+    assert [s["decision"]["phase"] for s in data["steps"]][1:] == ["manual"]
+    assert data["steps"][1]["applied"] == {"dr_mm": 0.0, "dh_deg": 1.0, "dv_deg": 0.0}
+    assert [(e["kind"], e.get("mode"), e["step"]) for e in data["events"]] == [
+        ("mode", "manual", 1), ("mode", "auto", 2), ("hand_off", None, 2)]
+    assert data["events"][-1]["xy_error_mm"] >= 0.0

@@ -1,0 +1,88 @@
+"""Click-to-new-frame latency of a needle jog in the dashboard, in a real browser (chromium).
+
+Starts a dashboard on a free loopback port, opens it in headless chromium, switches to manual
+mode and clicks the θh + / θh − jog buttons in turn. Each latency runs from the button's
+``pointerdown`` to the moment the microscope image in the page shows a new, decoded frame, both
+on the page's clock; the 3D scene's update travels in the same websocket batch as that image.
+Prints the median (the issue's target: ≤ 150 ms at load 1) with the load average beside it.
+
+    PYTHONPATH=. .venv/bin/python benchmarks/jog_latency.py [--jogs 30] [--perception oracle]
+
+Not a test: timings depend on the machine and what else runs on it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+from app.ui.server import add_serve_args, start_dashboard
+
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+# Arms a one-shot measurement: t0 at the next pointerdown, t1 once the 640-px microscope <img>
+# has a new src and has decoded it.
+ARM_JS = """() => {
+  const img = [...document.querySelectorAll('img')].find(e => e.naturalWidth === 640);
+  window.__jog = {t0: null, t1: null};
+  document.addEventListener('pointerdown', () => { window.__jog.t0 = performance.now(); },
+                            {once: true, capture: true});
+  const obs = new MutationObserver(() => {
+    obs.disconnect();
+    const im = [...document.querySelectorAll('img')].find(e => e.src === img.src) || img;
+    im.decode().catch(() => {}).then(() => { window.__jog.t1 = performance.now(); });
+  });
+  obs.observe(img, {attributes: true, attributeFilter: ['src']});
+  return !!img;
+}"""
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--jogs", type=int, default=30, help="jogs to time (default 30)")
+    p.add_argument("--pause-s", type=float, default=0.4, help="idle time between jogs (default 0.4)")
+    add_serve_args(p)
+    args = p.parse_args()
+    args.port = 0  # a free one: the benchmark never takes a dashboard's port
+    from playwright.sync_api import sync_playwright
+
+    server, dash = start_dashboard(args)
+    lat_ms: list[float] = []
+    try:
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+            page = browser.new_page(viewport={"width": 1400, "height": 900})
+            page.goto(f"http://127.0.0.1:{server.get_port()}")
+            page.get_by_role("button", name="Step").wait_for(timeout=90_000)
+            page.wait_for_function("[...document.querySelectorAll('img')].some(e => e.naturalWidth === 640)",
+                                   timeout=60_000)
+            dash.loop.set_mode("manual")
+            buttons = [page.get_by_role("button", name=n) for n in ("θh +", "θh −")]
+            for i in range(args.jogs + 2):  # the first two warm up
+                time.sleep(args.pause_s)
+                if not page.evaluate(ARM_JS):
+                    raise SystemExit("jog_latency: no microscope image in the page")
+                box = buttons[i % 2].bounding_box()
+                page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+                page.wait_for_function("window.__jog.t1 !== null && window.__jog.t0 !== null", timeout=10_000)
+                t = page.evaluate("window.__jog.t1 - window.__jog.t0")
+                if i >= 2:
+                    lat_ms.append(float(t))
+            browser.close()
+    finally:
+        dash.close()
+        server.stop()
+    load1 = os.getloadavg()[0]
+    q = statistics.quantiles(lat_ms, n=10)
+    print(f"jog click-to-new-frame latency over {len(lat_ms)} jogs: median {statistics.median(lat_ms):.0f} ms, "
+          f"p10 {q[0]:.0f} ms, p90 {q[-1]:.0f} ms (load average {load1:.2f}, "
+          f"perception {args.perception}, {os.cpu_count()} CPUs)")
+    print(f"server side, median: {dash.loop.times.summary()}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
