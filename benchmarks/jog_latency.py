@@ -18,6 +18,7 @@ import os
 import statistics
 import time
 
+from app.ui.dashboard import MICROSCOPE_VIEW
 from app.ui.server import add_serve_args, start_dashboard
 
 CHROMIUM = "/usr/bin/chromium"
@@ -44,6 +45,7 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--jogs", type=int, default=30, help="jogs to time (default 30)")
     p.add_argument("--pause-s", type=float, default=0.4, help="idle time between jogs (default 0.4)")
+    p.add_argument("--main-view", action="store_true", help="with the microscope image as the main view")
     add_serve_args(p)
     args = p.parse_args()
     args.port = 0  # a free one: the benchmark never takes a dashboard's port
@@ -51,6 +53,17 @@ def main() -> int:
 
     server, dash = start_dashboard(args)
     lat_ms: list[float] = []
+    server_ms: list[float] = []  # the jog's end to the end of the redraw that shows it (this process)
+    jogged_at: list[float] = []
+    jogged_epoch: list[float] = []
+    input_ms: list[float] = []  # pointerdown to the jog done in the server (page and server clocks: one machine)
+
+    def heard(what: str) -> None:
+        if what == "jog":
+            jogged_at.append(time.perf_counter())
+            jogged_epoch.append(time.time())
+
+    dash.loop.subscribe(heard)
     try:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
@@ -60,17 +73,27 @@ def main() -> int:
             page.wait_for_function("[...document.querySelectorAll('img')].some(e => e.naturalWidth === 640)",
                                    timeout=60_000)
             dash.loop.set_mode("manual")
+            if args.main_view:
+                dash.main_view.value = MICROSCOPE_VIEW
+                dash._show_main_view()
             buttons = [page.get_by_role("button", name=n) for n in ("θh +", "θh −")]
             for i in range(args.jogs + 2):  # the first two warm up
                 time.sleep(args.pause_s)
                 if not page.evaluate(ARM_JS):
                     raise SystemExit("jog_latency: no microscope image in the page")
                 box = buttons[i % 2].bounding_box()
+                published, jogs = dash.published, len(jogged_at)
                 page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+                while len(jogged_at) == jogs or dash.published == published:
+                    time.sleep(0.001)
+                redrawn = time.perf_counter()
                 page.wait_for_function("window.__jog.t1 !== null && window.__jog.t0 !== null", timeout=10_000)
-                t = page.evaluate("window.__jog.t1 - window.__jog.t0")
+                t, t0_epoch_ms = page.evaluate("[window.__jog.t1 - window.__jog.t0, "
+                                               "performance.timeOrigin + window.__jog.t0]")
                 if i >= 2:
                     lat_ms.append(float(t))
+                    server_ms.append(1e3 * (redrawn - jogged_at[-1]))
+                    input_ms.append(1e3 * jogged_epoch[-1] - float(t0_epoch_ms))
             browser.close()
     finally:
         dash.close()
@@ -80,7 +103,9 @@ def main() -> int:
     print(f"jog click-to-new-frame latency over {len(lat_ms)} jogs: median {statistics.median(lat_ms):.0f} ms, "
           f"p10 {q[0]:.0f} ms, p90 {q[-1]:.0f} ms (load average {load1:.2f}, "
           f"perception {args.perception}, {os.cpu_count()} CPUs)")
-    print(f"server side, median: {dash.loop.times.summary()}")
+    print(f"of which: pointerdown to the jog done in the server {statistics.median(input_ms):.0f} ms, "
+          f"the redraw after it {statistics.median(server_ms):.0f} ms (medians); "
+          f"{dash.loop.times.summary()}")
     return 0
 
 

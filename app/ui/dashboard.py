@@ -186,6 +186,7 @@ class Dashboard:
         self.loop.times.add("render", 1e3 * (time.perf_counter() - t0))
         if self.main_view.value == MICROSCOPE_VIEW:
             self._show_background()
+        self.server.flush()  # the image on its own, ahead of the scene's updates (a browser shows it sooner)
         with self.server.atomic():
             self.scene3d.show(state, new_episode=new_episode)
             self.status.show(s, rec, len(records), running, stopped, replaying,

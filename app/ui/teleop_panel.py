@@ -9,6 +9,8 @@ tip there (shrunk to the largest jog), so it obeys the same shield and limits.
 
 from __future__ import annotations
 
+import asyncio
+import functools
 import time
 
 import numpy as np
@@ -23,8 +25,6 @@ from app.ui.light_panel import command_between, pose_for_tip
 from app.ui.loop import SessionLoop
 
 JOG_REPEAT_HZ = 4.0  # a held jog button repeats this often
-# A hold event this long after the last one of its button is a new press (not a repeat).
-NEW_PRESS_GAP_S = 2.5 / JOG_REPEAT_HZ
 # Repeats start this long after the press (as a key's autorepeat does): a click, even a slow one
 # on a loaded browser, is one jog.
 REPEAT_DELAY_S = 0.6
@@ -61,8 +61,9 @@ def record_line(rec: StepRecord) -> str:
 class TeleopPanel:
     def __init__(self, server: viser.ViserServer, loop: SessionLoop, guard: Guard) -> None:
         self.loop, self.guard = loop, guard
-        self._last_hold: dict[tuple[int, str], float] = {}
-        self._pressed_at: dict[tuple[int, str], float] = {}
+        # (client, button) → when the press now held began; a button's click event (sent on its
+        # release) ends the press, so the next hold event is a new press.
+        self._pressed_at: dict[tuple[int | None, str], float] = {}
         gui = server.gui
         with gui.add_folder("Needle teleoperation"):
             self.mode = gui.add_dropdown("Mode", MODES, initial_value=loop.shared.mode,
@@ -75,7 +76,8 @@ class TeleopPanel:
             self.buttons = {}
             for label, key, unit in JOGS:
                 b = gui.add_button(label, hint=f"Hold to repeat; key {key}")
-                b.on_hold(guard(lambda e, u=unit, k=label: self._held(e, u, k)), callback_hz=JOG_REPEAT_HZ)
+                b.on_hold(functools.partial(self._held, unit=unit, label=label), callback_hz=JOG_REPEAT_HZ)
+                b.on_click(functools.partial(self._released, label=label))
                 self.buttons[label] = b
                 cmd = server.gui.add_command(f"Jog needle {label}", hotkey=key)  # type: ignore[arg-type]
                 cmd.on_trigger(guard(lambda e, u=unit: self._jog(e, self._sized(u))))
@@ -94,7 +96,7 @@ class TeleopPanel:
             # Text that changes size goes last, so that the buttons above never move under a pointer.
             self.suggestion = gui.add_markdown("")
             self.last = gui.add_markdown("")
-        self.mode.on_update(guard(self._mode, revert=self.sync))
+        self.mode.on_update(guard(self._mode, revert=self._show_mode))
         self.gizmo = server.scene.add_transform_controls(
             "/eye/needle_gizmo", scale=2.0, disable_rotations=True, visible=False,
             position=tuple(loop.session.state.needle_tip_mm))
@@ -105,16 +107,22 @@ class TeleopPanel:
     def _sized(self, unit: NeedleCommand) -> NeedleCommand:
         return scaled_jog(unit, float(self.step_mm.value), float(self.step_deg.value))
 
-    def _held(self, event, unit: NeedleCommand, label: str) -> None:
+    # Hold and release events are told apart in viser's event loop (async callbacks run there in
+    # the order they arrived; its thread pool may reorder); the jog itself then runs in a thread.
+    async def _held(self, event, unit: NeedleCommand, label: str) -> None:
+        """One hold event: the press itself (a new press), or a repeat while it is held."""
         now = time.monotonic()
         key = (event.client_id, label)
-        fresh = now - self._last_hold.get(key, -1e9) > NEW_PRESS_GAP_S
-        self._last_hold[key] = now
+        fresh = key not in self._pressed_at
         if fresh:
             self._pressed_at[key] = now
-        elif now - self._pressed_at.get(key, now) < REPEAT_DELAY_S:
+        elif now - self._pressed_at[key] < REPEAT_DELAY_S:
             return  # the autorepeat delay
-        self._jog(event, self._sized(unit), fresh)
+        jog = self.guard(lambda e: self._jog(e, self._sized(unit), fresh))
+        asyncio.get_running_loop().run_in_executor(None, jog, event)
+
+    async def _released(self, event, label: str) -> None:
+        self._pressed_at.pop((event.client_id, label), None)
 
     def _jog(self, event, cmd: NeedleCommand, fresh: bool = True) -> None:
         rec = self.loop.jog(cmd, fresh)
@@ -147,10 +155,13 @@ class TeleopPanel:
         self._jog(event, within_one_jog(command_between(s.state.needle, wanted)))
 
     # -- display -----------------------------------------------------------------------------
+    def _show_mode(self) -> None:
+        """The mode in use, after a refusal (not on every redraw: that would race a choice being made)."""
+        self.mode.value = self.loop.shared.mode
+
     def sync(self) -> None:
-        """Show the mode, the controller's suggestion and the hand-off; put the gizmo on the tip."""
+        """Show the controller's suggestion and the hand-off; put the gizmo on the tip."""
         shared = self.loop.shared
-        self.mode.value = shared.mode
         self.gizmo.position = tuple(self.loop.session.state.needle_tip_mm)
         if shared.hand_off_record is not None:
             r = shared.hand_off_record

@@ -100,3 +100,35 @@ def test_autorun_pauses_when_the_controller_asks_for_the_light():
     loop.run()
     loop.join(2.0)
     assert not loop.running and len(asked) == 1 and not loop.session.done
+
+
+def test_leaving_auto_pauses_autorun_and_run_is_refused_until_auto_again():
+    loop = make_loop(speed=100.0)
+    loop.run()
+    deadline = time.monotonic() + 5
+    while len(loop.session.history) < 5 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    loop.set_mode("manual")
+    n, pose = len(loop.session.history), loop.session.state.needle
+    assert not loop.running
+    time.sleep(0.1)
+    assert len(loop.session.history) == n and loop.session.state.needle == pose
+    with pytest.raises(UserError, match="mode is manual"):
+        loop.run()
+    with pytest.raises(UserError, match="mode is manual"):
+        loop.step_once()
+    loop.set_mode("auto")
+    assert loop.step_once() is not None and len(loop.session.history) == n + 1
+
+
+def test_after_stop_a_held_jogs_repeats_are_refused_and_a_new_press_jogs():
+    loop = make_loop()
+    loop.set_mode("manual")
+    loop.jog(NeedleCommand(0.0, 0.5, 0.0))
+    loop.stop()
+    n = len(loop.session.history)
+    with pytest.raises(UserError, match="STOP"):
+        loop.jog(NeedleCommand(0.0, 0.5, 0.0), fresh=False)
+    assert len(loop.session.history) == n
+    loop.jog(NeedleCommand(0.0, 0.5, 0.0), fresh=True)
+    assert len(loop.session.history) == n + 1 and not loop.stopped

@@ -156,3 +156,27 @@ def test_the_microscope_main_view_fills_the_viewport_with_overlays(page, dashboa
     page.get_by_label("Main view", exact=True).click()
     page.get_by_role("option", name="3D scene").click()
     wait_for(lambda: dashboard.eye_root.visible, what="the 3D scene back")
+
+
+def test_a_held_jog_button_repeats_until_a_watchers_stop(open_page, page, dashboard, wait_for):
+    loop = dashboard.loop
+    s = loop.session
+    choose_mode(page, dashboard, "manual", wait_for)
+    watcher = open_page()
+    n = len(s.history)
+    box = page.get_by_role("button", name="θh +", exact=True).bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.down()
+    try:
+        wait_for(lambda: len(s.history) >= n + 3, what="a held button to repeat")
+        watcher.get_by_role("button", name="STOP").click()
+        wait_for(lambda: loop.stopped, what="the watcher's STOP")
+        page.wait_for_timeout(600)  # a repeat already on its way may land
+        stopped_at = len(s.history)
+        page.wait_for_timeout(1500)  # 6 repeats' worth, all refused
+        assert len(s.history) == stopped_at
+    finally:
+        page.mouse.up()
+    assert all(r.applied == NeedleCommand(0.0, 1.0, 0.0) for r in s.history[n:])
+    page.get_by_role("button", name="θh +", exact=True).click()  # a new press jogs again
+    wait_for(lambda: len(s.history) == stopped_at + 1, what="a new press after STOP")
