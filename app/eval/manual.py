@@ -155,14 +155,15 @@ def jog_toward(session: Session, tip_mm: np.ndarray, max_dr_mm: float = MAX_JOG_
 
 def scripted_approach(session: Session, send: Callable[[NeedleCommand], StepRecord],
                       start_height_mm: float = 2.0, lowest_height_mm: float = 0.5, fine_mm: float = 0.1,
-                      fine_deg: float = 1.0, max_jogs: int = 200) -> int:
+                      fine_deg: float = 1.0, max_cut: int = 3, max_jogs: int = 200) -> int:
     """A scripted operator's approach by jogs alone (``send`` makes one: a dashboard click or
     :meth:`SharedControl.jog`); returns the number of jogs sent.
 
     The tip goes in large jogs to ``start_height_mm`` straight above the target, then down in
-    ``fine_mm`` jogs (which give the shield frames to read the shadow by) to ``lowest_height_mm``;
-    when the shield shrinks or refuses a jog, the operator settles straight above the target at
-    the height reached, and stops there: the hand-off is the operator's to make."""
+    ``fine_mm`` jogs (which give the shield frames to read the shadow by) to ``lowest_height_mm``.
+    When the shield shrinks or refuses a jog, the operator settles straight above the target at
+    the height reached and tries lower again; after ``max_cut`` such cuts in a row it stops there
+    (the hand-off is the operator's to make)."""
     target = np.asarray(session.state.target_mm, dtype=float)
     sent = 0
 
@@ -180,13 +181,19 @@ def scripted_approach(session: Session, send: Callable[[NeedleCommand], StepReco
                 return False
         return False
 
-    height = start_height_mm
-    reached = go(height, MAX_JOG_R_MM, MAX_JOG_DEG)
-    while reached and height - fine_mm >= lowest_height_mm - 1e-9:
-        reached = go(height - fine_mm, fine_mm, fine_deg)
-        height -= fine_mm
-    if not reached:  # straight above the target at the height the shield allowed
-        go(float(session.state.needle_tip_mm[2] - target[2]) + 0.02, fine_mm, fine_deg)
+    def settle() -> float:
+        """Straight above the target at the height the tip reached; returns that height."""
+        height_mm = float(session.state.needle_tip_mm[2] - target[2]) + 0.02
+        go(height_mm, fine_mm, fine_deg)
+        return height_mm
+
+    height = start_height_mm if go(start_height_mm, MAX_JOG_R_MM, MAX_JOG_DEG) else settle()
+    cut = 0  # descents cut short in a row
+    while height - fine_mm >= lowest_height_mm - 1e-9 and cut < max_cut and sent < max_jogs:
+        if go(height - fine_mm, fine_mm, fine_deg):
+            height, cut = height - fine_mm, 0
+        else:
+            height, cut = settle(), cut + 1
     return sent
 
 
