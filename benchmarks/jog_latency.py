@@ -3,7 +3,7 @@
 Starts a dashboard on a free loopback port, opens it in headless chromium, switches to manual
 mode and clicks the θh + / θh − jog buttons in turn. Each latency runs from the button's
 ``pointerdown`` to the moment the microscope image in the page shows a new, decoded frame, both
-on the page's clock; the 3D scene's update travels in the same websocket batch as that image.
+on the page's clock; the 3D scene's updates are flushed right after that image.
 Prints the median (the issue's target: ≤ 150 ms at load 1) with the load average beside it.
 
     PYTHONPATH=. .venv/bin/python benchmarks/jog_latency.py [--jogs 30] [--perception oracle]
@@ -48,6 +48,8 @@ def main() -> int:
     p.add_argument("--main-view", action="store_true", help="with the microscope image as the main view")
     add_serve_args(p)
     args = p.parse_args()
+    if args.jogs < 2 or not args.pause_s >= 0:
+        p.error(f"--jogs {args.jogs} / --pause-s {args.pause_s:g}: at least 2 jogs and a pause ≥ 0 s")
     args.port = 0  # a free one: the benchmark never takes a dashboard's port
     from playwright.sync_api import sync_playwright
 
