@@ -82,7 +82,7 @@ def jog(session: Session, cmd: NeedleCommand, features: Features | None = None,
     checked = session.shielded(asked)
     if checked.command != cmd and not _same_direction(checked.command, cmd):
         checked = Decision(phase, "safety", NeedleCommand(), checked.numbers,
-                           f"Manual jog refused: {checked.explanation}")
+                           f"Manual jog refused, nothing moved: {checked.explanation}")
     return _applied(session, features, checked)
 
 

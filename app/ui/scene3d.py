@@ -14,6 +14,7 @@ import viser
 from app.geometry.shadow import ray_sphere_far, shaft_shadow_outline
 from app.sim.observe import lit, needle_shadow_tip_mm, target_shadow_mm
 from app.sim.state import SimState
+from app.sim.step import clearance_mm
 
 TRAIL_MAX_POINTS = 2000  # enough for a whole approach; older points drop off
 CONE_SEGMENTS = 32
@@ -114,6 +115,8 @@ class Scene3D:
         n["target_shadow"] = s.add_icosphere("/eye/target_shadow", radius=0.2, color=COLORS["shadow"], **NO_SHADOW)
         n["needle_shadow_tip"] = s.add_icosphere("/eye/needle_shadow_tip", radius=0.15,
                                                  color=COLORS["shadow"], **NO_SHADOW)
+        # The needle's clearance to the retina, live, beside its tip (what the retina shield keeps).
+        n["clearance"] = s.add_label("/eye/clearance", "", anchor="bottom-left", font_screen_scale=0.9)
         self._config = cfg
 
     # -- moving parts -------------------------------------------------------------------------
@@ -147,6 +150,9 @@ class Scene3D:
                 "/eye/light_cone", verts, faces, color=COLORS["cone"], opacity=0.25, side="double",
                 **NO_SHADOW)
         n["light_tip"].position = tuple(light)
+        n["clearance"].position = tuple(tip)
+        clear = clearance_mm(state.needle, sc.needle_rcm_xyz, sc.needle_radius_mm, sc.eye_radius_mm)
+        n["clearance"].text = f"clearance {clear:.3f} mm"
         n["target"].position = tuple(state.target_mm)
         n["target"].radius = max(state.config.target.radius_mm, 0.3)  # visible at overview zoom
         ts = target_shadow_mm(state)
@@ -178,6 +184,11 @@ class Scene3D:
     def light_tip_position(self) -> np.ndarray:
         """Where the light tip is drawn now (what a browser sees), ``(3,)`` mm."""
         return np.asarray(self._nodes["light_tip"].position, dtype=float)
+
+    @property
+    def clearance_label(self) -> str:
+        """The clearance shown beside the needle tip now."""
+        return str(self._nodes["clearance"].text)
 
     @property
     def target_position(self) -> np.ndarray:

@@ -85,9 +85,11 @@ def test_a_jog_toward_the_retina_from_0_1_mm_is_refused(page, dashboard, wait_fo
     n = len(s.history)
     page.get_by_role("button", name="Insert +Δr", exact=True).click()
     page.get_by_text("Jog refused").first.wait_for()
-    page.get_by_text("Manual jog refused: Retina shield").first.wait_for()
+    page.get_by_text("Manual jog refused, nothing moved: Retina shield").first.wait_for()
     assert len(s.history) == n + 1 and s.history[-1].applied.is_zero()
     assert s.state.needle == pose and not s.state.contact
+    label = f"clearance {s.history[-1].clearance_mm:.3f} mm"  # beside the tip in 3D
+    wait_for(lambda: dashboard.scene3d.clearance_label == label, what="the 3D clearance label")
 
 
 def test_auto_manual_auto_mid_approach_still_lands(page, dashboard, wait_for):
