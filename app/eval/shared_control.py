@@ -57,13 +57,14 @@ class SharedControl:
         self.suggestion: Decision | None = None
         self.hand_off_record: dict | None = None
         self._frame: tuple[SimState, Features] | None = None  # the frame the suggestion was made on
+        self._unanswered = False  # the controller's last decision is a suggestion it was told nothing of
 
     def reset(self) -> None:
         """A new episode: the log and the suggestion start afresh; the mode stays."""
         self.events = []
         self.suggestion = None
         self.hand_off_record = None
-        self._frame = None
+        self._frame, self._unanswered = None, False  # the session reset its controller
         if self.mode != AUTO:
             self._suggest()
 
@@ -81,19 +82,25 @@ class SharedControl:
         previous, self.mode = self.mode, mode
         self._log("mode", mode=mode, previous=previous)
         if mode == AUTO:
-            # The controller's last decision was a suggestion nobody applied: nothing was sent.
-            if self.suggestion is not None:
-                tell_sent_instead(self.session.controller, NeedleCommand())
+            self._answer(NeedleCommand())  # the suggestion nobody applied: nothing was sent
             self.suggestion, self._frame = None, None
         elif self.session.outcome in manual.STILL_OPEN:
             self._suggest()
 
+    def _answer(self, sent: NeedleCommand) -> None:
+        """Tell the controller what was sent in place of its last decision, if it was a suggestion."""
+        if self._unanswered:
+            tell_sent_instead(self.session.controller, sent)
+            self._unanswered = False
+
     def _suggest(self) -> None:
         """The controller's next decision on a fresh frame, as the shield would let it be sent."""
         s = self.session
+        self._answer(NeedleCommand())  # a suggestion left for a newer one: nothing was sent
         features = manual.fresh_frame(s)
         self._frame = (s.state, features)
         self.suggestion = s.shielded(s.controller.decide(features))
+        self._unanswered = True
 
     def _frame_now(self) -> Features | None:
         """The suggestion's frame while the needle has not moved since (the shield has seen it)."""
@@ -115,7 +122,7 @@ class SharedControl:
         if self.mode == ASSIST:
             cmd = assisted(cmd, self.suggestion.command if self.suggestion else None)
         rec = manual.jog(self.session, cmd, features, phase=self.mode)
-        tell_sent_instead(self.session.controller, rec.applied)
+        self._answer(rec.applied)
         self.refresh()
         return rec
 
@@ -137,22 +144,25 @@ class SharedControl:
         record = manual.hand_off(self.session)
         self.hand_off_record = record
         self._log("hand_off", **record)
+        self._answer(NeedleCommand())
         self.suggestion, self._frame = None, None
         return record
 
     def _told(self, rec: StepRecord) -> None:
         """After an operator motion outside a jog: tell the controller, refresh the suggestion."""
-        if self.suggestion is not None:
-            tell_sent_instead(self.session.controller, rec.applied)
+        self._answer(rec.applied)
         self.suggestion, self._frame = None, None
         self.refresh()
 
-    def refresh(self) -> None:
-        """A new suggestion for the needle's pose now (manual and assist modes; also after the
-        controller or the perception was switched)."""
+    def refresh(self, controller_reset: bool = False) -> None:
+        """A new suggestion for the scene now (manual and assist modes), e.g. after the light moved;
+        ``controller_reset``: the controller is new or was reset (its last decision is gone)."""
+        if controller_reset:
+            self._unanswered = False
         if self.mode != AUTO and self.session.outcome in manual.STILL_OPEN:
             self._suggest()
         else:
+            self._answer(NeedleCommand())
             self.suggestion, self._frame = None, None
 
 

@@ -189,19 +189,21 @@ class SessionLoop:
     def move_light(self, cmd: LightCommand) -> StepResult:
         with self.lock:
             result = self.session.move_light(cmd)
+            self.shared.refresh()  # manual and assist: the suggestion for the new shadows
         self._notify("light")
         return result
 
     def set_target(self, target: TargetConfig) -> None:
         with self.lock:
             self.session.set_target(target)
+            self.shared.refresh(controller_reset=True)
         self._notify("target")
 
     def set_controller(self, name: str) -> None:
         with self.lock:
             self.session.set_controller(name)
             self.times.instrument(self.session)
-            self.shared.refresh()
+            self.shared.refresh(controller_reset=True)
         self._notify("controller")
 
     def set_perception(self, name: str) -> None:
