@@ -18,7 +18,7 @@ from app.ui.controls import SessionControls
 from app.ui.episode_panel import EpisodePanel
 from app.ui.light_panel import LightPanel
 from app.ui.loop import SessionLoop
-from app.ui.microscope import MicroscopePanel, compose, fit_aspect, hud_lines
+from app.ui.microscope import MANUAL_PHASES, MicroscopePanel, compose, fit_aspect, hud_lines
 from app.ui.overlays import draw_hud
 from app.ui.scene3d import Scene3D
 from app.ui.status import PlotsPanel, StatusPanel
@@ -124,6 +124,15 @@ class Dashboard:
         frame = compose(record.state, record.features, self.microscope.toggles, self.loop.session.controller_config)
         return draw_hud(frame, hud_lines(record.decision.phase, record.features, record.clearance_mm))
 
+    @staticmethod
+    def _mode_line(mode: str, replayed: StepRecord | None) -> str:
+        """The mode now, or in a replay the mode the shown step came from (a jog's phase names it)."""
+        if replayed is None:
+            return f"Mode: {mode}"
+        phase = replayed.decision.phase
+        shown = "manual (abort)" if phase == "abort" else phase if phase in MANUAL_PHASES else "auto"
+        return f"Mode: {shown} (recorded)"
+
     def _show_main_view(self) -> None:
         surgeon = self.main_view.value == MICROSCOPE_VIEW
         self.eye_root.visible = not surgeon
@@ -190,7 +199,7 @@ class Dashboard:
         with self.server.atomic():
             self.scene3d.show(state, new_episode=new_episode)
             self.status.show(s, rec, len(records), running, stopped, replaying,
-                             extra=[f"Mode: {mode}", self.loop.times.summary()])
+                             extra=[self._mode_line(mode, rec if replaying else None), self.loop.times.summary()])
         self.plots.show(s, records)  # outside atomic(): a uPlot scale change inside it froze the chart
         if not replaying:
             self.light.sync()

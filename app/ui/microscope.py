@@ -14,6 +14,7 @@ from app.ui.overlays import OverlayToggles, draw_hud, draw_overlays, gap_px
 
 Seen = tuple[np.ndarray, dict[str, np.ndarray]]
 DISPLAY_PX = 640  # sent to browsers as JPEG; full resolution stays for the video export
+MANUAL_PHASES = ("manual", "assist", "abort")  # the phases of the operator's motions
 OVERLAY_LABELS = {
     "masks": "Segmentation masks",
     "lines": "Needle / shadow lines",
@@ -44,7 +45,7 @@ def hud_lines(phase: str | None, features: Features | None, clearance_mm: float)
     """What the surgeon reads on the image: who drives (the step's phase), the tip-shadow gap and
     the clearance. Plain ASCII: cv2's font has no Greek or arrows."""
     gap = gap_px(features)
-    driver = "MANUAL" if phase in ("manual", "assist", "abort") else "AUTO"
+    driver = "MANUAL" if phase in MANUAL_PHASES else "AUTO"
     return [f"{driver}  {phase or 'ready'}",
             f"tip-shadow gap {'-' if gap is None else f'{gap:.0f} px'}   clearance {clearance_mm:.3f} mm"]
 
