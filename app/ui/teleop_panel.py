@@ -28,6 +28,7 @@ JOG_REPEAT_HZ = 4.0  # a held jog button repeats this often
 # Repeats start this long after the press (as a key's autorepeat does): a click, even a slow one
 # on a loaded browser, is one jog.
 REPEAT_DELAY_S = 0.6
+RELEASE_REORDER_S = 0.3  # how late a release may be handled after the next press began
 DEFAULT_STEP_MM, DEFAULT_STEP_DEG = 0.2, 1.0
 # (label, key, the unit command: which joint and which way; its size is the step size)
 JOGS = (
@@ -64,6 +65,9 @@ class TeleopPanel:
         # (client, button) → when the press now held began; a button's click event (sent on its
         # release) ends the press, so the next hold event is a new press.
         self._pressed_at: dict[tuple[int | None, str], float] = {}
+        # Presses held through a STOP whose refusal was already told: their further repeats are
+        # dropped silently (one notification per press, not four a second over the controls).
+        self._told_stopped: set[tuple[int | None, str]] = set()
         gui = server.gui
         with gui.add_folder("Needle teleoperation"):
             self.mode = gui.add_dropdown("Mode", MODES, initial_value=loop.shared.mode,
@@ -116,13 +120,25 @@ class TeleopPanel:
         fresh = key not in self._pressed_at
         if fresh:
             self._pressed_at[key] = now
+            self._told_stopped.discard(key)
         elif now - self._pressed_at[key] < REPEAT_DELAY_S:
             return  # the autorepeat delay
+        elif self.loop.stopped:
+            # viser may handle a release (a click message) after the next press's first hold
+            # message: give it that long before taking this for a repeat through the STOP.
+            await asyncio.sleep(RELEASE_REORDER_S)
+            if key not in self._pressed_at:  # released meanwhile: this was a new press
+                self._pressed_at[key], fresh = now, True
+            elif key in self._told_stopped:
+                return
+            else:
+                self._told_stopped.add(key)
         jog = self.guard(lambda e: self._jog(e, self._sized(unit), fresh))
         asyncio.get_running_loop().run_in_executor(None, jog, event)
 
     async def _released(self, event, label: str) -> None:
         self._pressed_at.pop((event.client_id, label), None)
+        self._told_stopped.discard((event.client_id, label))
 
     def _jog(self, event, cmd: NeedleCommand, fresh: bool = True) -> None:
         rec = self.loop.jog(cmd, fresh)

@@ -181,4 +181,6 @@ def test_a_held_jog_button_repeats_until_a_watchers_stop(open_page, page, dashbo
         page.mouse.up()
     assert all(r.applied == NeedleCommand(0.0, 1.0, 0.0) for r in s.history[n:])
     page.get_by_role("button", name="θh +", exact=True).click()  # a new press jogs again
-    wait_for(lambda: len(s.history) == stopped_at + 1, what="a new press after STOP")
+    wait_for(lambda: len(s.history) > stopped_at, what="a new press after STOP")
+    page.wait_for_timeout(300)
+    assert len(s.history) == stopped_at + 1, [(r.decision.phase, r.applied) for r in s.history[stopped_at:]]
