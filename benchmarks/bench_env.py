@@ -1,6 +1,6 @@
 """Time N random-action environment steps (rendered) against N session steps, same perception.
 
-    PYTHONPATH=. python scripts/bench_env.py --perception classical --steps 1000
+    PYTHONPATH=. python benchmarks/bench_env.py --perception classical --steps 1000
 
 The environment renders every frame (its observation; ``render()`` returns the same frame) and its
 perception reads that frame; the session's image perception renders its own. Episodes that end are
