@@ -13,6 +13,7 @@ import numpy as np
 from app.eval.bench import EpisodeTask, run_episodes
 from app.eval.cluster import Cluster
 from app.eval.faults import FaultConfig, parse_faults
+from app.eval.report import error_stats
 from app.eval.run_dir import RunDir
 
 DEFAULT_LEVELS: dict[str, tuple[float, ...]] = {
@@ -61,15 +62,16 @@ def sweep_row(label: str, records: list[dict]) -> dict:
 
 
 def handoff_quality(records: list[dict]) -> dict:
-    """Where the landed episodes handed off: xy error p95, a floating target's mean |depth error|,
-    and a retinal target's median clearance at the hand-off (mm; NaN with none of the kind)."""
+    """Where the landed episodes handed off: xy error p95, a floating target's mean |depth error|
+    (as :func:`~app.eval.report.summarize` has them), and a retinal target's median clearance at the
+    hand-off (mm; NaN with none of the kind)."""
     landed = [r for r in records if r["outcome"] == "landed"]
-    xy = [r["xy_error_mm"] for r in landed]
-    floating = [abs(r["depth_error_mm"]) for r in landed if r["target_type"] == "floating"]
+    xy = error_stats([r["xy_error_mm"] for r in landed])
+    floating = error_stats([r["depth_error_mm"] for r in landed if r["target_type"] == "floating"])
     retinal = [r["final_clearance_mm"] for r in landed if r["target_type"] == "retinal"]
     return {
-        "xy_p95_mm": float(np.percentile(xy, 95)) if xy else math.nan,
-        "floating_dz_mean_mm": float(np.mean(floating)) if floating else math.nan,
+        "xy_p95_mm": xy.get("p95_abs", math.nan),
+        "floating_dz_mean_mm": floating.get("mean_abs", math.nan),
         "retinal_clearance_p50_mm": float(np.median(retinal)) if retinal else math.nan,
     }
 

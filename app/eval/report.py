@@ -13,7 +13,8 @@ PAPER_OUTCOMES = {"landed": 1922, "failed": 1, "stuck": 3}
 PAPER_N = 1926
 
 
-def _stats(values: list[float]) -> dict[str, float]:
+def error_stats(values: list[float]) -> dict[str, float]:
+    """n, mean, mean |x|, std, p95 of |x|, min and max of a list of errors ({"n": 0} when empty)."""
     a = np.asarray(values, dtype=float)
     if a.size == 0:
         return {"n": 0}
@@ -45,11 +46,11 @@ def summarize(records: list[dict], wall_s: float) -> dict:
     for kind in ("floating", "retinal"):
         rs = [r for r in landed if r["target_type"] == kind]
         per_type[kind] = {
-            "depth_to_target_mm": _stats([r["depth_error_mm"] for r in rs]),
-            "depth_to_retina_mm": _stats([r["depth_to_retina_mm"] for r in rs]),
-            "final_clearance_mm": _stats([r["final_clearance_mm"] for r in rs]),
-            "xy_error_mm": _stats([r["xy_error_mm"] for r in rs]),
-            "shadow_xy_error_mm": _stats([r["shadow_xy_error_mm"] for r in rs]),
+            "depth_to_target_mm": error_stats([r["depth_error_mm"] for r in rs]),
+            "depth_to_retina_mm": error_stats([r["depth_to_retina_mm"] for r in rs]),
+            "final_clearance_mm": error_stats([r["final_clearance_mm"] for r in rs]),
+            "xy_error_mm": error_stats([r["xy_error_mm"] for r in rs]),
+            "shadow_xy_error_mm": error_stats([r["shadow_xy_error_mm"] for r in rs]),
         }
     steps = np.array([r["steps"] for r in records])
     contacts = sum(bool(r["contact"]) for r in records)
@@ -62,7 +63,7 @@ def summarize(records: list[dict], wall_s: float) -> dict:
         "contact_rate_upper_95": rate_upper_bound(contacts, len(records)),
         "min_clearance_mm": float(min(r["min_clearance_mm"] for r in records)),
         "per_type": per_type,
-        "xy_error_mm": _stats([r["xy_error_mm"] for r in landed]),
+        "xy_error_mm": error_stats([r["xy_error_mm"] for r in landed]),
         "steps": {"mean": float(steps.mean()), "median": float(np.median(steps)),
                   "p95": float(np.percentile(steps, 95)),
                   "median_landed": float(np.median([r["steps"] for r in landed])) if landed else None},
