@@ -26,7 +26,7 @@ from dataclasses import replace
 
 from app.control.base import STOP, STUCK, Decision
 from app.control.config import ControllerConfig
-from app.control.gap import read_gap
+from app.control.gap import GapReading, read_gap
 from app.control.guard import gain_bound, gain_measurable, height_low_mm
 from app.control.measure import Measures, measure
 from app.control.overlap import OVERLAP_WHY, esp_ill_conditioned, overlap_case
@@ -114,14 +114,15 @@ class EyeLSPlusController(PlusEstimates, PaperController):
         if self._held:
             self._held[-1] = True
 
-    def _safe_limit_landing(self, f: Features, sigma_px: float, blocked_why: str | None, rules: str) -> Decision | None:
+    def _safe_limit_landing(self, f: Features, reading: GapReading | None, sigma_px: float, blocked_why: str | None,
+                            rules: str) -> Decision | None:
         """The hand-off of an approach in a noisy image once no safe descent is left: the tip on the
         target (the paper's window σ_app) and the clearance known from this frame (the retina
         guard's conservative reading) down to ``SAFE_LIMIT_MM``, the shield changing
         ``HELD_TO_LAND`` of the recent commands, or ``blocked_why`` (eyels+'s own bound stopping the
         descent). Nearer would take a better gain than a noisy image gives in the steps there are;
-        iOCT takes the rest. ``rules`` names the rules that brought the tip here (for the reason)."""
-        reading = read_gap(f)
+        iOCT takes the rest. ``reading``: this frame's gap (:func:`read_gap`); ``rules`` names the
+        rules that brought the tip here (for the reason)."""
         if reading is None or not f.needle_visible:
             return None
         c = self.config
@@ -168,7 +169,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
                 reading = read_gap(f)  # eyels+'s estimates are not fed on this path
                 seen = reading is not None and f.needle_visible
                 sigma_px = self.tip_h.noise.update(reading) if seen else self.tip_h.sigma_px
-                d = self._safe_limit_landing(f, sigma_px, None, "the paper's rules")
+                d = self._safe_limit_landing(f, reading, sigma_px, None, "the paper's rules")
             if d is not None:
                 return d
             d = PaperController.decide(self, f)
@@ -271,7 +272,7 @@ class EyeLSPlusController(PlusEstimates, PaperController):
             landing = self.plus_landing(f, m, h)
             if landing is None and not retinal and self._noisy():
                 landing = self._safe_limit_landing(
-                    f, self.tip_h.sigma_px, "its own bound on the tip height is at its floor" if unsafe else None,
+                    f, read_gap(f), self.tip_h.sigma_px, "its own bound on the tip height is at its floor" if unsafe else None,
                     "its own rules")
             if landing is not None:
                 return landing
