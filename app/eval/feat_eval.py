@@ -35,6 +35,27 @@ def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
     return np.count_nonzero(a & b) / max(np.count_nonzero(a | b), 1)
 
 
+IOU_THRESHOLDS = np.round(np.arange(0.50, 0.951, 0.05), 2)  # COCO's, as Ultralytics' validator uses
+
+
+def mask_ap(scored: list[tuple[float, float]], n_truth: int, iou_threshold: float) -> float:
+    """Average precision of class masks, one per frame: ``scored`` holds (confidence, IoU with the
+    frame's truth, 0 where it has none) of every frame with a predicted mask; ``n_truth`` frames have
+    one in truth. A prediction is right when its IoU reaches ``iou_threshold``; the area under the
+    precision envelope is taken at 101 recall points (as Ultralytics and COCO do). NaN: no truth."""
+    if n_truth == 0:
+        return float("nan")
+    order = sorted(scored, key=lambda ci: -ci[0])
+    hit = np.array([iou >= iou_threshold for _, iou in order], dtype=float)
+    tp = np.cumsum(hit)
+    recall = tp / n_truth
+    precision = tp / np.arange(1, len(hit) + 1) if len(hit) else np.zeros(0)
+    envelope = np.maximum.accumulate(precision[::-1])[::-1] if len(hit) else np.zeros(0)
+    at = np.linspace(0.0, 1.0, 101)
+    idx = np.searchsorted(recall, at, side="left")  # the first rank reaching each recall point
+    return float(np.mean([envelope[i] if i < len(envelope) else 0.0 for i in idx]))
+
+
 def _q(a: list[float], p: float) -> float:
     return float(np.percentile(a, p)) if a else float("nan")
 
@@ -71,6 +92,10 @@ class FeatureEvaluator:
         self.cfg = cfg or ExtractConfig()  # the closed loop's settings unless told otherwise
         self.stats = {"needle": StreamStats(), "needle_shadow": StreamStats()}
         self.mask_ious: dict[str, list[float]] = {"needle": [], "needle_shadow": []}
+        # Per class, the segmenter's final masks (after its redraw and any fine pass) scored at full
+        # resolution: (confidence, IoU) of each frame with a predicted mask, and the frames with one in truth.
+        self.scored: dict[str, list[tuple[float, float]]] = {"needle": [], "needle_shadow": []}
+        self.truth_frames: dict[str, int] = {"needle": 0, "needle_shadow": 0}
         self.gap_excess_px: list[float] = []  # measured − true tip–shadow gap, true gap ≤ NEAR_GAP_PX
         self.hidden_gap_excess_px: list[float] = []  # ... with the shadow tip under the needle
         # Features.needle_shadow_maybe_hidden over the same frames, shadow tip in view / hidden
@@ -84,9 +109,13 @@ class FeatureEvaluator:
         light = smp.frame.keypoints["light_tip"]  # marked by the operator: the fine pass may use it
         seg = self.segmenter.segment(smp.frame.image, smp.frame.masks, Focus(light.px if light.visible else None))
         for name, ious in self.mask_ious.items():
-            truth_mask = smp.frame.masks[name]
+            truth_mask, mask = smp.frame.masks[name], seg.masks[name]
+            iou = mask_iou(truth_mask, mask)
             if truth_mask.any():
-                ious.append(mask_iou(truth_mask, seg.masks[name]))
+                ious.append(iou)
+                self.truth_frames[name] += 1
+            if mask.any():
+                self.scored[name].append((float(seg.confidence.get(name, 0.0)), iou))
         kps = smp.frame.keypoints
         f = features_from_segmentation(seg, kps, smp.state.target_type, cfg=self.cfg, image=smp.frame.image,
                                        gap_excess_px=self.segmenter.gap_excess_px)
@@ -146,6 +175,14 @@ class FeatureEvaluator:
         read_mm = float(np.dot(crossing_px - f.needle_tip_px, f.needle_line.direction)) / px_per_mm
         self.axis_meet_err_mm.append(read_mm - left_mm)
 
+    def mask_map(self) -> dict[str, dict[str, float]]:
+        """``{class: {"mAP50", "mAP50-95"}}`` of the final masks at full resolution (:func:`mask_ap`)."""
+        out = {}
+        for name, scored in self.scored.items():
+            aps = [mask_ap(scored, self.truth_frames[name], t) for t in IOU_THRESHOLDS]
+            out[name] = {"mAP50": aps[0], "mAP50-95": float(np.mean(aps))}
+        return out
+
     @staticmethod
     def gap_summary(a: list[float]) -> dict[str, float]:
         return {"n": float(len(a)), "median_px": _q(a, 50), "p95_px": _q(a, 95), "p99_px": _q(a, 99),
@@ -171,6 +208,9 @@ class FeatureEvaluator:
             rows.append(f"gap excess, shadow tip {what} (measured − true, true gap ≤ {NEAR_GAP_PX:.0f} px): "
                         f"n {int(g['n'])}, median {g['median_px']:.2f}, p95 {g['p95_px']:.2f}, "
                         f"p99 {g['p99_px']:.2f}, max {g['max_px']:.2f} px; flagged 'may be under the needle' {share}{far}")
+        maps = self.mask_map()
+        rows.append("final masks at full resolution (one per class and frame, as the controller gets them): mask "
+                    + "; ".join(f"{n} mAP50 {m['mAP50']:.3f}, mAP50-95 {m['mAP50-95']:.3f}" for n, m in maps.items()))
         e = self.axis_meet_err_mm
         if e:
             rows.append(f"insertion left to the retina from the lines' crossing (read − true, |sin| ≥ {MIN_CROSSING_SIN:g}): "
