@@ -95,8 +95,11 @@ class Scene3D:
     def _build(self, state: SimState) -> None:
         sc, cfg, s = state.scene, state.config, self.scene
         R = sc.eye_radius_mm
+        # Only the globe's inner wall (its back faces): the fundus the needle approaches, seen through
+        # the near side as through the cornea. Drawing the near side too doubled the browser's fill per
+        # frame, the larger part of a jog's redraw in a software-rendered browser (docs/teleop.md).
         s.add_icosphere("/eye/globe", radius=R, color=COLORS["globe"], subdivisions=4,
-                        opacity=0.18, side="double", **NO_SHADOW)
+                        opacity=0.18, side="back", **NO_SHADOW)
         s.add_line_segments("/eye/limbus", circle_segments(sc.limbus_radius_mm, sc.limbus_z_mm),
                             COLORS["limbus"], thickness=3.0, thickness_units="screen")
         s.add_line_segments("/eye/equator", circle_segments(R, 0.0), (150, 150, 150),
