@@ -1,9 +1,11 @@
 """Click-to-new-frame latency of a needle jog in the dashboard, in a real browser (chromium).
 
 Starts a dashboard on a free loopback port, opens it in headless chromium, switches to manual
-mode and clicks the θh + / θh − jog buttons in turn. Each latency runs from the button's
-``pointerdown`` to the moment the microscope image in the page shows a new, decoded frame, both
-on the page's clock; the 3D scene's updates are flushed right after that image.
+mode and clicks the θh + / θh − jog buttons in turn. Each jog is timed from the button's
+``pointerdown`` to the moment the microscope image in the page shows a new, decoded frame, and to
+the moment the browser's GPU process has drawn the first 3D frame begun after that image (the
+scene's updates are flushed right after it), all on the page's clock; the later of the two is when
+the jog has reached both views.
 Prints the median (the issue's target: ≤ 150 ms at load 1) with the load average beside it.
 
     PYTHONPATH=. .venv/bin/python benchmarks/jog_latency.py [--jogs 30] [--perception oracle]
@@ -24,15 +26,41 @@ from app.ui.server import add_serve_args, start_dashboard
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+# Before the page loads: when armed (``__frame.after`` set by ARM_JS), the first WebGL frame begun
+# after the new image gets a fence once the task that drew it ends; t2 is when the GPU process has
+# finished it (polled, so that nothing here waits on the GPU): the 3D view showing the jog.
+FRAME_JS = """(() => {
+  const F = window.__frame = {after: false, started: false, t2: null};
+  const clear = WebGL2RenderingContext.prototype.clear;
+  WebGL2RenderingContext.prototype.clear = function (...a) {
+    if (F.after && !F.started) {
+      F.started = true;
+      const gl = this;
+      setTimeout(() => {
+        const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+        gl.flush();
+        const poll = () => {
+          if (gl.getSyncParameter(sync, gl.SYNC_STATUS) === gl.SIGNALED) {
+            F.t2 = performance.now(); gl.deleteSync(sync);
+          } else { setTimeout(poll, 1); }
+        };
+        poll();
+      }, 0);
+    }
+    return clear.apply(this, a);
+  };
+})()"""
 # Arms a one-shot measurement: t0 at the next pointerdown, t1 once the 640-px microscope <img>
-# has a new src and has decoded it.
+# has a new src and has decoded it; and the 3D frame after it (FRAME_JS).
 ARM_JS = """() => {
   const img = [...document.querySelectorAll('img')].find(e => e.naturalWidth === 640);
   window.__jog = {t0: null, t1: null};
+  Object.assign(window.__frame, {after: false, started: false, t2: null});
   document.addEventListener('pointerdown', () => { window.__jog.t0 = performance.now(); },
                             {once: true, capture: true});
   const obs = new MutationObserver(() => {
     obs.disconnect();
+    window.__frame.after = true;
     const im = [...document.querySelectorAll('img')].find(e => e.src === img.src) || img;
     im.decode().catch(() => {}).then(() => { window.__jog.t1 = performance.now(); });
   });
@@ -55,6 +83,7 @@ def main() -> int:
 
     server, dash = start_dashboard(args)
     lat_ms: list[float] = []
+    scene_ms: list[float] = []  # pointerdown to the first 3D frame after the new image, drawn by the GPU process
     server_ms: list[float] = []  # the jog's end to the end of the redraw that shows it (this process)
     jogged_at: list[float] = []
     jogged_epoch: list[float] = []
@@ -70,6 +99,7 @@ def main() -> int:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
             page = browser.new_page(viewport={"width": 1400, "height": 900})
+            page.add_init_script(FRAME_JS)
             page.goto(f"http://127.0.0.1:{server.get_port()}")
             page.get_by_role("button", name="Step").wait_for(timeout=90_000)
             page.wait_for_function("[...document.querySelectorAll('img')].some(e => e.naturalWidth === 640)",
@@ -89,11 +119,13 @@ def main() -> int:
                 while len(jogged_at) == jogs or dash.published == published:
                     time.sleep(0.001)
                 redrawn = time.perf_counter()
-                page.wait_for_function("window.__jog.t1 !== null && window.__jog.t0 !== null", timeout=10_000)
-                t, t0_epoch_ms = page.evaluate("[window.__jog.t1 - window.__jog.t0, "
-                                               "performance.timeOrigin + window.__jog.t0]")
+                page.wait_for_function("window.__jog.t1 !== null && window.__jog.t0 !== null "
+                                       "&& window.__frame.t2 !== null", timeout=10_000)
+                t, t3d, t0_epoch_ms = page.evaluate("[window.__jog.t1 - window.__jog.t0, window.__frame.t2 - "
+                                                    "window.__jog.t0, performance.timeOrigin + window.__jog.t0]")
                 if i >= 2:
                     lat_ms.append(float(t))
+                    scene_ms.append(float(t3d))
                     server_ms.append(1e3 * (redrawn - jogged_at[-1]))
                     input_ms.append(1e3 * jogged_epoch[-1] - float(t0_epoch_ms))
             browser.close()
@@ -105,6 +137,10 @@ def main() -> int:
     print(f"jog click-to-new-frame latency over {len(lat_ms)} jogs: median {statistics.median(lat_ms):.0f} ms, "
           f"p10 {q[0]:.0f} ms, p90 {q[-1]:.0f} ms (load average {load1:.2f}, "
           f"perception {args.perception}, {os.cpu_count()} CPUs)")
+    both = [max(a, b) for a, b in zip(lat_ms, scene_ms, strict=True)]
+    q3 = statistics.quantiles(scene_ms, n=10)
+    print(f"to the 3D view's next frame drawn: median {statistics.median(scene_ms):.0f} ms, p10 {q3[0]:.0f} ms, "
+          f"p90 {q3[-1]:.0f} ms; to both (the later of the two, per jog): median {statistics.median(both):.0f} ms")
     print(f"of which: pointerdown to the jog done in the server {statistics.median(input_ms):.0f} ms, "
           f"the redraw after it {statistics.median(server_ms):.0f} ms (medians); "
           f"{dash.loop.times.summary()}")
