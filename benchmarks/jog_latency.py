@@ -3,8 +3,8 @@
 Starts a dashboard on a free loopback port, opens it in headless chromium, switches to manual
 mode and clicks the θh + / θh − jog buttons in turn. Each jog is timed from the button's
 ``pointerdown`` to the moment the microscope image in the page shows a new, decoded frame, and to
-the moment the browser's GPU process has drawn the first 3D frame begun after that image (the
-scene's updates are flushed right after it), all on the page's clock; the later of the two is when
+the moment the browser's GPU process has drawn the first 3D frame begun once the scene's updates
+were in the page (they are flushed right after the image), all on the page's clock; the later of the two is when
 the jog has reached both views.
 Prints the median (the issue's target: ≤ 150 ms at load 1) with the load average beside it.
 
@@ -26,22 +26,31 @@ from app.ui.server import add_serve_args, start_dashboard
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-# Before the page loads: when armed (``__frame.after`` set by ARM_JS), the first WebGL frame begun
-# after the new image gets a fence once the task that drew it ends; t2 is when the GPU process has
-# finished it (polled, so that nothing here waits on the GPU): the 3D view showing the jog.
+# Before the page loads: the page-clock times of every message from viser's websocket worker
+# (``msgs``) and, for every WebGL frame, when it began and when the GPU process had finished it
+# (``frames``: a fence inserted once the task that drew it ends, polled, so nothing here waits on it).
 FRAME_JS = """(() => {
-  const F = window.__frame = {after: false, started: false, t2: null};
+  const F = window.__frame = {msgs: [], frames: []};
+  const W = window.Worker;
+  window.Worker = function (...a) {
+    const w = new W(...a);
+    w.addEventListener('message', () => F.msgs.push(performance.now()));
+    return w;
+  };
+  window.Worker.prototype = W.prototype;
+  let drawing = null;
   const clear = WebGL2RenderingContext.prototype.clear;
   WebGL2RenderingContext.prototype.clear = function (...a) {
-    if (F.after && !F.started) {
-      F.started = true;
-      const gl = this;
+    if (drawing === null) {
+      const gl = this, frame = drawing = {begun: performance.now(), done: null};
+      F.frames.push(frame);
       setTimeout(() => {
+        drawing = null;
         const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
         gl.flush();
         const poll = () => {
           if (gl.getSyncParameter(sync, gl.SYNC_STATUS) === gl.SIGNALED) {
-            F.t2 = performance.now(); gl.deleteSync(sync);
+            frame.done = performance.now(); gl.deleteSync(sync);
           } else { setTimeout(poll, 1); }
         };
         poll();
@@ -50,17 +59,24 @@ FRAME_JS = """(() => {
     return clear.apply(this, a);
   };
 })()"""
+# The 3D frame that shows a jog: the first begun after the first worker message that arrived after
+# the server's last flush of the redraw (epoch ms), i.e. after the scene's updates were in the page.
+SCENE_JS = """(flushedEpochMs) => {
+  const F = window.__frame, at = flushedEpochMs - performance.timeOrigin;
+  const msg = F.msgs.find(t => t >= at);
+  if (msg === undefined) return null;
+  const frame = F.frames.find(f => f.begun >= msg);
+  return frame && frame.done !== null ? frame.done : null;
+}"""
 # Arms a one-shot measurement: t0 at the next pointerdown, t1 once the 640-px microscope <img>
-# has a new src and has decoded it; and the 3D frame after it (FRAME_JS).
+# has a new src and has decoded it.
 ARM_JS = """() => {
   const img = [...document.querySelectorAll('img')].find(e => e.naturalWidth === 640);
   window.__jog = {t0: null, t1: null};
-  Object.assign(window.__frame, {after: false, started: false, t2: null});
   document.addEventListener('pointerdown', () => { window.__jog.t0 = performance.now(); },
                             {once: true, capture: true});
   const obs = new MutationObserver(() => {
     obs.disconnect();
-    window.__frame.after = true;
     const im = [...document.querySelectorAll('img')].find(e => e.src === img.src) || img;
     im.decode().catch(() => {}).then(() => { window.__jog.t1 = performance.now(); });
   });
@@ -83,7 +99,7 @@ def main() -> int:
 
     server, dash = start_dashboard(args)
     lat_ms: list[float] = []
-    scene_ms: list[float] = []  # pointerdown to the first 3D frame after the new image, drawn by the GPU process
+    scene_ms: list[float] = []  # pointerdown to the 3D frame that shows the jog, drawn by the GPU process
     server_ms: list[float] = []  # the jog's end to the end of the redraw that shows it (this process)
     jogged_at: list[float] = []
     jogged_epoch: list[float] = []
@@ -95,6 +111,14 @@ def main() -> int:
             jogged_epoch.append(time.time())
 
     dash.loop.subscribe(heard)
+    flushed: list[float] = []  # epoch s at each flush of the dashboard's server (the last: the redraw's end)
+    server_flush = dash.server.flush
+
+    def flush() -> None:
+        flushed.append(time.time())
+        server_flush()
+
+    dash.server.flush = flush
     try:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
@@ -119,10 +143,11 @@ def main() -> int:
                 while len(jogged_at) == jogs or dash.published == published:
                     time.sleep(0.001)
                 redrawn = time.perf_counter()
-                page.wait_for_function("window.__jog.t1 !== null && window.__jog.t0 !== null "
-                                       "&& window.__frame.t2 !== null", timeout=10_000)
-                t, t3d, t0_epoch_ms = page.evaluate("[window.__jog.t1 - window.__jog.t0, window.__frame.t2 - "
-                                                    "window.__jog.t0, performance.timeOrigin + window.__jog.t0]")
+                page.wait_for_function("window.__jog.t1 !== null && window.__jog.t0 !== null", timeout=10_000)
+                page.wait_for_function(SCENE_JS, arg=1e3 * flushed[-1], timeout=10_000)
+                t, t0_epoch_ms = page.evaluate("[window.__jog.t1 - window.__jog.t0, "
+                                               "performance.timeOrigin + window.__jog.t0]")
+                t3d = page.evaluate(SCENE_JS, 1e3 * flushed[-1]) - page.evaluate("window.__jog.t0")
                 if i >= 2:
                     lat_ms.append(float(t))
                     scene_ms.append(float(t3d))
@@ -139,7 +164,7 @@ def main() -> int:
           f"perception {args.perception}, {os.cpu_count()} CPUs)")
     both = [max(a, b) for a, b in zip(lat_ms, scene_ms, strict=True)]
     q3 = statistics.quantiles(scene_ms, n=10)
-    print(f"to the 3D view's next frame drawn: median {statistics.median(scene_ms):.0f} ms, p10 {q3[0]:.0f} ms, "
+    print(f"to the 3D view's frame that shows it, drawn: median {statistics.median(scene_ms):.0f} ms, p10 {q3[0]:.0f} ms, "
           f"p90 {q3[-1]:.0f} ms; to both (the later of the two, per jog): median {statistics.median(both):.0f} ms")
     print(f"of which: pointerdown to the jog done in the server {statistics.median(input_ms):.0f} ms, "
           f"the redraw after it {statistics.median(server_ms):.0f} ms (medians); "
