@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
-from app.control.config import ControllerConfig
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
+
+if TYPE_CHECKING:
+    from app.control.guard import SafetyModel
 
 # The phases the rest of the system acts on (the session, the light corrector, the dashboard).
 LIGHT_NEEDED = "light_correction_needed"  # the controller stops for the light to be moved
@@ -54,61 +56,82 @@ class Decision:
 
 
 class Controller(Protocol):
+    """What the session and the stack's parts call on a controller. The three hooks have no-op
+    defaults in :class:`ControllerHooks`; a controller that does not inherit it is adopted
+    (:func:`adopt`) with those defaults."""
+
     name: str
 
     def reset(self) -> None: ...
 
     def decide(self, f: Features) -> Decision: ...
 
+    def notify_sent(self, cmd: NeedleCommand) -> None:
+        """``cmd`` was sent after this controller's decision (the retina guard may have shrunk it),
+        or without one (the watchdog's retreat)."""
 
-def tell_sent_instead(controller: object, cmd: NeedleCommand) -> None:
-    """Tell a controller stack that ``cmd`` was sent in place of the command its last decision
-    gave (the retina shield changed it): the optional hook ``sent_instead``, which a part that
-    learns from or counts its own commands defines (and passes on inward)."""
-    hook = getattr(controller, "sent_instead", None)
-    if callable(hook):
-        hook(cmd)
+    def sent_instead(self, cmd: NeedleCommand) -> None:
+        """The retina shield sent ``cmd`` in place of the command this frame's decision gave."""
+
+    def safety_model(self, f: Features) -> SafetyModel | None:
+        """Upper bounds the retina guard may rely on (None: the controller measures none)."""
+
+
+class ControllerHooks:
+    """The protocol's hooks as no-ops: a controller that learns from its commands, or measures
+    what the guard may rely on, overrides the one it needs."""
+
+    def notify_sent(self, cmd: NeedleCommand) -> None:
+        return None
+
+    def sent_instead(self, cmd: NeedleCommand) -> None:
+        return None
+
+    def safety_model(self, f: Features) -> SafetyModel | None:
+        return None
+
+
+class Adopted(ControllerHooks):
+    """A controller object without the hooks (only ``name``, ``reset``, ``decide``), with the no-op ones."""
+
+    def __init__(self, controller) -> None:
+        self.controller = controller
+        self.name = controller.name
+
+    def reset(self) -> None:
+        self.controller.reset()
+
+    def decide(self, f: Features) -> Decision:
+        return self.controller.decide(f)
+
+
+def adopt(controller) -> Controller:
+    """``controller`` itself when it inherits :class:`ControllerHooks`, else it :class:`Adopted`."""
+    return controller if isinstance(controller, ControllerHooks) else Adopted(controller)
+
+
+class Filter(ControllerHooks):
+    """A part of the control stack around the next one inward (``inner``): it may change the frame
+    it passes on or the decision it gets back. Its hooks pass inward unless it overrides them."""
+
+    part = ""  # its name in the stack (app.control.stack)
+
+    def __init__(self, inner: Controller) -> None:
+        self.inner = adopt(inner)
+        self.name = inner.name
+
+    def reset(self) -> None:
+        self.inner.reset()
+
+    def notify_sent(self, cmd: NeedleCommand) -> None:
+        self.inner.notify_sent(cmd)
+
+    def sent_instead(self, cmd: NeedleCommand) -> None:
+        self.inner.sent_instead(cmd)
+
+    def safety_model(self, f: Features) -> SafetyModel | None:
+        return self.inner.safety_model(f)
 
 
 CONTROLLERS = ("paper", "eyels+")
 
-
-class ControllerWrapper:
-    """A controller around another, with its interface (``name``, ``reset``, ``decide``).
-
-    Reads of attributes it lacks reach the inner controller (the dashboard and tests read its state);
-    writes stay on the wrapper, so set inner state through ``.inner``."""
-
-    def __init__(self, inner: Controller) -> None:
-        self.inner = inner
-        self.name = inner.name
-
-    def __getattr__(self, item: str):
-        if item == "inner":  # not yet set (e.g. while unpickling): no recursion
-            raise AttributeError(item)
-        return getattr(self.inner, item)
-
-
-def make_controller(name: str, config: ControllerConfig | None = None) -> Controller:
-    """A fresh controller by name ("paper" | "eyels+"); ValueError naming the allowed ones.
-
-    Every controller comes wrapped in the retina guard (:mod:`app.control.guard`), which has the
-    last word on each command: no branch of any controller can command a motion onto the retina.
-    Around it, a floating target's shadow read as the needle's is told apart by how fast the gap
-    closes (:mod:`app.control.joined_shadow`): both the controller and the guard see that frame so.
-    Inside the guard, a needle that is only a stub at the window's rim is first inserted into view
-    (:mod:`app.control.rim_entry`)."""
-    cfg = config or ControllerConfig()
-    from app.control.guard import RetinaGuard
-    from app.control.joined_shadow import JoinedShadow
-    from app.control.rim_entry import RimEntry
-
-    if name == "paper":
-        from app.control.paper import PaperController
-
-        return JoinedShadow(RetinaGuard(RimEntry(PaperController(cfg), cfg), cfg))
-    if name == "eyels+":
-        from app.control.eyels_plus import EyeLSPlusController
-
-        return JoinedShadow(RetinaGuard(RimEntry(EyeLSPlusController(cfg), cfg), cfg))
-    raise ValueError(f"controller: unknown {name!r} (allowed: {', '.join(CONTROLLERS)})")

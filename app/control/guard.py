@@ -35,7 +35,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from app.control.base import Controller, ControllerWrapper, Decision, tell_sent_instead
+from app.control.base import Controller, Decision, Filter
 from app.control.config import ControllerConfig
 from app.control.gap import GapNoise, read_gap
 from app.control.hidden_tip import TipMotion
@@ -81,8 +81,7 @@ def gain_measurable(f: Features) -> bool:
 def gain_bound(controller, f: Features) -> tuple[float, SafetyModel | None, bool]:
     """The gap-per-height gain bound (px/mm) for this frame, the controller's safety model, and
     whether a measured gain is used (see :meth:`RetinaGuard._k_high`)."""
-    model_of = getattr(controller, "safety_model", None)
-    model = model_of(f) if callable(model_of) else None
+    model = controller.safety_model(f)
     k = model.k_high_px_per_mm if model is not None else None
     # A measured bound above the prior says the measurement is noisy, not that the light is steeper.
     measured = k is not None and 0 < k < PRIOR_K_PX_PER_MM and gain_measurable(f)
@@ -101,8 +100,10 @@ def _excess_words(excess_px: float) -> str:
     return f", up to {excess_px:.1f} px too long as perceived" if excess_px > 0 else ""
 
 
-class RetinaGuard(ControllerWrapper):
+class RetinaGuard(Filter):
     """Has the last word on every command of the controller it wraps."""
+
+    part = "guard"
 
     def __init__(self, inner: Controller, config: ControllerConfig | None = None) -> None:
         super().__init__(inner)
@@ -132,15 +133,13 @@ class RetinaGuard(ControllerWrapper):
         self.motion.update(f)
         d = self._check(f, self.inner.decide(f))
         self.motion.sent(d.command)
-        sent = getattr(self.inner, "notify_sent", None)
-        if callable(sent):  # a controller that learns from its moves must know the one really sent
-            sent(d.command)
+        self.inner.notify_sent(d.command)  # a controller that learns from its moves must know the one sent
         return d
 
     def sent_instead(self, cmd: NeedleCommand) -> None:
         """The retina shield sent ``cmd`` in place of this frame's command."""
         self.motion.sent(cmd)
-        tell_sent_instead(self.inner, cmd)
+        self.inner.sent_instead(cmd)
 
     def _check(self, f: Features, d: Decision) -> Decision:
         c = self.config

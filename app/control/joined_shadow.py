@@ -26,7 +26,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from app.control.base import Controller, ControllerWrapper, Decision, tell_sent_instead
+from app.control.base import Controller, Decision, Filter
 from app.control.gap import read_gap
 from app.perception.features import Features, Line2D
 from app.sim.state import NeedleCommand
@@ -50,8 +50,10 @@ def _pure_insertion_or_none(cmd: NeedleCommand) -> bool:
     return cmd.dr_mm >= 0.0 and not (cmd.dh_deg or cmd.dv_deg)
 
 
-class JoinedShadow(ControllerWrapper):
+class JoinedShadow(Filter):
     """Passes each frame on, with the shadow tip predicted where the gap read collapsed."""
+
+    part = "joined_shadow"
 
     def __init__(self, inner: Controller) -> None:
         super().__init__(inner)
@@ -74,14 +76,12 @@ class JoinedShadow(ControllerWrapper):
         """A command sent in place of this controller's (the watchdog's retreat) moved the needle too."""
         self._inserted_mm += max(cmd.dr_mm, 0.0)
         self._pure = self._pure and _pure_insertion_or_none(cmd)
-        told = getattr(self.inner, "notify_sent", None)
-        if callable(told):
-            told(cmd)
+        self.inner.notify_sent(cmd)
 
     def sent_instead(self, cmd: NeedleCommand) -> None:
         """The retina shield sent ``cmd`` in place of this frame's command."""
         self._inserted_mm, self._pure = max(cmd.dr_mm, 0.0), _pure_insertion_or_none(cmd)
-        tell_sent_instead(self.inner, cmd)
+        self.inner.sent_instead(cmd)
 
     def decide(self, f: Features) -> Decision:
         seen, note = self._judged(f, self._inserted_mm, self._pure)

@@ -86,8 +86,10 @@ def esp_ill_conditioned(m: Measures, collinear_sin: float) -> bool:
     return m.esp_sin is not None and m.esp_sin < collinear_sin
 
 
-def overlap_case(f: Features, m: Measures, collinear_sin: float, shadow_seen: bool, near_px: float) -> str | None:
-    """Which light problem this frame shows: "unlit", "hidden", "dark", "collinear", or None.
+def overlap_case(f: Features, m: Measures, collinear_sin: float, shadow_seen: bool, near_px: float,
+                 dark: bool = True) -> str | None:
+    """Which light problem this frame shows: "unlit", "hidden", "dark" (only when ``dark``: the part
+    ``dark_retina``), "collinear", or None.
 
     "hidden" and "dark" (no shadow, and the retina where it must fall too dark to show one) need
     the tip within ``near_px`` of the target: farther away, shadow enabling brings the shadow out
@@ -101,5 +103,5 @@ def overlap_case(f: Features, m: Measures, collinear_sin: float, shadow_seen: bo
             return None
         if shadow_seen and shadow_hidden_by_needle(f, collinear_sin):
             return "hidden"
-        return "dark" if dark_near_target(f, near_px) else None
+        return "dark" if dark and dark_near_target(f, near_px) else None
     return "collinear" if esp_ill_conditioned(m, collinear_sin) else None

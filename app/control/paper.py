@@ -1,6 +1,9 @@
 """The EyeLS controller as the paper states it (Sections Method, Decision Making, Algorithm 1).
 
-One fixed-size motion per step. Priority order, top first:
+With no part switched on (:mod:`app.control.parts`) it is Algorithm 1 as the paper writes it: one
+fixed-size motion per step, the priority order below, and a stop for the light in the paper's
+Fig. diffcase. Each rule added since (traced on image episodes) is a named part, consulted only
+when on. Priority order, top first:
   1. no needle in view                   → stop (nothing to steer by)
   2. Algo-1 line 3: tip and shadow both on theirs → hand off to iOCT (Fig. e / f)
   3. Algo-1 lines 6–7, safety: ‖p_n − p_ns‖ ≤ σ_app → retract and rotate up
@@ -14,7 +17,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from app.control.base import LIGHT_NEEDED, STOP, STUCK, Decision
+from app.control.base import LIGHT_NEEDED, STOP, STUCK, ControllerHooks, Decision
 from app.control.config import ControllerConfig
 from app.control.measure import Measures, measure
 from app.control.overlap import (
@@ -24,6 +27,7 @@ from app.control.overlap import (
     overlap_case,
     tip_in_dark,
 )
+from app.control.parts import ALL
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
 
@@ -69,11 +73,12 @@ def _sign(x: float) -> float:
     return 1.0 if x >= 0 else -1.0
 
 
-class PaperController:
+class PaperController(ControllerHooks):
     name = "paper"
 
-    def __init__(self, config: ControllerConfig | None = None) -> None:
+    def __init__(self, config: ControllerConfig | None = None, parts: frozenset[str] = ALL) -> None:
         self.config = config or ControllerConfig()
+        self.parts = frozenset(parts)  # the added rules that run (app.control.parts)
         self.reset()
 
     def reset(self) -> None:
@@ -110,13 +115,16 @@ class PaperController:
         if key is None:
             return
         if key in self._visited:
-            if self.step_scale == MIN_STEP_SCALE:  # finer steps did not help: tune the threshold
+            tuning = "step_tuning" in self.parts
+            finest = self.step_scale == MIN_STEP_SCALE or not tuning
+            if finest and "handoff_widening" in self.parts:  # finer steps did not help: tune the threshold
                 if self.insert_while_rotating:  # nor did that: widen the hand-off further
                     self.handoff_scale = min(self.handoff_scale * 1.25, LAST_HANDOFF_SCALE)
                 else:
                     self.insert_while_rotating = self.handoff_scale == MAX_HANDOFF_SCALE
                     self.handoff_scale = min(self.handoff_scale * 1.25, MAX_HANDOFF_SCALE)
-            self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
+            if tuning:
+                self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
             self._visited.clear()
         self._visited.add(key)
 
@@ -126,6 +134,8 @@ class PaperController:
             self._last_d_n_ns_px = m.d_n_ns_px
             self._shadow_seen = True
             self._inferred_frames = 0
+            return m
+        if "inferred_overlap" not in self.parts:  # Algorithm 1: no shadow seen is no shadow
             return m
         last = self._last_d_n_ns_px
         if last is not None and last <= 4 * self.config.sigma_app_px:
@@ -176,12 +186,15 @@ class PaperController:
             why = "No trocar estimate yet: a small horizontal turn along the tip-based heading."
         elif angle_stage:
             # Paper, Horizontal Alignment: the alignment is "achieved by minimizing the intersection
-            # angle ... within the angle threshold σ_align^ang". σ_align^ang says when the heading
-            # needs a correction; the correction then minimises the angle (until it is within half a
-            # Δ_H step or changes sign) rather than stopping at the edge of the band. Stopping there
-            # left every approach 3° off at the trocar, ~50 px beside a target 1000 px away, which
-            # only the distance-based stage (d_n→t ≤ σ_close) takes back: a tip held near the retina
-            # just outside σ_close never got there and cycled (seeds 2134656235, 1835401190).
+            # angle ... within the angle threshold σ_align^ang": turn while the angle is outside it.
+            if "angle_minimising" not in self.parts:
+                if abs(m.angle_deg) <= c.sigma_align_ang_deg:
+                    return None
+                return self._turn(m, f"Needle heads {m.angle_deg:+.1f}° off the target: rotating horizontally.")
+            # The part angle_minimising: σ_align^ang says when the heading needs a correction; the
+            # correction then minimises the angle (until it is within half a Δ_H step or changes
+            # sign) rather than stopping at the edge of the band, which left every approach 3° off
+            # at the trocar, ~50 px beside a target 1000 px away (seeds 2134656235, 1835401190).
             sign_now = _sign(m.angle_deg)
             if abs(m.angle_deg) > c.sigma_align_ang_deg and not self._minimizing_sign:
                 self._minimizing_sign = sign_now
@@ -194,6 +207,11 @@ class PaperController:
             if abs(m.line_offset_px) <= self.alignment_band_px():
                 return None
             why = f"Target is {m.line_offset_px:+.1f} px off the needle line: rotating horizontally."
+        return self._turn(m, why)
+
+    def _turn(self, m: Measures, why: str) -> Decision:
+        """One Δ_H turn toward the target (the heading's sign, or the pre-trocar probing direction)."""
+        c = self.config
         err = m.angle_deg if m.d_n_t_px > c.sigma_close_px or not m.trocar_based else m.line_offset_px
         sign = _sign(err)
         if not m.trocar_based:  # keep turning one way until two needle lines locate the trocar
@@ -249,7 +267,7 @@ class PaperController:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         self._track_cycle(f)
         d = self.rules(f)
-        if self._spent_cycle(f, d):
+        if "cycle_stop" in self.parts and self._spent_cycle(f, d):
             return self.stuck_in_cycle(d)
         if self.step_scale != 1.0 and not d.command.is_zero():
             d = replace(d, command=d.command.scaled(self.step_scale),
@@ -268,11 +286,18 @@ class PaperController:
         back = prev[0][0] if len(prev) == 2 else None
         repeats = (back is not None and len(key) == len(back) and "safety" in (d.phase, prev[1][1])
                    and max(abs(a - b) for a, b in zip(key, back, strict=True)) <= SAME_FRAME_PX
-                   and self.handoff_scale == LAST_HANDOFF_SCALE and self.insert_while_rotating)
+                   and self._tuning_spent())
         self._cycle_frames = self._cycle_frames + 1 if repeats else 0
         gap = d.numbers.get("d_n_ns_px") if f.needle_shadow_tip_px is not None else None  # 0 if inferred
         self._recent = [*prev[-1:], (key, d.phase, gap)]
         return self._cycle_frames >= 2 * STUCK_PERIODS
+
+    def _tuning_spent(self) -> bool:
+        """Every tuning that is on has reached its last stage (the widest hand-off, inserting while
+        rotating; or, without the widening, the finest step)."""
+        if "handoff_widening" in self.parts:
+            return self.handoff_scale == LAST_HANDOFF_SCALE and self.insert_while_rotating
+        return "step_tuning" not in self.parts or self.step_scale == MIN_STEP_SCALE
 
     def stuck_in_cycle(self, d: Decision) -> Decision:
         """Stop for the surgeon: the shadow cannot tell the tip's height where it is."""
@@ -300,7 +325,7 @@ class PaperController:
         c = self.config
         m = self.inferred_overlap(f, measure(f))
         if self._inferred_frames > MAX_INFERRED_FRAMES:
-            if not (tip_in_dark(f) and m.d_n_t_px > c.sigma_close_px):
+            if not ("phantom_shadow" in self.parts and tip_in_dark(f) and m.d_n_t_px > c.sigma_close_px):
                 return self.light_correction(m, OVERLAP_WHY["stays_hidden"])
             m = self.forget_shadow(m)
             d = self.rules_on(f, m)
@@ -316,12 +341,13 @@ class PaperController:
         """The rules in their priority order, on this frame's measures."""
         c = self.config
         for rule in (lambda: self.landing(f, m, c.sigma_app_px * self.handoff_scale),
-                     lambda: self.safety(m, c.sigma_app_px, maybe_met(f, m.d_n_ns_px, c.sigma_app_px)),
+                     lambda: self.safety(m, c.sigma_app_px, "maybe_met" in self.parts
+                                         and maybe_met(f, m.d_n_ns_px, c.sigma_app_px)),
                      lambda: self.horizontal(m)):
             d = rule()
             if d is not None:
                 return d
-        case = overlap_case(f, m, c.collinear_sin, self._shadow_seen, c.sigma_close_px)
+        case = overlap_case(f, m, c.collinear_sin, self._shadow_seen, c.sigma_close_px, "dark_retina" in self.parts)
         if case is not None:  # the paper's Fig. diffcase (shared with eyels+): stop, ask for the light
             return self.light_correction(m, OVERLAP_WHY[case])
         if m.d_n_ns_px is None:

@@ -18,7 +18,7 @@ not given to the trocar estimate (app.perception.pipeline).
 
 from __future__ import annotations
 
-from app.control.base import Controller, ControllerWrapper, Decision
+from app.control.base import Controller, Decision, Filter
 from app.control.config import ControllerConfig
 from app.perception.features import Features
 from app.sim.state import NeedleCommand
@@ -28,8 +28,10 @@ from app.sim.state import NeedleCommand
 MAX_ENTRY_MM = 2.0
 
 
-class RimEntry(ControllerWrapper):
+class RimEntry(Filter):
     """Inserts a needle that is only a stub at the window's rim; passes every other frame on."""
+
+    part = "rim_entry"
 
     def __init__(self, inner: Controller, config: ControllerConfig | None = None) -> None:
         super().__init__(inner)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.control.base import STOP, Controller, ControllerWrapper, Decision, make_controller
+from app.control.base import STOP, Controller, Decision, Filter
 from app.control.config import ControllerConfig
 from app.control.gap import read_gap
 from app.perception.features import Features
@@ -65,8 +65,10 @@ def shadow_implausible(f: Features, cfg: WatchdogConfig, last: tuple[np.ndarray,
     return None
 
 
-class Watchdog(ControllerWrapper):
+class Watchdog(Filter):
     """Holds, then retracts, when perception loses the needle or its shadow."""
+
+    part = "watchdog"
 
     def __init__(self, inner: Controller, step_r_mm: float, config: WatchdogConfig | None = None) -> None:
         super().__init__(inner)
@@ -109,9 +111,7 @@ class Watchdog(ControllerWrapper):
         if self.retracted < cfg.retract_steps:
             self.retracted += 1
             cmd = NeedleCommand(-self.step_r_mm, 0.0, 0.0)
-            told = getattr(self.inner, "notify_sent", None)
-            if callable(told):  # a move the controller did not decide: nothing for it to learn from
-                told(cmd)
+            self.inner.notify_sent(cmd)  # a move the controller did not decide: nothing for it to learn from
             return Decision(LOST, None, cmd, numbers,
                             f"Perception lost for {self.lost_frames} frames ({why}): retracting the needle.")
         return Decision(LOST, None, STOP, numbers,
@@ -129,10 +129,12 @@ class Watchdog(ControllerWrapper):
 
 
 def make_supervised(name: str, config: ControllerConfig | None = None,
-                    watchdog: WatchdogConfig | None = None) -> Watchdog:
-    """:func:`make_controller` wrapped in a :class:`Watchdog` (ValueError on an unknown name)."""
-    cfg = config or ControllerConfig()
-    return Watchdog(make_controller(name, cfg), cfg.step_r_mm, watchdog)
+                    watchdog: WatchdogConfig | None = None, parts=None):
+    """The control stack by name with the :class:`Watchdog` outermost (ValueError on an unknown name;
+    ``parts``: :func:`app.control.stack.make_controller`'s)."""
+    from app.control.stack import make_controller
+
+    return make_controller(name, config, parts, watchdog or WatchdogConfig())
 
 
 __all__ = ["LOST", "Watchdog", "WatchdogConfig", "make_supervised", "shadow_implausible"]
