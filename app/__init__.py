@@ -13,7 +13,7 @@ _EXPORTS = {
     "Session": "app.eval.session",
     "EyeLSEnv": "app.env",  # importing app.env registers EyeLS/TargetApproach-v0
     "ControllerPolicy": "app.env",
-    "make_controller": "app.control.base",
+    "make_controller": "app.control.stack",
     "Perceiver": "app.perception.pipeline",
     "Marks": "app.perception.marks",
     "render": "app.sim.render",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from app.commands.common import add_scenario_args
+from app.commands.common import add_parts_arg, add_scenario_args, chosen_parts
 from app.config import load_scenario
 from app.control.base import CONTROLLERS
 from app.errors import UserError
@@ -24,6 +24,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
                    help="target type for --target (retinal: z snaps onto the retina below x, y)")
     p.add_argument("--controller", default="paper", help=f"one of {', '.join(CONTROLLERS)} (default paper)")
     p.add_argument("--perception", default="oracle", help=f"one of {', '.join(PERCEPTIONS)} (default oracle)")
+    add_parts_arg(p)
     p.add_argument("--trace", metavar="FILE", help="write every step (state, features, decision) as JSONL")
     p.add_argument("--max-steps", type=int, default=3000, help="steps before the episode counts as stuck")
     p.add_argument("--auto-light", action="store_true", help="rotate the light automatically when the "
@@ -44,6 +45,7 @@ def run(args: argparse.Namespace) -> int:
     if args.max_steps <= 0:
         raise UserError(f"--max-steps: {args.max_steps} must be positive")
     faults = parse_faults(args.faults)
+    parts = chosen_parts(args, args.perception)
     moves = parse_light_moves(args.light_move, args.light_script)
     if args.scenario:
         cfg = load_scenario(args.scenario)
@@ -63,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
         except OSError as e:
             raise UserError(f"--trace: cannot write {args.trace} ({e.strerror})") from None
     s = Session(cfg, args.controller, args.perception, max_steps=args.max_steps, faults=faults,
-                fault_seed=args.seed, auto_light=args.auto_light)
+                fault_seed=args.seed, auto_light=args.auto_light, parts=parts)
     t = cfg.target
     print(f"scenario {cfg.name}: {t.type} target at ({', '.join(f'{v:.3f}' for v in t.position_mm)}) mm, "
           f"controller {args.controller}, perception {args.perception}"

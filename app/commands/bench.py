@@ -10,7 +10,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from app.commands.common import add_run_dir_args, open_run, stopped
+from app.commands.common import add_parts_arg, add_run_dir_args, chosen_parts, open_run, stopped
+from app.control.parts import label
 from app.errors import UserError
 from app.eval.bench import (
     SETTING_FLAGS,
@@ -45,6 +46,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
                    "episodes of earlier benches, e.g. after a fix; see bench-pool --rerun)")
     p.add_argument("--controller", default="paper,eyels+", help="comma-separated controllers (default both)")
     p.add_argument("--perception", default="oracle", help="perception kind (default oracle)")
+    add_parts_arg(p)
     add_run_dir_args(p)
     add_cluster_args(p)
     p.add_argument("--max-steps", type=int, default=3000, help="steps before an episode counts as stuck")
@@ -59,7 +61,8 @@ def add_parser(sub) -> argparse.ArgumentParser:
     return p
 
 
-def _z_traces(records: list[dict], controllers: list[str], perception: str, max_steps: int) -> dict:
+def _z_traces(records: list[dict], controllers: list[str], perception: str, max_steps: int,
+              parts: frozenset[str]) -> dict:
     first = [r for r in records if r["controller"] == controllers[0] and r["outcome"] == "landed"]
     traces: dict[str, dict] = {c: {} for c in controllers}
     for kind in ("floating", "retinal"):
@@ -67,7 +70,7 @@ def _z_traces(records: list[dict], controllers: list[str], perception: str, max_
         if pick is None:
             continue
         for c in controllers:
-            res = run_episode(pick["seed"], c, perception, max_steps=max_steps, keep_z=True)
+            res = run_episode(pick["seed"], c, perception, max_steps=max_steps, keep_z=True, parts=parts)
             traces[c][kind] = {"z": res.z_trace, "target_z": pick["target_mm"][2], "seed": pick["seed"]}
     return traces
 
@@ -86,6 +89,7 @@ def run(args: argparse.Namespace) -> int:
     seeds = None if args.episodes is None else parse_episode_seeds(args.episodes)
     n = args.n if seeds is None else len(seeds)
     check_args(n, controllers, args.perception, args.workers)  # refuse before creating anything
+    parts = chosen_parts(args, "oracle" if args.faults and ";" in args.faults else args.perception)
     sweep = bool(args.faults and ";" in args.faults)
     if seeds is not None and sweep:
         raise UserError("--episodes: give one --faults level with it (the sweep runs its own seeds)")
@@ -96,8 +100,8 @@ def run(args: argparse.Namespace) -> int:
 
         levels = check_levels(args, controllers, args.faults)
         settings = run_settings("bench", n, args.seed, args.split, None, controllers, "oracle", args.max_steps,
-                                args.auto_light, levels)
-        run_dir, rows = sweep_levels(args, controllers, levels, settings, SETTING_FLAGS)
+                                args.auto_light, levels, parts)
+        run_dir, rows = sweep_levels(args, controllers, levels, settings, SETTING_FLAGS, parts)
         if rows is None:
             return 130
         (run_dir.path / "sweep.json").write_text(json.dumps(rows, indent=2) + "\n")
@@ -110,9 +114,9 @@ def run(args: argparse.Namespace) -> int:
                             "(drop --faults and --perception)")
         levels += robustness_levels()
     settings = run_settings("bench", n, args.seed, args.split, seeds, controllers, args.perception,
-                            args.max_steps, args.auto_light, levels)
+                            args.max_steps, args.auto_light, levels, parts)
     seeds = episode_seeds(args.seed, n, args.split) if seeds is None else seeds
-    tasks = episode_tasks(seeds, controllers, levels, args.perception, args.max_steps, args.auto_light)
+    tasks = episode_tasks(seeds, controllers, levels, args.perception, args.max_steps, args.auto_light, parts)
     code = code_version()  # now, not when the run ends: the checkout may move on meanwhile
     with Cluster(args.workers, args.scheduler) as cluster:  # reached before anything is written
         run_dir = open_run(args, settings, OUTPUTS, SETTING_FLAGS)
@@ -122,12 +126,12 @@ def run(args: argparse.Namespace) -> int:
             run_dir.close()
             return stopped(run_dir, len(tasks))
     run_dir.finish(records)
-    write_report(run_dir, records, controllers, args, faults)
+    write_report(run_dir, records, controllers, args, faults, parts)
     return 0
 
 
 def write_report(run_dir: RunDir, records: list[dict], controllers: list[str], args: argparse.Namespace,
-                 faults: FaultConfig) -> None:
+                 faults: FaultConfig, parts: frozenset[str]) -> None:
     """Everything a finished run writes besides its records, made from the records (and the sessions'
     times) alone, so that a resumed run's report equals an uninterrupted one's: summary.json,
     report.md, the figures, and the closing lines printed. The one place a bench report is built."""
@@ -146,7 +150,7 @@ def write_report(run_dir: RunDir, records: list[dict], controllers: list[str], a
             "split": args.split if args.episodes is None else "episodes given", "perception": args.perception,
             "workers": _sessions(run_dir, "workers"), "max_steps": args.max_steps, "faults": faults.label(),
             "auto_light": args.auto_light, "load_start": load_start, "load_end": load_end,
-            "code": _sessions(run_dir, "code")}
+            "code": _sessions(run_dir, "code"), "parts": label(parts)}
     (out / "summary.json").write_text(json.dumps({"meta": meta, "targets": targets, "controllers": summaries},
                                                  indent=2) + "\n")
     report = report_markdown(summaries, targets, meta)
@@ -157,7 +161,8 @@ def write_report(run_dir: RunDir, records: list[dict], controllers: list[str], a
     (out / "report.md").write_text(report)
     depth_error_figure(records, out / "depth_error.png")
     xy_error_figure(records, out / "xy_error.png")
-    z_trajectory_figure(_z_traces(records, controllers, args.perception, args.max_steps), out / "z_trajectory.png")
+    z_trajectory_figure(_z_traces(records, controllers, args.perception, args.max_steps, parts),
+                        out / "z_trajectory.png")
     for c, s in summaries.items():
         steps = max(sum(r["steps"] for r in records if r["controller"] == c), 1)
         cpu = run_dir.cpu_s(controller=c, **match)

@@ -34,6 +34,23 @@ def make_out_dir(path: str | Path, what: str = "") -> Path:
     return out
 
 
+def add_parts_arg(p: argparse.ArgumentParser) -> None:
+    """``--parts``: the rules added to the paper's Algorithm 1 that "paper" runs with (app.control.parts)."""
+    from app.control.parts import PARTS
+
+    p.add_argument("--parts", default="default", metavar="all|none|default|P,P,...",
+                   help="the rules added to the paper's Algorithm 1 that 'paper' runs with (eyels+ always has "
+                        "all): default = none with oracle perception, all with image perception; parts: "
+                        + ", ".join(PARTS) + " (docs/api.md)")
+
+
+def chosen_parts(args: argparse.Namespace, perception: str) -> frozenset[str]:
+    """``--parts`` resolved for ``perception`` (UserError naming the allowed names)."""
+    from app.control.parts import parse_parts, resolve_parts
+
+    return resolve_parts(parse_parts(args.parts, "--parts"), perception)
+
+
 def add_run_dir_args(p: argparse.ArgumentParser, required: bool = True) -> None:
     """``--out DIR`` (a new run) or ``--resume DIR`` (finish a run that stopped), one of them."""
     g = p.add_mutually_exclusive_group(required=required)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from app.commands.common import add_run_dir_args, open_run, stopped
+from app.commands.common import add_parts_arg, add_run_dir_args, chosen_parts, open_run, stopped
 from app.errors import UserError
 from app.eval.bench import SETTING_FLAGS, check_args, episode_seeds, episode_tasks, run_settings
 from app.eval.cluster import Cluster, add_cluster_args
@@ -23,6 +23,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="bench seed; episode and fault seeds derive from it")
     p.add_argument("--split", default="dev", choices=("dev", "test"), help="episode seed stream (as eyels bench)")
     p.add_argument("--controller", default="eyels+", help="controller (default eyels+)")
+    add_parts_arg(p)
     p.add_argument("--levels", metavar="SPEC;SPEC", help="fault levels, ';' between them, e.g. "
                    "'dropout=0.1;jitter_px=2' (default: clean, then 3 levels of each fault type)")
     p.add_argument("--auto-light", action="store_true", help="automatic light correction on")
@@ -34,13 +35,13 @@ def add_parser(sub) -> argparse.ArgumentParser:
 
 
 def sweep_levels(args: argparse.Namespace, controllers: list[str], levels: list[FaultConfig], settings: dict,
-                 flags: dict[str, str]) -> tuple[RunDir, dict[str, list[dict]] | None]:
+                 flags: dict[str, str], parts: frozenset[str]) -> tuple[RunDir, dict[str, list[dict]] | None]:
     """Run the levels for each controller, printing the table row by row as the levels finish (shared
     with ``eyels bench --faults A;B``): the run's folder, and its rows per controller (None when
     stopped by Ctrl-C; what finished is kept in the folder)."""
     split = getattr(args, "split", "dev")
     seeds = episode_seeds(args.seed, args.n, split)
-    tasks = episode_tasks(seeds, controllers, levels, "oracle", args.max_steps, args.auto_light)
+    tasks = episode_tasks(seeds, controllers, levels, "oracle", args.max_steps, args.auto_light, parts)
     seen: set[str] = set()
 
     def on_row(controller: str, row: dict) -> None:
@@ -76,9 +77,11 @@ def check_levels(args: argparse.Namespace, controllers: list[str], spec: str | N
 
 def run(args: argparse.Namespace) -> int:
     levels = check_levels(args, [args.controller], args.levels)
+    parts = chosen_parts(args, "oracle")
     settings = run_settings("faults-sweep", args.n, args.seed, args.split, None, [args.controller], "oracle",
-                            args.max_steps, args.auto_light, levels)
-    run_dir, rows = sweep_levels(args, [args.controller], levels, settings, {**SETTING_FLAGS, "faults": "--levels"})
+                            args.max_steps, args.auto_light, levels, parts)
+    run_dir, rows = sweep_levels(args, [args.controller], levels, settings, {**SETTING_FLAGS, "faults": "--levels"},
+                                 parts)
     if rows is None:
         return 130
     if run_dir.path is not None:

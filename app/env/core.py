@@ -19,7 +19,7 @@ import numpy as np
 from gymnasium import spaces
 
 from app.config import ScenarioConfig, parse_scenario
-from app.control.base import STOP, Decision
+from app.control.base import STOP, ControllerHooks, Decision
 from app.control.config import ControllerConfig
 from app.errors import UserError
 from app.eval.faults import FaultConfig
@@ -129,7 +129,7 @@ class EyeLSEnv(gym.Env):
         if s.done:
             raise UserError("step: the episode is over, call reset()")
         before = self._distance_mm()
-        s.controller.pending = self._decision(action)
+        s.controller.policy.pending = self._decision(action)
         s.send(self.features, s.decide(self.features))
         terminated = s.outcome in ("landed", "failed") or (s.outcome == "stuck" and s.reason != self._limit_reason)
         truncated = s.outcome == "stuck" and s.reason == self._limit_reason
@@ -229,7 +229,7 @@ class EyeLSEnv(gym.Env):
         }
 
 
-class _PolicySlot:
+class _PolicySlot(ControllerHooks):
     """The session's controller in the environment: it decides what the policy's action says, and
     passes the shield's questions and notices on to the controller that explains the actions (if any)."""
 
@@ -247,10 +247,8 @@ class _PolicySlot:
         return d
 
     def safety_model(self, f: Features):
-        model_of = getattr(self.advisor, "safety_model", None)
-        return model_of(f) if callable(model_of) else None
+        return None if self.advisor is None else self.advisor.safety_model(f)
 
     def sent_instead(self, cmd: NeedleCommand) -> None:
-        from app.control.base import tell_sent_instead
-
-        tell_sent_instead(self.advisor, cmd)
+        if self.advisor is not None:
+            self.advisor.sent_instead(cmd)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.control.config import ControllerConfig
+from app.control.parts import resolve_parts
 from app.control.watchdog import WatchdogConfig, make_supervised
 from app.env.core import HAND_OFF, EyeLSEnv
 
@@ -28,12 +29,13 @@ class ControllerPolicy:
     Binding makes the controller the environment's advisor: the retina shield reads its safety model
     and tells it when it sent another command than the one asked for, as the session does."""
 
-    def __init__(self, name: str, env, config: ControllerConfig | None = None) -> None:
+    def __init__(self, name: str, env, config: ControllerConfig | None = None, parts=None) -> None:
         self.env: EyeLSEnv = env.unwrapped
         self.name = name
         latency = 0 if self.env.faults is None else self.env.faults.latency_frames
+        # The parts of "paper" as a session picks them (app.control.parts): by default the perception's.
         self.controller = make_supervised(name, config or self.env.controller_config,
-                                          WatchdogConfig(latency_frames=latency))
+                                          WatchdogConfig(latency_frames=latency), resolve_parts(parts, self.env.perception))
         self.env.advisor = self.controller
 
     def reset(self) -> None:

@@ -19,6 +19,8 @@ import numpy as np
 from tqdm import tqdm
 
 from app.control.base import CONTROLLERS
+from app.control.parts import ALL, ordered
+from app.control.parts import label as parts_label
 from app.errors import UserError
 from app.eval.cluster import Cluster, check_workers
 from app.eval.episode import run_episode
@@ -57,6 +59,7 @@ class EpisodeTask:
     max_steps: int
     faults: FaultConfig
     auto_light: bool
+    parts: tuple[str, ...] | None = None  # the parts of "paper" (app.control.parts; None: the perception's)
 
     @property
     def key(self) -> tuple[str, str, int]:
@@ -72,14 +75,15 @@ def run_task(task: EpisodeTask) -> tuple[dict, float]:
     """One episode in a worker: its record and the CPU seconds it took (process time)."""
     t0 = time.process_time()
     record = run_episode(task.seed, task.controller, task.perception, max_steps=task.max_steps,
-                         faults=task.faults, auto_light=task.auto_light).record
+                         faults=task.faults, auto_light=task.auto_light, parts=task.parts).record
     return record, time.process_time() - t0
 
 
 def episode_tasks(seeds: list[int], controllers: list[str], levels: list[FaultConfig], perception: str,
-                  max_steps: int, auto_light: bool) -> list[EpisodeTask]:
+                  max_steps: int, auto_light: bool, parts: frozenset[str] | None = None) -> list[EpisodeTask]:
     """The run's episodes in its order: controller-major, then fault level, then seed."""
-    return [EpisodeTask(s, c, perception, max_steps, level, auto_light)
+    chosen = None if parts is None else tuple(ordered(parts))
+    return [EpisodeTask(s, c, perception, max_steps, level, auto_light, chosen)
             for c in controllers for level in levels for s in seeds]
 
 
@@ -87,15 +91,18 @@ def episode_tasks(seeds: list[int], controllers: list[str], levels: list[FaultCo
 # with another value is refused naming it).
 SETTING_FLAGS = {"command": "the command", "perception": "--perception", "faults": "--faults",
                  "max_steps": "--max-steps", "auto_light": "--auto-light", "controllers": "--controller",
-                 "split": "--split", "seed": "--seed", "n": "--n", "episodes": "--episodes"}
+                 "split": "--split", "seed": "--seed", "n": "--n", "episodes": "--episodes", "parts": "--parts"}
 
 
 def run_settings(command: str, n: int, seed: int, split: str, episodes: list[int] | None, controllers: list[str],
-                 perception: str, max_steps: int, auto_light: bool, levels: list[FaultConfig]) -> dict:
+                 perception: str, max_steps: int, auto_light: bool, levels: list[FaultConfig],
+                 parts: frozenset[str] = ALL) -> dict:
+    """``parts``: those of "paper" (eyels+ runs with all), named as :func:`app.control.parts.label` does."""
     given = episodes is not None  # --episodes: the seeds themselves, no bench seed or split
     return {"command": command, "perception": perception, "faults": [level.label() for level in levels],
             "max_steps": max_steps, "auto_light": auto_light, "controllers": controllers,
-            "split": None if given else split, "seed": None if given else seed, "n": n, "episodes": episodes}
+            "split": None if given else split, "seed": None if given else seed, "n": n, "episodes": episodes,
+            "parts": parts_label(parts)}
 
 
 def parse_episode_seeds(text: str) -> list[int]:

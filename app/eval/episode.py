@@ -88,10 +88,12 @@ def run_episode(
     scenario: ScenarioConfig | None = None,
     faults: FaultConfig | None = None,
     auto_light: bool = False,
+    parts=None,
 ) -> EpisodeResult:
+    """``parts``: those of "paper" (:mod:`app.control.parts`; None: the perception's default)."""
     cfg = scenario or scenario_for(seed)
     s = Session(cfg, controller, perception, controller_config, max_steps, faults=faults, fault_seed=seed,
-                auto_light=auto_light)
+                auto_light=auto_light, parts=parts)
     start = s.state
     z: list[tuple[float, float]] = []
     while not s.done:

@@ -97,6 +97,16 @@ def _rerun_note(meta: dict) -> str:
             f"in place of those of the pooled runs (code {meta['pooled_code']}).")
 
 
+def _parts_note(meta: dict) -> list[str]:
+    """The line naming the parts "paper" ran with (none before they were recorded)."""
+    parts = meta.get("parts")
+    if parts is None:
+        return []
+    what = {"none": "none, Algorithm 1 as the paper writes it", "all": "all of them"}.get(parts, parts)
+    return [f"Parts of \"paper\" (rules added to the paper's Algorithm 1, docs/api.md): {what}; eyels+ runs "
+            "with all.", ""]
+
+
 def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: dict,
                     z_trajectory: bool = True) -> str:
     """The bench report; ``z_trajectory``: whether the run drew ``z_trajectory.png`` (a pool does not)."""
@@ -105,6 +115,7 @@ def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: 
          f"{meta['perception']} perception", "",
          f"Workers {meta['workers']}, load average at start {meta['load_start']}, at end {meta['load_end']}. "
          f"Code: {meta.get('code') or 'not recorded'}." + _rerun_note(meta), "",
+         *_parts_note(meta),
          "## Information of target types (paper's Table vs ours)", "",
          "| type | source | percent | x mean (var) | y mean (var) | z mean (var) |", "|---|---|---|---|---|---|"]
     for kind in ("floating", "retinal"):

@@ -19,6 +19,8 @@ from pathlib import Path
 from app.errors import UserError
 
 SETTINGS_FILE = "run.json"
+# Settings a run made before they were recorded ran with: an older folder resumes with these.
+BEFORE_RECORDED = {"parts": "all"}
 EPISODES_FILE = "episodes.jsonl"
 TIMES_FILE = "times.jsonl"
 
@@ -78,9 +80,9 @@ class RunDir:
             raise UserError(f"--resume: {p / SETTINGS_FILE} is not JSON (not written by a run?)") from None
         settings = json.loads(json.dumps(settings))
         for key, value in settings.items():
-            if saved.get(key) != value:
+            if saved.get(key, BEFORE_RECORDED.get(key)) != value:
                 raise UserError(f"--resume: {flags.get(key, key)} is {_show(value)} here, but the run in {p} was made "
-                                f"with {_show(saved.get(key))} (resume with its settings, or start another --out)")
+                                f"with {_show(saved.get(key, BEFORE_RECORDED.get(key)))} (resume with its settings, or start another --out)")
         done = [f for f in outputs if (p / f).exists()]
         if done:
             raise UserError(f"--resume: the run in {p} is finished already ({done[0]} is written)")

@@ -12,10 +12,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from app.config import InstrumentPose, ScenarioConfig, ScenarioError, TargetConfig, parse_scenario
-from app.control.base import LIGHT_NEEDED, STUCK, Controller, Decision, tell_sent_instead
+from app.control.base import LIGHT_NEEDED, STUCK, Controller, Decision
 from app.control.config import ControllerConfig
 from app.control.light_correction import LightCorrector
+from app.control.parts import resolve_parts
 from app.control.shield import RetinaShield, ShieldReader, shield_for
+from app.control.stack import ControlStack
 from app.control.watchdog import WatchdogConfig, make_supervised
 from app.devices import Camera, Robot
 from app.errors import UserError
@@ -80,6 +82,7 @@ class Session:
         robot: Callable[[SimWorld], Robot] | None = None,
         camera: Callable[[SimWorld], Camera] | None = None,
         operator: Callable[[SimWorld], Operator] | None = None,
+        parts=None,
     ) -> None:
         if max_steps <= 0:
             raise UserError(f"max_steps: {max_steps} must be positive")
@@ -99,12 +102,15 @@ class Session:
         self.light_corrector = LightCorrector() if auto_light else None
         self.watchdog_config = WatchdogConfig(latency_frames=self.faults.config.latency_frames)  # known latency
         try:
-            # A name is one of the project's controllers, supervised; a controller object (your own,
-            # see app.control.base.Controller) runs as it is. The retina shield holds for either.
-            self.controller = (make_supervised(controller, self.controller_config, self.watchdog_config)
-                               if isinstance(controller, str) else controller)
             self.perceiver = (ScenePerceiver(perception) if isinstance(perception, str)
                               else ScenePerceiver(perceiver=perception))
+            # The parts of "paper" that run (app.control.parts): ``parts`` None or "default" picks
+            # the perception's default (none with the oracle, all with image perception).
+            self.parts = resolve_parts(parts, self.perceiver.kind)
+            # A name is one of the project's control stacks, supervised; a controller object (your
+            # own, see app.control.base.Controller) runs as it is. The retina shield holds for either.
+            self.controller = (make_supervised(controller, self.controller_config, self.watchdog_config, self.parts)
+                               if isinstance(controller, str) else controller)
         except ValueError as e:
             raise _user_error(e) from None
         self.reset(scenario)
@@ -137,6 +143,15 @@ class Session:
         """Disconnect the robot driver."""
         if self.robot is not None:
             self.robot.disconnect()
+
+    @property
+    def controller(self) -> ControlStack:
+        """The control stack (a controller object given is its one part, the policy)."""
+        return self._controller
+
+    @controller.setter
+    def controller(self, value: Controller) -> None:
+        self._controller = ControlStack.of(value)
 
     @property
     def state(self) -> SimState:
@@ -210,7 +225,7 @@ class Session:
             own = self.controller.decide(features)
             decision = self.shielded(own)
             if decision.command != own.command:
-                tell_sent_instead(self.controller, decision.command)
+                self.controller.sent_instead(decision.command)
             if lc is not None:
                 decision = auto_light_decision(self, lc, features, decision)
         return decision
@@ -288,7 +303,7 @@ class Session:
 
     def set_controller(self, name: str) -> None:
         try:
-            self.controller = make_supervised(name, self.controller_config, self.watchdog_config)
+            self.controller = make_supervised(name, self.controller_config, self.watchdog_config, self.parts)
         except ValueError as e:
             raise _user_error(e) from None
         if self.reason == LIGHT_NEEDED or self.outcome == "stuck":  # a STUCK reason is a "stuck" outcome

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from app.control.base import Decision, tell_sent_instead
+from app.control.base import Decision
 from app.errors import UserError
 from app.eval import manual
 from app.eval.session import Session, StepRecord
@@ -90,7 +90,7 @@ class SharedControl:
     def _answer(self, sent: NeedleCommand) -> None:
         """Tell the controller what was sent in place of its last decision, if it was a suggestion."""
         if self._unanswered:
-            tell_sent_instead(self.session.controller, sent)
+            self.session.controller.sent_instead(sent)
             self._unanswered = False
 
     def _suggest(self) -> None:
