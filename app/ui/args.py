@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 
+from app.commands.common import add_parts_arg
 from app.control.base import CONTROLLERS
 from app.eval.perceive import PERCEPTIONS
 
@@ -21,6 +22,7 @@ def add_serve_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, help="a scenario sampled from this seed instead of the default")
     p.add_argument("--perception", default="oracle", help=f"one of: {', '.join(PERCEPTIONS)}")
     p.add_argument("--controller", default="paper", help=f"one of: {', '.join(CONTROLLERS)}")
+    add_parts_arg(p)
     p.add_argument("--speed", type=float, default=60.0, help="autorun steps per second (default 60)")
     p.add_argument("--headless", action="store_true", help="no browser: run the session loop here")
     p.add_argument("--autorun", action="store_true", help="start the approach at once")

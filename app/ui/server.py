@@ -13,6 +13,7 @@ import time
 
 import viser
 
+from app.commands.common import chosen_parts
 from app.config import ScenarioConfig, load_scenario
 from app.errors import USER_ERRORS, UserError
 from app.eval.session import Session
@@ -36,7 +37,7 @@ def scenario_of(args: argparse.Namespace) -> ScenarioConfig:
 def make_loop(args: argparse.Namespace, headless: bool) -> SessionLoop:
     # With a surgeon watching, "move the light" is a pause for them, not the end of the episode.
     session = Session(scenario_of(args), controller=args.controller, perception=args.perception,
-                      stop_on_light_correction=headless)
+                      stop_on_light_correction=headless, parts=chosen_parts(args, args.perception))
     return SessionLoop(session, steps_per_s=args.speed)
 
 

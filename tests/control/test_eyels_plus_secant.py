@@ -43,7 +43,7 @@ def test_secant_bound_stays_below_the_true_height_on_the_regression_seeds(seed):
     while not s.done:
         h_true = float(vertical_clearance_mm(s.state.needle_tip_mm, s.state.scene.eye_radius_mm))
         s.step()
-        h_sec = s.controller.secant_height_mm
+        h_sec = s.controller.policy.secant_height_mm
         if h_sec is not None:
             seen += 1
             assert h_sec <= h_true, (len(s.history), h_sec, h_true)
@@ -51,7 +51,7 @@ def test_secant_bound_stays_below_the_true_height_on_the_regression_seeds(seed):
 
 
 def test_secant_bound_formula_and_when_it_does_not_apply():
-    ctl = make_controller("eyels+").inner.inner.inner  # the controller, inside its rim entry, retina guard, joined-shadow check
+    ctl = make_controller("eyels+").policy
     c = ctl.config
     rate_low = ctl.tip_h.rate[1]  # the least clearance 1 mm of insertion can take (see height.py)
     down = NeedleCommand(c.step_r_mm, 0.0, -0.1)

@@ -7,9 +7,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-import app.control.watchdog as watchdog
+import app.control.guard as guard_module
 from app.control import make_controller
-from app.control.base import Decision
+from app.control.base import ControllerHooks, Decision, Filter
 from app.control.config import ControllerConfig
 from app.control.guard import MARGIN_MM, PRIOR_K_PX_PER_MM, RetinaGuard, SafetyModel
 from app.control.joined_shadow import JoinedShadow
@@ -33,7 +33,7 @@ def frame(gap_px: float | None, across_px: float = 0.0, tip=(500.0, 500.0)) -> F
                     needle_trocar_px=tip - [400.0, 0.0])
 
 
-class Scripted:
+class Scripted(ControllerHooks):
     """An inner controller that always asks for the same command (and may tell the guard a model)."""
 
     name = "scripted"
@@ -163,14 +163,28 @@ def test_a_gap_that_may_read_long_is_shortened_or_voids_the_measured_gain():
 def test_both_controllers_come_guarded():
     for name in ("paper", "eyels+"):
         ctl = make_controller(name)
-        assert isinstance(ctl, JoinedShadow) and isinstance(ctl.inner, RetinaGuard) and ctl.name == name
+        assert isinstance(ctl.guard, RetinaGuard) and ctl.name == name
+        assert isinstance(ctl.part("joined_shadow"), JoinedShadow) and ctl.part("joined_shadow").inner is ctl.guard
+    # The faithful "paper" keeps the guard: it is safety, not a part.
+    assert make_controller("paper", parts="none").names == ("guard", "policy")
+
+
+class _NoGuard(Filter):
+    """The guard's place in the stack, passing every command (to compare against)."""
+
+    part = "guard"
+
+    def __init__(self, inner, config=None) -> None:
+        super().__init__(inner)
+
+    def decide(self, f: Features) -> Decision:
+        return self.inner.decide(f)
 
 
 @pytest.mark.parametrize("seed", episode_seeds(0, 3))
 def test_guard_leaves_clean_paper_episodes_unchanged(seed, monkeypatch):
-    guarded_rec = run_episode(seed, "paper").record
-    monkeypatch.setattr(watchdog, "make_controller",
-                        lambda name, cfg=None: JoinedShadow(make_controller(name, cfg).inner.inner))  # no guard
-    bare_rec = run_episode(seed, "paper").record
+    guarded_rec = run_episode(seed, "paper", parts="all").record
+    monkeypatch.setattr(guard_module, "RetinaGuard", _NoGuard)
+    bare_rec = run_episode(seed, "paper", parts="all").record
     for key in ("outcome", "steps", "final_tip_mm", "min_clearance_mm"):
         assert guarded_rec[key] == bare_rec[key], key

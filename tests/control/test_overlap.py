@@ -118,7 +118,7 @@ def test_diffcase_stops_for_the_light_and_the_needle_holds(diffcase, controller)
 
 @pytest.mark.parametrize("controller", ["paper", "eyels+"])
 def test_diffcase_manual_light_move_lands(diffcase, controller):
-    s = Session(diffcase, controller)
+    s = Session(diffcase, controller, parts="all")  # the faithful paper cycles there (docs/api.md)
     assert s.run() == "failed" and s.reason == "light_correction_needed"
     shadow_before = s.features.target_shadow_px
     z = float(s.state.light_tip_mm[2])

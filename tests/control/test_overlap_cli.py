@@ -12,7 +12,8 @@ def test_autorun_diffcase_stops_then_lands_with_manual_or_auto_light(tmp_path, c
     assert "outcome failed (light_correction_needed)" in capsys.readouterr().out
     script = tmp_path / "light.txt"
     script.write_text("# the operator turns the light clockwise once the controller asks\nstep=9999,dh_deg=-12\n")
-    assert main(["autorun", "--scenario", DIFFCASE, "--controller", "paper", "--light-script", str(script)]) == 0
+    assert main(["autorun", "--scenario", DIFFCASE, "--controller", "paper", "--parts", "all",
+                 "--light-script", str(script)]) == 0
     out = capsys.readouterr().out
     assert "light move before step" in out and "outcome landed" in out
     assert main(["autorun", "--scenario", DIFFCASE, "--controller", "eyels+", "--auto-light"]) == 0

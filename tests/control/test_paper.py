@@ -215,7 +215,7 @@ def test_stuck_seeds_of_the_angle_band_edge_now_land(seed):
     # rule just outside σ_close and cycled for 3000 steps (eyels bench --n 1926 --seed 0).
     from app.eval.episode import run_episode
 
-    rec = run_episode(seed, "paper", max_steps=1500).record
+    rec = run_episode(seed, "paper", max_steps=1500, parts="all").record  # the part angle_minimising
     assert rec["outcome"] == "landed" and not rec["contact"] and rec["min_clearance_mm"] > 0.1
 
 

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 
-from app.control.base import make_controller
+from app.control import make_controller
 from app.control.config import ControllerConfig
 from app.control.guard import RetinaGuard
 from app.control.rim_entry import MAX_ENTRY_MM, RimEntry
@@ -57,8 +57,9 @@ def test_the_entry_insertion_is_bounded() -> None:
 
 def test_every_controller_enters_inside_the_retina_guard() -> None:
     for name in ("paper", "eyels+"):
-        guard = make_controller(name).inner
-        assert isinstance(guard, RetinaGuard) and isinstance(guard.inner, RimEntry)
+        stack = make_controller(name)
+        assert isinstance(stack.guard, RetinaGuard) and stack.guard.inner is stack.part("rim_entry")
+        assert isinstance(stack.part("rim_entry"), RimEntry) and stack.part("rim_entry").inner is stack.policy
 
 
 def test_the_guard_judges_the_entry_insertions() -> None:
