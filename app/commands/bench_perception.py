@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from app.commands.common import add_parts_arg, chosen_parts
+from app.control.parts import ordered
 from app.errors import UserError
 from app.eval.bench import OutcomeBar, episode_seeds
 from app.eval.cluster import Cluster, add_cluster_args, check_workers
@@ -27,6 +29,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--split", default="dev", choices=("dev", "test"), help="episode seed stream (as eyels bench)")
     p.add_argument("--perception", default="classical,yolo", help="comma-separated kinds (oracle is always run)")
     p.add_argument("--controller", default="paper", help="controller (default paper)")
+    add_parts_arg(p)  # resolved for image perception, and the oracle's episodes run with the same parts
     p.add_argument("--max-steps", type=int, default=1500, help="steps before an episode counts as stuck")
     p.add_argument("--weights", metavar="FILE", help="YOLO weights (default models/eyels-seg-p.pt)")
     add_cluster_args(p, workers_default=1)  # one: latency is timed on a core of its own
@@ -56,6 +59,7 @@ class PerceptionTask:
     seed: int
     controller: str
     weights: str | None
+    parts: tuple[str, ...] = ()  # the parts of "paper", the same for every kind (app.control.parts)
 
 
 def run_perception_episode(task: PerceptionTask) -> dict:
@@ -64,7 +68,8 @@ def run_perception_episode(task: PerceptionTask) -> dict:
     reused = 0
     t0 = time.perf_counter()
     # (The step limit is the Session's own: --max-steps has never reached it here.)
-    s = Session(scenario_for(task.seed), task.controller, "oracle" if task.kind == "oracle" else task.kind)
+    s = Session(scenario_for(task.seed), task.controller, "oracle" if task.kind == "oracle" else task.kind,
+                parts=task.parts)
     if task.weights and task.kind == "yolo":
         from app.eval.perceive import ScenePerceiver
 
@@ -119,7 +124,8 @@ def run(args: argparse.Namespace) -> int:
     check_workers(args.workers)
     seeds = episode_seeds(args.seed, args.n, args.split)
     kinds = ["oracle", *kinds]
-    tasks = [PerceptionTask(k, s, args.controller, args.weights) for k in kinds for s in seeds]
+    parts = tuple(ordered(chosen_parts(args, "yolo")))  # one choice for all kinds: only perception differs
+    tasks = [PerceptionTask(k, s, args.controller, args.weights, parts) for k in kinds for s in seeds]
     episodes: list[dict | None] = [None] * len(tasks)
     try:
         with Cluster(args.workers, args.scheduler) as cluster, \
