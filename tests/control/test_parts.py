@@ -167,3 +167,16 @@ def test_resume_refuses_a_run_made_with_other_parts(tmp_path):
     old.mkdir()
     (old / "run.json").write_text(json.dumps({"command": "bench"}))
     assert RunDir.resume(str(old), {"command": "bench", "parts": "all"}, (), SETTING_FLAGS).settings["parts"] == "all"
+
+
+def test_the_bench_says_which_parts_ran(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["bench", "--n", "2", "--controller", "paper", "--workers", "1", "--no-progress", "--out", str(out)]) == 0
+    assert json.loads((out / "summary.json").read_text())["meta"]["parts"] == "none"
+    assert json.loads((out / "run.json").read_text())["parts"] == "none"
+    assert "Parts of \"paper\"" in (out / "report.md").read_text() and "Algorithm 1 as the paper writes it" in (
+        out / "report.md").read_text()
+    # A resume with other parts is refused, naming the option.
+    assert main(["bench", "--n", "2", "--controller", "paper", "--workers", "1", "--no-progress", "--parts", "all",
+                 "--resume", str(out)]) == 2
+    assert "--parts is 'all' here, but the run" in capsys.readouterr().err
