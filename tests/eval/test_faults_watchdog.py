@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from app.cli import main
-from app.control.base import Decision
+from app.control.base import ControllerHooks, Decision
 from app.control.watchdog import LOST, Watchdog, WatchdogConfig, shadow_implausible
 from app.eval.bench import episode_seeds, episode_tasks
 from app.eval.cluster import Cluster
@@ -26,7 +26,7 @@ from app.sim.robot import OffsetPivotRobot, SimRobot
 from app.sim.state import NeedleCommand, reset
 
 
-class Echo:
+class Echo(ControllerHooks):
     """A controller that always inserts, to see what the watchdog lets through."""
 
     name = "echo"
