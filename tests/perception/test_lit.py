@@ -67,7 +67,7 @@ def test_dark_case_needs_no_shadow_near_the_target(share, shadow, tip, case):
 
 @pytest.mark.parametrize("controller", ["paper", "eyels+"])
 def test_controllers_ask_for_the_light_instead_of_descending_in_the_dark(controller):
-    from app.control.base import make_controller
+    from app.control import make_controller
 
     c = make_controller(controller)
     f = _features(0.05).with_trocar(np.array([200.0, 500.0]))
