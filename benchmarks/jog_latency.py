@@ -60,7 +60,7 @@ FRAME_JS = """(() => {
   };
 })()"""
 # The 3D frame that shows a jog: the first begun after the first worker message that arrived after
-# the server's last flush of the redraw (epoch ms), i.e. after the scene's updates were in the page.
+# the server's flush that sent the scene's updates (epoch ms), i.e. once they were in the page.
 SCENE_JS = """(flushedEpochMs) => {
   const F = window.__frame, at = flushedEpochMs - performance.timeOrigin;
   const msg = F.msgs.find(t => t >= at);
@@ -111,7 +111,7 @@ def main() -> int:
             jogged_epoch.append(time.time())
 
     dash.loop.subscribe(heard)
-    flushed: list[float] = []  # epoch s at each flush of the dashboard's server (the last: the redraw's end)
+    flushed: list[float] = []  # epoch s at each flush of the dashboard's server
     server_flush = dash.server.flush
 
     def flush() -> None:
@@ -119,6 +119,14 @@ def main() -> int:
         server_flush()
 
     dash.server.flush = flush
+    shown: list[float] = []  # epoch s at the end of each 3D scene update (its messages queued, not yet sent)
+    scene_show = dash.scene3d.show
+
+    def show(*a, **k) -> None:
+        scene_show(*a, **k)
+        shown.append(time.time())
+
+    dash.scene3d.show = show
     try:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
@@ -144,10 +152,11 @@ def main() -> int:
                     time.sleep(0.001)
                 redrawn = time.perf_counter()
                 page.wait_for_function("window.__jog.t1 !== null && window.__jog.t0 !== null", timeout=10_000)
-                page.wait_for_function(SCENE_JS, arg=1e3 * flushed[-1], timeout=10_000)
+                sent = 1e3 * min(t for t in flushed if t >= shown[-1])  # the flush that sent the scene's updates
+                page.wait_for_function(SCENE_JS, arg=sent, timeout=10_000)
                 t, t0_epoch_ms = page.evaluate("[window.__jog.t1 - window.__jog.t0, "
                                                "performance.timeOrigin + window.__jog.t0]")
-                t3d = page.evaluate(SCENE_JS, 1e3 * flushed[-1]) - page.evaluate("window.__jog.t0")
+                t3d = page.evaluate(SCENE_JS, sent) - page.evaluate("window.__jog.t0")
                 if i >= 2:
                     lat_ms.append(float(t))
                     scene_ms.append(float(t3d))
