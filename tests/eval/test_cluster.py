@@ -116,11 +116,18 @@ def test_a_worker_killed_mid_run_loses_and_repeats_nothing(serial, tmp_path, loc
     client.close()
 
 
+def _ctrl_c_default() -> None:
+    """In the child: Ctrl-C as a terminal's foreground job gets it. A test run started in the
+    background of a non-interactive shell inherits SIGINT ignored, and Python then never raises
+    KeyboardInterrupt, so the command would run to the end."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_interrupted_run_resumes_to_the_same_records(serial, tmp_path):
     out = tmp_path / "stopped"
     proc = subprocess.Popen([sys.executable, "-m", "app.cli", *BENCH, "--workers", "2", "--out", str(out)],
                             cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
+                            start_new_session=True, preexec_fn=_ctrl_c_default)
     try:
         kept = _wait_lines(out / "episodes.jsonl", 4, proc)
         os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C, as a terminal sends it: to the workers too
@@ -129,8 +136,8 @@ def test_interrupted_run_resumes_to_the_same_records(serial, tmp_path):
         if proc.poll() is None:
             proc.kill()
             proc.wait()
-    assert proc.returncode == 130, err
     done = _lines(out)
+    assert proc.returncode == 130, f"rc {proc.returncode}, {kept} kept at Ctrl-C, {len(done)} at the end: {err}"
     assert kept <= len(done) < int(N)
     assert f"stopped: {len(done)} of {N} episodes are kept" in err and f"--resume {out}" in err
     assert "Traceback" not in err  # the workers leave Ctrl-C to the command's process
