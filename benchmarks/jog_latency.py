@@ -8,7 +8,7 @@ were in the page (they are flushed right after the image), all on the page's clo
 the jog has reached both views.
 Prints the median (the issue's target: ≤ 150 ms at load 1) with the load average beside it.
 
-    PYTHONPATH=. .venv/bin/python benchmarks/jog_latency.py [--jogs 30] [--perception oracle]
+    PYTHONPATH=. .venv/bin/python benchmarks/jog_latency.py [--jogs 30] [--perception oracle] [--query '?fixedDpr=0.5']
 
 Not a test: timings depend on the machine and what else runs on it.
 """
@@ -90,6 +90,8 @@ def main() -> int:
     p.add_argument("--jogs", type=int, default=30, help="jogs to time (default 30)")
     p.add_argument("--pause-s", type=float, default=0.4, help="idle time between jogs (default 0.4)")
     p.add_argument("--main-view", action="store_true", help="with the microscope image as the main view")
+    p.add_argument("--query", default="", help="appended to the page's address, e.g. '?fixedDpr=0.5' "
+                   "(viser's half-resolution 3D view for a browser without a GPU; default none)")
     add_serve_args(p)
     args = p.parse_args()
     if args.jogs < 2 or not args.pause_s >= 0:
@@ -132,7 +134,7 @@ def main() -> int:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
             page = browser.new_page(viewport={"width": 1400, "height": 900})
             page.add_init_script(FRAME_JS)
-            page.goto(f"http://127.0.0.1:{server.get_port()}")
+            page.goto(f"http://127.0.0.1:{server.get_port()}/{args.query}")
             page.get_by_role("button", name="Step").wait_for(timeout=90_000)
             page.wait_for_function("[...document.querySelectorAll('img')].some(e => e.naturalWidth === 640)",
                                    timeout=60_000)

@@ -23,6 +23,7 @@ from app.ui.dashboard import Dashboard
 from app.ui.loop import SessionLoop
 from app.ui.ports import check_port, exposure_warning, free_port
 
+SOFTWARE_WEBGL_QUERY = "?fixedDpr=0.5"  # docs/teleop.md: both views 201 -> 132 ms a jog, load 1
 
 def scenario_of(args: argparse.Namespace) -> ScenarioConfig:
     if args.scenario and args.seed is not None:
@@ -73,6 +74,10 @@ def start_dashboard(args: argparse.Namespace) -> tuple[viser.ViserServer, Dashbo
     dashboard = Dashboard(server, loop)
     shown_host = "127.0.0.1" if args.host in ("0.0.0.0", "::") else args.host
     print(f"EyeLS dashboard on http://{shown_host}:{bound}  (Ctrl-C to quit)", flush=True)
+    # viser's own setting, read from the page's address: a browser that draws WebGL on its CPU
+    # (viser says "Software WebGL rendering detected") shows each jog sooner at half resolution.
+    print(f"  without a GPU in the browser: http://{shown_host}:{bound}/{SOFTWARE_WEBGL_QUERY}  "
+          "(the 3D view at half resolution, each jog shown sooner)", flush=True)
     if args.autorun:
         loop.run()
     return server, dashboard
