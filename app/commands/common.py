@@ -46,9 +46,9 @@ def add_parts_arg(p: argparse.ArgumentParser) -> None:
 
 def chosen_parts(args: argparse.Namespace, perception: str) -> frozenset[str]:
     """``--parts`` resolved for ``perception`` (UserError naming the allowed names)."""
-    from app.control.parts import parse_parts, resolve_parts
+    from app.control.parts import resolve_parts
 
-    return resolve_parts(parse_parts(args.parts, "--parts"), perception)
+    return resolve_parts(args.parts, perception)
 
 
 def add_run_dir_args(p: argparse.ArgumentParser, required: bool = True) -> None:

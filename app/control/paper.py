@@ -194,7 +194,7 @@ class PaperController(ControllerHooks):
             # The part angle_minimising: σ_align^ang says when the heading needs a correction; the
             # correction then minimises the angle (until it is within half a Δ_H step or changes
             # sign) rather than stopping at the edge of the band, which left every approach 3° off
-            # at the trocar, ~50 px beside a target 1000 px away (seeds 2134656235, 1835401190).
+            # at the trocar, ~50 px beside a target 1000 px away (docs/closed-loop.md).
             sign_now = _sign(m.angle_deg)
             if abs(m.angle_deg) > c.sigma_align_ang_deg and not self._minimizing_sign:
                 self._minimizing_sign = sign_now

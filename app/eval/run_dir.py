@@ -80,9 +80,10 @@ class RunDir:
             raise UserError(f"--resume: {p / SETTINGS_FILE} is not JSON (not written by a run?)") from None
         settings = json.loads(json.dumps(settings))
         for key, value in settings.items():
-            if saved.get(key, BEFORE_RECORDED.get(key)) != value:
+            made_with = saved.get(key, BEFORE_RECORDED.get(key))
+            if made_with != value:
                 raise UserError(f"--resume: {flags.get(key, key)} is {_show(value)} here, but the run in {p} was made "
-                                f"with {_show(saved.get(key, BEFORE_RECORDED.get(key)))} (resume with its settings, or start another --out)")
+                                f"with {_show(made_with)} (resume with its settings, or start another --out)")
         done = [f for f in outputs if (p / f).exists()]
         if done:
             raise UserError(f"--resume: the run in {p} is finished already ({done[0]} is written)")
