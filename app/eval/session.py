@@ -15,7 +15,7 @@ from app.config import InstrumentPose, ScenarioConfig, ScenarioError, TargetConf
 from app.control.base import LIGHT_NEEDED, STUCK, Controller, Decision
 from app.control.config import ControllerConfig
 from app.control.light_correction import LightCorrector
-from app.control.parts import resolve_parts
+from app.control.parts import parse_parts, resolve_parts
 from app.control.shield import RetinaShield, ShieldReader, shield_for
 from app.control.stack import ControlStack
 from app.control.watchdog import WatchdogConfig, make_supervised
@@ -106,9 +106,11 @@ class Session:
                               else ScenePerceiver(perceiver=perception))
             # The parts of "paper" that run (app.control.parts): ``parts`` None or "default" picks
             # the perception's default (none with the oracle, all with image perception).
-            self.parts = resolve_parts(parts, self.perceiver.kind)
+            self._parts_spec = parse_parts(parts)
+            self.parts = resolve_parts(self._parts_spec, self.perceiver.kind)
             # A name is one of the project's control stacks, supervised; a controller object (your
             # own, see app.control.base.Controller) runs as it is. The retina shield holds for either.
+            self.controller_name = controller if isinstance(controller, str) else None
             self.controller = (make_supervised(controller, self.controller_config, self.watchdog_config, self.parts)
                                if isinstance(controller, str) else controller)
         except ValueError as e:
@@ -306,6 +308,7 @@ class Session:
             self.controller = make_supervised(name, self.controller_config, self.watchdog_config, self.parts)
         except ValueError as e:
             raise _user_error(e) from None
+        self.controller_name = name
         if self.reason == LIGHT_NEEDED or self.outcome == "stuck":  # a STUCK reason is a "stuck" outcome
             self.outcome = self.reason = None
 
@@ -316,10 +319,18 @@ class Session:
             self.outcome = self.reason = None
 
     def set_perception(self, name: str) -> None:
+        """Swap the perception; with ``parts`` "default" the parts follow it (none with the oracle,
+        all with image perception), so a named control stack is rebuilt when they change."""
         try:
-            self.perceiver = ScenePerceiver(name)
+            perceiver = ScenePerceiver(name)
         except ValueError as e:
             raise _user_error(e) from None
+        self.perceiver = perceiver
+        parts = resolve_parts(self._parts_spec, perceiver.kind)
+        if parts != self.parts:
+            self.parts = parts
+            if self.controller_name is not None:
+                self.set_controller(self.controller_name)
 
 
 __all__ = ["OUTCOMES", "ScenarioError", "Session", "StepRecord"]

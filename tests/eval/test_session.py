@@ -127,3 +127,23 @@ def test_with_the_automatic_light_a_stop_for_the_surgeon_first_lengthens_the_tip
     s.controller, s.light_corrector = _StopsForTheSurgeon(), LightCorrector(LightCorrectionConfig(max_total_deg=0.0))
     s.step()
     assert s.done and (s.outcome, s.reason) == ("stuck", "stuck")
+
+
+def test_default_parts_follow_the_perception_when_it_is_swapped():
+    from app.control.parts import ALL, NONE
+
+    s = Session(sample_scenario(0), "paper")  # the oracle: the paper's method, no part
+    assert s.parts == NONE and s.controller.parts == NONE
+    s.step()
+    s.set_perception("classical")  # image perception: every part, in a rebuilt stack
+    assert s.parts == ALL and s.controller.parts == ALL and s.controller.name == "paper"
+    s.step()
+    s.set_perception("oracle")
+    assert s.parts == NONE and s.controller.parts == NONE
+
+
+def test_chosen_parts_stay_when_the_perception_is_swapped():
+    s = Session(sample_scenario(0), "paper", parts="step_tuning")
+    stack = s.controller
+    s.set_perception("classical")
+    assert s.parts == {"step_tuning"} and s.controller is stack
