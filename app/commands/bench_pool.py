@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from pathlib import Path
 
 from app.commands.common import make_out_dir
 from app.errors import UserError
@@ -22,11 +23,23 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--rerun", nargs="+", action="append", metavar="DIR", help="`eyels bench --episodes` folders, "
                    "run alike: each of their episodes replaces the pooled one of the same seed (a fix rerun where "
                    "it acts); given again, the later folders replace what the ones before left (a later fix)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (one that holds a pool is refused)")
     return p
 
 
+POOL_FILES = ("episodes.jsonl", "summary.json", "report.md")
+
+
+def _check_new(out: Path) -> None:
+    """A pool's files are never overwritten: ``out`` holding any of them is refused."""
+    held = [f for f in POOL_FILES if (out / f).exists()]
+    if held:
+        raise UserError(f"--out: {out} already holds {held[0]} (a pool's files are never overwritten: "
+                        "give another folder, or remove that one first)")
+
+
 def run(args: argparse.Namespace) -> int:
+    _check_new(Path(args.out))
     meta, records, wall = pool([load_run(d) for d in args.runs],
                                [[load_run(d) for d in layer] for layer in args.rerun or ()])
     base = None

@@ -164,3 +164,13 @@ def test_bad_pools_are_refused_and_write_nothing(runs, tmp_path, capsys, case, m
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
     assert not out.exists()
+
+
+def test_a_pool_is_never_written_over(runs, tmp_path, capsys):
+    out = tmp_path / "pooled"
+    assert main(["bench-pool", str(runs / "short11"), "--out", str(out)]) == 0
+    before = {f: (out / f).read_bytes() for f in ("episodes.jsonl", "summary.json", "report.md")}
+    assert main(["bench-pool", str(runs / "short12"), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "--out" in err and "never overwritten" in err and "Traceback" not in err
+    assert {f: (out / f).read_bytes() for f in before} == before
