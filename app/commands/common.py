@@ -36,12 +36,12 @@ def make_out_dir(path: str | Path, what: str = "") -> Path:
 
 def add_parts_arg(p: argparse.ArgumentParser) -> None:
     """``--parts``: the rules added to the paper's Algorithm 1 that "paper" runs with (app.control.parts)."""
-    from app.control.parts import PARTS
+    from app.control.parts import IMAGE_OFF, PARTS, ordered
 
     p.add_argument("--parts", default="default", metavar="all|none|default|P,P,...",
                    help="the rules added to the paper's Algorithm 1 that 'paper' runs with (eyels+ always has "
-                        "all): default = none with oracle perception, all with image perception; parts: "
-                        + ", ".join(PARTS) + " (docs/api.md)")
+                        "all): default = none with oracle perception, all but " + ", ".join(ordered(IMAGE_OFF))
+                        + " with image perception; parts: " + ", ".join(PARTS) + " (docs/api.md)")
 
 
 def chosen_parts(args: argparse.Namespace, perception: str) -> frozenset[str]:

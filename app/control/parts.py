@@ -7,8 +7,11 @@ shadow under the needle, the target's shadow unlit). The retina guard, the sessi
 and the perception watchdog are safety, not parts: they are always on. eyels+ always runs with
 every part (its records do not depend on this choice).
 
-Default: every part with image perception (they were traced on image episodes), none with the
-oracle, so that the 1926-target study measures the paper's method.
+Default: none with the oracle, so that the 1926-target study measures the paper's method. With
+image perception, where they were traced, every part but those of :data:`IMAGE_OFF`: a part stays
+on if taking it out of all changes the figures of test-split episodes it was never traced on
+(``benchmarks/parts_ablation.py``), or if all it adds is caution (a safety retreat, finer steps, a
+stop for the surgeon or the light).
 """
 
 from __future__ import annotations
@@ -40,6 +43,10 @@ PARTS: dict[str, str] = {
 }
 ALL: frozenset[str] = frozenset(PARTS)
 NONE: frozenset[str] = frozenset()
+# Off by default with image perception: taken out of all, each changed no record of the 30 yolo
+# test-split episodes (docs/closed-loop.md), and each adds a motion or forgets a reading, not caution.
+IMAGE_OFF: frozenset[str] = frozenset({"phantom_shadow", "rim_entry"})
+IMAGE_DEFAULT: frozenset[str] = ALL - IMAGE_OFF
 DEFAULT = "default"
 WORDS = ("all", "none", DEFAULT)
 
@@ -51,8 +58,9 @@ def ordered(parts: Iterable[str]) -> list[str]:
 
 
 def default_parts(perception: str) -> frozenset[str]:
-    """The parts on by default: none with the oracle (the paper's method), all with image perception."""
-    return NONE if perception == "oracle" else ALL
+    """The parts on by default: none with the oracle (the paper's method), :data:`IMAGE_DEFAULT`
+    with image perception."""
+    return NONE if perception == "oracle" else IMAGE_DEFAULT
 
 
 def parse_parts(text: str | Iterable[str] | None, field: str = "--parts") -> str | frozenset[str]:

@@ -15,7 +15,16 @@ from app.control.eyels_plus import EyeLSPlusController
 from app.control.guard import RetinaGuard
 from app.control.joined_shadow import JoinedShadow
 from app.control.paper import PaperController
-from app.control.parts import ALL, NONE, default_parts, label, parse_parts, resolve_parts
+from app.control.parts import (
+    ALL,
+    IMAGE_DEFAULT,
+    IMAGE_OFF,
+    NONE,
+    default_parts,
+    label,
+    parse_parts,
+    resolve_parts,
+)
 from app.control.rim_entry import RimEntry
 from app.control.watchdog import Watchdog, WatchdogConfig
 from app.errors import UserError
@@ -38,7 +47,8 @@ def test_parts_are_chosen_by_word_or_list():
     assert parse_parts("all") == ALL and parse_parts("none") == NONE and parse_parts(None) == "default"
     assert parse_parts("step_tuning, rim_entry") == {"step_tuning", "rim_entry"}
     assert resolve_parts("default", "oracle") == NONE == default_parts("oracle")
-    assert resolve_parts("default", "yolo") == ALL == resolve_parts(None, "classical")
+    assert resolve_parts("default", "yolo") == IMAGE_DEFAULT == resolve_parts(None, "classical")
+    assert IMAGE_DEFAULT == ALL - IMAGE_OFF and IMAGE_OFF < ALL and "handoff_widening" in IMAGE_DEFAULT
     assert label(ALL) == "all" and label(NONE) == "none" and label({"rim_entry", "step_tuning"}) == "step_tuning,rim_entry"
 
 

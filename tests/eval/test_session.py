@@ -130,13 +130,13 @@ def test_with_the_automatic_light_a_stop_for_the_surgeon_first_lengthens_the_tip
 
 
 def test_default_parts_follow_the_perception_when_it_is_swapped():
-    from app.control.parts import ALL, NONE
+    from app.control.parts import IMAGE_DEFAULT, NONE
 
     s = Session(sample_scenario(0), "paper")  # the oracle: the paper's method, no part
     assert s.parts == NONE and s.controller.parts == NONE
     s.step()
     s.set_perception("classical")  # image perception: every part, in a rebuilt stack
-    assert s.parts == ALL and s.controller.parts == ALL and s.controller.name == "paper"
+    assert s.parts == IMAGE_DEFAULT and s.controller.parts == IMAGE_DEFAULT and s.controller.name == "paper"
     s.step()
     s.set_perception("oracle")
     assert s.parts == NONE and s.controller.parts == NONE
