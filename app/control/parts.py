@@ -45,7 +45,7 @@ ALL: frozenset[str] = frozenset(PARTS)
 NONE: frozenset[str] = frozenset()
 # Off by default with image perception: taken out of all, each changed no record of the 30 yolo
 # test-split episodes (docs/closed-loop.md), and each adds a motion or forgets a reading, not caution.
-IMAGE_OFF: frozenset[str] = frozenset({"phantom_shadow", "rim_entry"})
+IMAGE_OFF: frozenset[str] = frozenset({"phantom_shadow"})
 IMAGE_DEFAULT: frozenset[str] = ALL - IMAGE_OFF
 DEFAULT = "default"
 WORDS = ("all", "none", DEFAULT)

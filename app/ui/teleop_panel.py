@@ -28,7 +28,7 @@ JOG_REPEAT_HZ = 4.0  # a held jog button repeats this often
 # Repeats start this long after the press (as a key's autorepeat does): a click, even a slow one
 # on a loaded browser, is one jog.
 REPEAT_DELAY_S = 0.6
-RELEASE_REORDER_S = 0.3  # how late a release may be handled after the next press began
+RELEASE_REORDER_S = 0.3  # how late a release may be handled after a repeat sent before it
 DEFAULT_STEP_MM, DEFAULT_STEP_DEG = 0.2, 1.0
 # (label, key, the unit command: which joint and which way; its size is the step size)
 JOGS = (
@@ -124,15 +124,16 @@ class TeleopPanel:
         elif now - self._pressed_at[key] < REPEAT_DELAY_S:
             return  # the autorepeat delay
         elif self.loop.stopped:
-            # viser may handle a release (a click message) after the next press's first hold
-            # message: give it that long before taking this for a repeat through the STOP.
+            # A repeat through the STOP is refused once, with a notification. Wait for a release
+            # still on its way first: a repeat sent just before the button came up, handled after
+            # that release (or after the next press began), moves nothing. (A new press whose first hold
+            # overtook the last press's release is dropped the same way: after a STOP a lost jog
+            # is the safe mistake; the operator presses again.)
+            press = self._pressed_at[key]
             await asyncio.sleep(RELEASE_REORDER_S)
-            if key not in self._pressed_at:  # released meanwhile: this was a new press
-                self._pressed_at[key], fresh = now, True
-            elif key in self._told_stopped:
-                return
-            else:
-                self._told_stopped.add(key)
+            if self._pressed_at.get(key) != press or key in self._told_stopped:
+                return  # released meanwhile (another press may have begun), or already told
+            self._told_stopped.add(key)
         jog = self.guard(lambda e: self._jog(e, self._sized(unit), fresh))
         asyncio.get_running_loop().run_in_executor(None, jog, event)
 

@@ -180,6 +180,8 @@ def test_a_held_jog_button_repeats_until_a_watchers_stop(open_page, page, dashbo
     finally:
         page.mouse.up()
     assert all(r.applied == NeedleCommand(0.0, 1.0, 0.0) for r in s.history[n:])
+    page.wait_for_timeout(600)  # a repeat sent just before the release moves nothing
+    assert len(s.history) == stopped_at
     page.get_by_role("button", name="θh +", exact=True).click()  # a new press jogs again
     wait_for(lambda: len(s.history) > stopped_at, what="a new press after STOP")
     page.wait_for_timeout(300)
