@@ -43,8 +43,8 @@ PARTS: dict[str, str] = {
 }
 ALL: frozenset[str] = frozenset(PARTS)
 NONE: frozenset[str] = frozenset()
-# Off by default with image perception: taken out of all, each changed no record of the 30 yolo
-# test-split episodes (docs/closed-loop.md), and each adds a motion or forgets a reading, not caution.
+# Off by default with image perception: taken out of all, it changed no record of the 30 yolo
+# test-split episodes (docs/closed-loop.md), and what it adds is not caution: it forgets a reading.
 IMAGE_OFF: frozenset[str] = frozenset({"phantom_shadow"})
 IMAGE_DEFAULT: frozenset[str] = ALL - IMAGE_OFF
 DEFAULT = "default"
