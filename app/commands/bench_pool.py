@@ -13,6 +13,7 @@ from app.eval.bench import write_episodes
 from app.eval.plots import depth_error_figure, xy_error_figure
 from app.eval.pool import against_baseline, comparison_markdown, load_run, pool
 from app.eval.report import report_markdown, summarize, summary_line, target_statistics
+from app.eval.run_dir import held_files
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
@@ -32,7 +33,7 @@ POOL_FILES = ("episodes.jsonl", "summary.json", "report.md")
 
 def _check_new(out: Path) -> None:
     """A pool's files are never overwritten: ``out`` holding any of them is refused."""
-    held = [f for f in POOL_FILES if (out / f).exists()]
+    held = held_files(out, POOL_FILES)
     if held:
         raise UserError(f"--out: {out} already holds {held[0]} (a pool's files are never overwritten: "
                         "give another folder, or remove that one first)")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Iterable
 from pathlib import Path
 
 from app.errors import UserError
@@ -59,7 +60,7 @@ class RunDir:
     @classmethod
     def create(cls, out: Path, settings: dict, outputs: tuple[str, ...]) -> RunDir:
         """A new run in ``out`` (made already): refused if ``out`` holds any file a run writes."""
-        held = [f for f in (SETTINGS_FILE, EPISODES_FILE, TIMES_FILE, *outputs) if (out / f).exists()]
+        held = held_files(out, (SETTINGS_FILE, EPISODES_FILE, TIMES_FILE, *outputs))
         if held:
             what = "the settings of a run" if held[0] == SETTINGS_FILE else held[0]
             raise UserError(f"--out: {out} already holds {what} ({held[0]}; a run's files are never overwritten: "
@@ -130,6 +131,12 @@ class RunDir:
         tmp = self.path / f".{name}.tmp"
         tmp.write_text("".join(json.dumps(r) + "\n" for r in records))
         os.replace(tmp, self.path / name)
+
+
+def held_files(out: Path, names: Iterable[str]) -> list[str]:
+    """Those of ``names`` that the folder ``out`` holds already (a batch command's output files are
+    never overwritten: one that finds any is refused)."""
+    return [f for f in names if (out / f).exists()]
 
 
 def _show(value) -> str:
