@@ -105,12 +105,12 @@ class Session:
             self.perceiver = (ScenePerceiver(perception) if isinstance(perception, str)
                               else ScenePerceiver(perceiver=perception))
             # The parts of "paper" that run (app.control.parts): ``parts`` None or "default" picks
-            # the perception's default (none with the oracle, all with image perception).
+            # the perception's default (app.control.parts.default_parts), again at each swap.
             self._parts_spec = parse_parts(parts)
             self.parts = resolve_parts(self._parts_spec, self.perceiver.kind)
             # A name is one of the project's control stacks, supervised; a controller object (your
             # own, see app.control.base.Controller) runs as it is. The retina shield holds for either.
-            self.controller_name = controller if isinstance(controller, str) else None
+            self._controller_name = controller if isinstance(controller, str) else None  # None: yours
             self.controller = (make_supervised(controller, self.controller_config, self.watchdog_config, self.parts)
                                if isinstance(controller, str) else controller)
         except ValueError as e:
@@ -308,7 +308,7 @@ class Session:
             self.controller = make_supervised(name, self.controller_config, self.watchdog_config, self.parts)
         except ValueError as e:
             raise _user_error(e) from None
-        self.controller_name = name
+        self._controller_name = name
         if self.reason == LIGHT_NEEDED or self.outcome == "stuck":  # a STUCK reason is a "stuck" outcome
             self.outcome = self.reason = None
 
@@ -319,8 +319,8 @@ class Session:
             self.outcome = self.reason = None
 
     def set_perception(self, name: str) -> None:
-        """Swap the perception; with ``parts`` "default" the parts follow it (none with the oracle,
-        all with image perception), so a named control stack is rebuilt when they change."""
+        """Swap the perception; with ``parts`` "default" the parts follow it
+        (app.control.parts.default_parts), so a named control stack is rebuilt when they change."""
         try:
             perceiver = ScenePerceiver(name)
         except ValueError as e:
@@ -329,8 +329,8 @@ class Session:
         parts = resolve_parts(self._parts_spec, perceiver.kind)
         if parts != self.parts:
             self.parts = parts
-            if self.controller_name is not None:
-                self.set_controller(self.controller_name)
+            if self._controller_name is not None:
+                self.set_controller(self._controller_name)
 
 
 __all__ = ["OUTCOMES", "ScenarioError", "Session", "StepRecord"]

@@ -25,6 +25,7 @@ from app.ui.ports import check_port, exposure_warning, free_port
 
 SOFTWARE_WEBGL_QUERY = "?fixedDpr=0.5"  # docs/teleop.md: both views 201 -> 132 ms a jog, load 1
 
+
 def scenario_of(args: argparse.Namespace) -> ScenarioConfig:
     if args.scenario and args.seed is not None:
         raise UserError("--scenario and --seed: give one of them, not both")

@@ -126,9 +126,9 @@ class TeleopPanel:
         elif self.loop.stopped:
             # A repeat through the STOP is refused once, with a notification. Wait for a release
             # still on its way first: a repeat sent just before the button came up, handled after
-            # that release (or after the next press began), moves nothing. (A new press whose first hold
-            # overtook the last press's release is dropped the same way: after a STOP a lost jog
-            # is the safe mistake; the operator presses again.)
+            # that release (or after the next press began), moves nothing. A new press whose first
+            # hold overtook the last press's release is dropped the same way: after a STOP a lost
+            # jog is the safe mistake; the operator presses again.
             press = self._pressed_at[key]
             await asyncio.sleep(RELEASE_REORDER_S)
             if self._pressed_at.get(key) != press or key in self._told_stopped:

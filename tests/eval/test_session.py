@@ -135,7 +135,7 @@ def test_default_parts_follow_the_perception_when_it_is_swapped():
     s = Session(sample_scenario(0), "paper")  # the oracle: the paper's method, no part
     assert s.parts == NONE and s.controller.parts == NONE
     s.step()
-    s.set_perception("classical")  # image perception: every part, in a rebuilt stack
+    s.set_perception("classical")  # image perception: its default parts, in a rebuilt stack
     assert s.parts == IMAGE_DEFAULT and s.controller.parts == IMAGE_DEFAULT and s.controller.name == "paper"
     s.step()
     s.set_perception("oracle")
