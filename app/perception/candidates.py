@@ -15,6 +15,7 @@ import numpy as np
 
 from app.perception.features import Line2D
 from app.perception.mask_features import MaskFeature
+from app.perception.pixels import max_channel
 
 
 @dataclass(frozen=True)
@@ -44,7 +45,7 @@ def median_value(image: np.ndarray, contour: np.ndarray) -> float:
     roi = image[y: y + h, x: x + w]
     inside = np.zeros((h, w), np.uint8)
     cv2.fillPoly(inside, [np.round(contour - [x, y]).astype(np.int32)], 1)
-    values = roi.max(axis=2)[inside > 0]
+    values = max_channel(roi)[inside > 0]
     return float(np.median(values)) if values.size else 0.0
 
 

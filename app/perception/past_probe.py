@@ -18,6 +18,7 @@ import numpy as np
 from app.perception.blobs import any_near, best_bar, upscale_mask
 from app.perception.glare import GlareParams, ProbeEnd, glow_centre, probe_cut, probe_end
 from app.perception.occluded import JoinParams, extend_under_probe, join_across_probe
+from app.perception.pixels import min_max_channel
 from app.perception.segmentation import Segmentation
 
 WORK_PX = 512  # processing width
@@ -44,8 +45,7 @@ class WorkImage:
     def of(image: np.ndarray) -> WorkImage:
         h, w = image.shape[:2]
         small = cv2.resize(image, (WORK_PX, round(h * WORK_PX / w)), interpolation=cv2.INTER_AREA)
-        r, g, b = cv2.split(small)  # channel-wise cv2 max/min: numpy's axis=2 reduce is slow
-        hi, lo = cv2.max(cv2.max(r, g), b), cv2.min(cv2.min(r, g), b)
+        r, g, b, lo, hi = min_max_channel(small)
         value = hi.astype(np.float32)
         return WorkImage(r, g, b, value, value - lo.astype(np.float32), lo)
 

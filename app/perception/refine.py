@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from app.perception.pixels import max_channel
 from app.perception.segmentation import Segmentation
 from app.perception.window import hull_mask, window_hull
 
@@ -118,7 +119,7 @@ def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfi
     box = _crop(shadow, pad)
     if box is not None:
         crop = image[box]
-        darkness = 255 - crop.max(axis=2)
+        darkness = 255 - max_channel(crop)
         out = np.zeros_like(shadow)
         out[box] = _redraw(shadow[box], darkness, cfg, outside[box], exclude=masks["needle"][box],
                            open_radius_px=cfg.shadow_open_radius_px)

@@ -12,6 +12,7 @@ import numpy as np
 
 from app.perception.blobs import square_around
 from app.perception.mask_features import MaskFeature
+from app.perception.pixels import max_channel
 
 MIN_WIDTH_PX = 6.0  # sample spacing floor for thin (far) shadows
 PATCH = 0.25  # sample radius, in shadow widths
@@ -32,7 +33,7 @@ def _mean_value(image: np.ndarray, centre_px: np.ndarray, radius_px: float, excl
     keep = ((uu - centre_px[0]) ** 2 + (vv - centre_px[1]) ** 2 <= radius_px**2) & ~exclude[box]
     if np.count_nonzero(keep) < MIN_PIXELS:
         return None
-    return float(image[box].max(axis=2)[keep].mean())
+    return float(max_channel(image[box])[keep].mean())
 
 
 def light_beyond_end(image: np.ndarray, shadow: MaskFeature, occupied: np.ndarray,

@@ -21,6 +21,7 @@ import cv2
 import numpy as np
 
 from app.perception.blobs import disc, square_around
+from app.perception.pixels import max_channel
 from app.perception.refine import RefineConfig, split_band
 
 WINDOW_PX = 90  # half-size of the square around the marked point that is re-decided
@@ -71,7 +72,7 @@ def apart_from_target_shadow(shadow: np.ndarray, needle: np.ndarray, image: np.n
         return shadow
     coarse = shadow[win]
     band = cv2.dilate(coarse.astype(np.uint8), disc(LIT_PX)).astype(bool) & ~needle[win]
-    score = 255 - image[win].max(axis=2)
+    score = 255 - max_channel(image[win])
     dark = split_band(score, band, RefineConfig())
     if dark is None:
         return shadow

@@ -11,6 +11,7 @@ import cv2
 import numpy as np
 
 from app.perception.blobs import disc
+from app.perception.pixels import max_channel
 
 SMALL_PX = 256  # width of the copy the window is found on
 BLACK = 12  # 8-bit value (averaged over a small-copy pixel) below which a pixel shows nothing
@@ -37,10 +38,7 @@ def window_hull(image: np.ndarray) -> np.ndarray | None:
     w = image.shape[1]
     small_hw = (max(round(image.shape[0] * SMALL_PX / w), 1), SMALL_PX)
     small = cv2.resize(image, small_hw[::-1], interpolation=cv2.INTER_AREA)
-    if small.ndim == 3:  # channel-wise cv2 max: numpy's axis=2 reduce is several times slower
-        r, g, b = cv2.split(small)
-        small = cv2.max(cv2.max(r, g), b)
-    found = bright_hull(small)  # no blur: INTER_AREA has averaged the sensor noise away
+    found = bright_hull(max_channel(small))  # no blur: INTER_AREA has averaged the sensor noise away
     return None if found is None else scaled_hull(found, w / SMALL_PX)
 
 
