@@ -28,6 +28,10 @@ from app.perception.yolo_env import set_cpu_threads, ultralytics
 
 MIN_CONF = 0.25
 FINE_CROP_PX = 320  # the fine model's input: a 1:1 crop of the 1024-px frame
+# A fine-pass shadow less confident than this is not taken: inside its crop the shadow is then the
+# coarse pass's (none where the coarse pass was skipped). The fine model, trained on crops, draws
+# shadows where none is in view more often than the coarse one, and with lower confidence.
+FINE_SHADOW_MIN_CONF = 0.25
 
 
 def _device() -> str:
@@ -101,10 +105,10 @@ class YoloSegmenter:
         if self.skip_coarse_when_tracked and focus.needle_tip_px is not None:
             box = fine_crop_box(focus.needle_tip_px, focus.light_px, hw, FINE_CROP_PX, focus.shadow_tip_px,
                                 focus.needle_dir)
-            fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
+            fine, taken = self._predict_fine(image[box.slices])
             if fine.masks["needle"].any():  # the track holds: no coarse pass
                 self.last_crop, self.coarse_skipped = box, True
-                return pasted(Segmentation.empty(hw), fine, box)
+                return pasted(Segmentation.empty(hw), fine, box, taken)
         self.coarse_skipped = False
         coarse = self._model_masks(image)
         needle, shadow = extract_needle_and_shadow(coarse, None, light_tip_px=focus.light_px, image=image)
@@ -112,11 +116,18 @@ class YoloSegmenter:
             return None
         box = fine_crop_box(needle.tip_px, focus.light_px, hw, FINE_CROP_PX,
                             None if shadow is None else shadow.tip_px, needle.line.direction)
-        fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
+        fine, taken = self._predict_fine(image[box.slices])
         if not fine.masks["needle"].any():
             return None  # the fine model sees no needle where the coarse one put it: keep the coarse
         self.last_crop = box
-        return pasted(coarse, fine, box)
+        return pasted(coarse, fine, box, taken)
+
+    def _predict_fine(self, crop: np.ndarray) -> tuple[Segmentation, tuple[str, ...]]:
+        """The fine model's masks of a crop, and the classes taken from it: all but a shadow less
+        confident than :data:`FINE_SHADOW_MIN_CONF`."""
+        fine = self._predict(self.fine, crop, FINE_CROP_PX)
+        weak = 0.0 < fine.confidence["needle_shadow"] < FINE_SHADOW_MIN_CONF
+        return fine, tuple(c for c in SEG_CLASSES if not (weak and c == "needle_shadow"))
 
     def _model_masks(self, image: np.ndarray) -> Segmentation:
         """The coarse model's masks at full resolution, before the redraw.
@@ -175,11 +186,13 @@ def class_names(model, weights: Path) -> dict[int, str]:
     return names
 
 
-def pasted(coarse: Segmentation, fine: Segmentation, box: CropBox) -> Segmentation:
-    """``coarse`` with ``fine``'s masks (of the crop ``box``) in place of its own inside the box; a
-    class's confidence is the fine pass's, or the coarse one's where its mask reaches outside the box."""
-    masks, conf = {}, {}
-    for c in SEG_CLASSES:
+def pasted(coarse: Segmentation, fine: Segmentation, box: CropBox,
+           classes: tuple[str, ...] = SEG_CLASSES) -> Segmentation:
+    """``coarse`` with ``fine``'s masks (of the crop ``box``) in place of its own inside the box, for
+    ``classes`` (the others stay ``coarse``'s); a class's confidence is the fine pass's, or the
+    coarse one's where its mask reaches outside the box."""
+    masks, conf = dict(coarse.masks), dict(coarse.confidence)
+    for c in classes:
         masks[c] = paste(coarse.masks[c], fine.masks[c], box)
         outside = masks[c].any() and np.count_nonzero(masks[c]) > np.count_nonzero(fine.masks[c])
         conf[c] = max(fine.confidence[c], coarse.confidence[c] if outside else 0.0)
