@@ -16,7 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from app.geometry.crop import CropBox, downscale, fine_crop_box, paste
+from app.geometry.crop import SHADOW_PAST_PX, CropBox, downscale, fine_crop_box, paste
 from app.perception.classical import ClassicalParams, ClassicalSegmenter
 from app.perception.extract import extract_needle_and_shadow
 from app.perception.past_probe import WorkImage, cut_probe_from_needle
@@ -106,7 +106,7 @@ class YoloSegmenter:
             box = fine_crop_box(focus.needle_tip_px, focus.light_px, hw, FINE_CROP_PX, focus.shadow_tip_px,
                                 focus.needle_dir)
             fine, taken = self._predict_fine(image[box.slices])
-            if fine.masks["needle"].any():  # the track holds: no coarse pass
+            if _track_holds(fine, taken, box, focus):  # no coarse pass
                 self.last_crop, self.coarse_skipped = box, True
                 return pasted(Segmentation.empty(hw), fine, box, taken)
         self.coarse_skipped = False
@@ -164,6 +164,15 @@ class YoloSegmenter:
         # end, which the model takes in with a needle tip beside it, is cut out (after the redraw,
         # which would grow the needle back into the grey glow).
         return cut_probe_from_needle(refine(out, image), image) if self.refine_edges else out
+
+
+def _track_holds(fine: Segmentation, taken: tuple[str, ...], box: CropBox, focus: Focus) -> bool:
+    """Whether a crop placed on the tracked tips may stand for the whole frame: the fine pass sees
+    the needle, and a shadow, and the tracked shadow tip lies inside the crop, clear of its edge.
+    Without a tracked shadow tip the shadow may be anywhere on the light ray beyond the crop, and
+    a crop cuts a shadow running out of it, so the coarse pass must look."""
+    return (fine.masks["needle"].any() and "needle_shadow" in taken and fine.masks["needle_shadow"].any()
+            and focus.shadow_tip_px is not None and box.contains(focus.shadow_tip_px, SHADOW_PAST_PX))
 
 
 def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, threads: int = 1):

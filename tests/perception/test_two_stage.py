@@ -59,8 +59,8 @@ def test_a_weak_fine_shadow_is_not_taken(two, frame, monkeypatch) -> None:
     assert raw.confidence["needle_shadow"] == coarse.confidence["needle_shadow"]
     assert np.array_equal(raw.masks["needle"], paste(coarse.masks["needle"], fine.masks["needle"], box))
     kp = frame.keypoints
-    tracked = two._two_stage_masks(frame.image, Focus(light, kp["needle_tip"].px))
-    assert two.coarse_skipped and not tracked.masks["needle_shadow"].any()  # no coarse pass: no shadow
+    two._two_stage_masks(frame.image, Focus(light, kp["needle_tip"].px, shadow_tip_px=kp["needle_shadow_tip"].px))
+    assert not two.coarse_skipped  # the shadow not taken: the track does not hold, the coarse pass looks
     monkeypatch.setattr(yolo_seg, "FINE_SHADOW_MIN_CONF", 0.0)  # none is
     assert np.array_equal(two._two_stage_masks(frame.image, Focus(light)).masks["needle_shadow"],
                           paste(coarse.masks["needle_shadow"], fine.masks["needle_shadow"], box))
@@ -68,12 +68,23 @@ def test_a_weak_fine_shadow_is_not_taken(two, frame, monkeypatch) -> None:
 
 def test_a_good_track_skips_the_coarse_pass(two, frame) -> None:
     kp = frame.keypoints
-    raw = two._two_stage_masks(frame.image, Focus(kp["light_tip"].px, kp["needle_tip"].px))
+    tracked = Focus(kp["light_tip"].px, kp["needle_tip"].px, shadow_tip_px=kp["needle_shadow_tip"].px)
+    raw = two._two_stage_masks(frame.image, tracked)
     box = two.last_crop
     assert two.coarse_skipped and raw.masks["needle"][box.slices].any()
     outside = np.ones(frame.image.shape[:2], bool)
     outside[box.slices] = False
     assert not any(raw.masks[c][outside].any() for c in raw.masks)  # no coarse pass: nothing outside
+
+
+def test_without_a_tracked_shadow_tip_in_the_crop_the_coarse_pass_looks(two, frame) -> None:
+    kp = frame.keypoints
+    light, tip, shadow = kp["light_tip"].px, kp["needle_tip"].px, kp["needle_shadow_tip"].px
+    two._two_stage_masks(frame.image, Focus(light, tip))  # the shadow could be beyond the crop
+    assert not two.coarse_skipped
+    beyond = tip + 3.0 * FINE_CROP_PX * (shadow - tip) / np.linalg.norm(shadow - tip)  # out of any crop
+    two._two_stage_masks(frame.image, Focus(light, tip, shadow_tip_px=beyond))
+    assert not two.coarse_skipped
 
 
 def test_a_lost_track_falls_back_to_the_coarse_pass(two, frame) -> None:
