@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.perception.pixels import max_channel
+
 REACH_PX = 60.0  # how far beyond the tip the ray is sampled: where the shadow is when the tip is near
 STEP_PX = 6.0
 SIDE_PX = 8.0  # beyond the needle's half width, off the ray on both sides
@@ -36,23 +38,38 @@ def tip_light_share(image: np.ndarray, tip_px: np.ndarray, light_px: np.ndarray,
     u = ray / length
     v = np.array([-u[1], u[0]])
 
-    def bright(region: np.ndarray) -> np.ndarray:  # read only where needed: a whole frame costs ms
-        return region.max(axis=2) if region.ndim == 3 else region
-
-    spot = max(float(np.percentile(bright(image[::GRID_PX, ::GRID_PX]), SPOT_PERCENTILE)), 1.0)
+    spot = max(float(np.percentile(max_channel(np.ascontiguousarray(image[::GRID_PX, ::GRID_PX])), SPOT_PERCENTILE)), 1.0)
     h, w = image.shape[:2]
     side = half_width_px + SIDE_PX
-    values = []
-    for t in np.arange(0.0, REACH_PX + 1e-9, STEP_PX):
-        for s in (-side, side):
-            x, y = (int(round(c)) for c in np.asarray(tip_px, float) + t * u + s * v)
-            if not (0 <= x < w and 0 <= y < h):
-                values.append(0.0)
-                continue
-            if needle_mask is not None and needle_mask[y, x]:
-                continue
-            k = PATCH_HALF_PX
-            values.append(float(np.median(bright(image[max(0, y - k):y + k + 1, max(0, x - k):x + k + 1]))))
-    if not values:  # every sample on the needle: nothing beside the ray to read
+    k = PATCH_HALF_PX
+    along = np.arange(0.0, REACH_PX + 1e-9, STEP_PX)[:, None, None]
+    across = np.array([-side, side])[None, :, None]
+    xy = np.rint(np.asarray(tip_px, float) + along * u + across * v).reshape(-1, 2).astype(np.int64)
+    in_frame = (xy[:, 0] >= 0) & (xy[:, 0] < w) & (xy[:, 1] >= 0) & (xy[:, 1] < h)
+    read = in_frame.copy()  # samples outside the frame count as dark; on the needle, not at all
+    if needle_mask is not None:
+        read[in_frame] = ~needle_mask[xy[in_frame, 1], xy[in_frame, 0]]
+    counted = read | ~in_frame
+    if not counted.any():  # every sample on the needle: nothing beside the ray to read
         return None
-    return float(np.median(values)) / spot
+    values = np.zeros(len(xy))
+    if read.any():  # brightness read once, over the box of every patch (a whole frame costs ms)
+        x, y = xy[read, 0], xy[read, 1]
+        x0, y0 = max(0, int(x.min()) - k), max(0, int(y.min()) - k)
+        bright = max_channel(image[y0:int(y.max()) + k + 1, x0:int(x.max()) + k + 1])
+        values[read] = patch_medians(bright, x - x0, y - y0, k)
+    return float(np.median(values[counted])) / spot
+
+
+def patch_medians(bright: np.ndarray, x: np.ndarray, y: np.ndarray, k: int) -> np.ndarray:
+    """Median of the ``2k + 1`` square round each (x, y) of ``bright``, cut where it passes the
+    array's edge (the whole squares at once, the cut ones one by one)."""
+    h, w = bright.shape
+    whole = (x >= k) & (y >= k) & (x < w - k) & (y < h - k)
+    out = np.empty(len(x))
+    if whole.any():
+        squares = np.lib.stride_tricks.sliding_window_view(bright, (2 * k + 1, 2 * k + 1))
+        out[whole] = np.median(squares[y[whole] - k, x[whole] - k].reshape(int(whole.sum()), -1), axis=1)
+    for i in np.flatnonzero(~whole):
+        out[i] = np.median(bright[max(0, y[i] - k):y[i] + k + 1, max(0, x[i] - k):x[i] + k + 1])
+    return out

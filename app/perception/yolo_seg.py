@@ -32,6 +32,7 @@ FINE_CROP_PX = 320  # the fine model's input: a 1:1 crop of the 1024-px frame
 # coarse pass's (none where the coarse pass was skipped). The fine model, trained on crops, draws
 # shadows where none is in view more often than the coarse one, and with lower confidence.
 FINE_SHADOW_MIN_CONF = 0.25
+FINE_SHADOW_NEEDS_COARSE = False
 
 
 def _device() -> str:
@@ -119,6 +120,8 @@ class YoloSegmenter:
         fine, taken = self._predict_fine(image[box.slices])
         if not fine.masks["needle"].any():
             return None  # the fine model sees no needle where the coarse one put it: keep the coarse
+        if FINE_SHADOW_NEEDS_COARSE and not coarse.masks["needle_shadow"][box.slices].any():
+            taken = tuple(c for c in taken if c != "needle_shadow")
         self.last_crop = box
         return pasted(coarse, fine, box, taken)
 
@@ -146,16 +149,16 @@ class YoloSegmenter:
         if r.masks is None or r.boxes is None or len(r.boxes) == 0:
             return out
         soft = r.masks.data.cpu().numpy().astype(np.float32)
-        if soft.shape[1:] != (h, w):
-            soft = np.stack([cv2.resize(m, (w, h), interpolation=cv2.INTER_LINEAR) for m in soft])
-        masks = soft > 0.5
         cls = r.boxes.cls.cpu().numpy().astype(int)
         conf = r.boxes.conf.cpu().numpy()
         for i in np.argsort(-conf):  # union of the instances of a class; confidence of the best
             name = self._class_of.get(int(cls[i]))
-            if name in out.masks and masks[i].shape == (h, w):
-                out.masks[name] |= masks[i]
-                out.confidence[name] = max(out.confidence[name], float(conf[i]))
+            if name not in out.masks:
+                continue
+            # one instance at a time: a stack of full-resolution float masks costs ~1 ms a frame
+            m = soft[i] if soft.shape[1:] == (h, w) else cv2.resize(soft[i], (w, h), interpolation=cv2.INTER_LINEAR)
+            out.masks[name] |= m > 0.5
+            out.confidence[name] = max(out.confidence[name], float(conf[i]))
         return out
 
     def _finish(self, out: Segmentation, image: np.ndarray) -> Segmentation:

@@ -76,3 +76,14 @@ def test_controllers_ask_for_the_light_instead_of_descending_in_the_dark(control
     assert d.command.is_zero()
     lit = make_controller(controller).decide(_features(0.9).with_trocar(np.array([200.0, 500.0])))
     assert lit.phase != "light_correction_needed"
+
+
+def test_patch_medians_equal_one_by_one_medians_at_the_edges_too() -> None:
+    from app.perception.lit import patch_medians
+
+    bright = np.random.default_rng(5).integers(0, 256, (40, 50), dtype=np.uint8)
+    x = np.array([0, 1, 2, 25, 49, 48, 10, 3])
+    y = np.array([0, 39, 2, 20, 5, 38, 1, 37])
+    k = 2
+    naive = [np.median(bright[max(0, j - k):j + k + 1, max(0, i - k):i + k + 1]) for i, j in zip(x, y)]
+    assert np.array_equal(patch_medians(bright, x, y, k), naive)
