@@ -32,7 +32,11 @@ FINE_CROP_PX = 320  # the fine model's input: a 1:1 crop of the 1024-px frame
 # coarse pass's (none where the coarse pass was skipped). The fine model, trained on crops, draws
 # shadows where none is in view more often than the coarse one, and with lower confidence.
 FINE_SHADOW_MIN_CONF = 0.25
-FINE_SHADOW_NEEDS_COARSE = False
+# Where the coarse shadow runs into the fine crop, the fine shadow must meet at least this share of
+# it at the crop's edge, else the crop's shadow stays the coarse one: pasting a fine pass that sees
+# less there would cut the shadow at the crop's edge and put its end there.
+EDGE_CONTINUED_SHARE = 0.5
+EDGE_RING_PX = 2  # the crop's edge: this many px in from its border
 
 
 def _device() -> str:
@@ -120,7 +124,7 @@ class YoloSegmenter:
         fine, taken = self._predict_fine(image[box.slices])
         if not fine.masks["needle"].any():
             return None  # the fine model sees no needle where the coarse one put it: keep the coarse
-        if FINE_SHADOW_NEEDS_COARSE and not coarse.masks["needle_shadow"][box.slices].any():
+        if not continues_at_edge(coarse.masks["needle_shadow"], fine.masks["needle_shadow"], box):
             taken = tuple(c for c in taken if c != "needle_shadow")
         self.last_crop = box
         return pasted(coarse, fine, box, taken)
@@ -167,6 +171,17 @@ class YoloSegmenter:
         # end, which the model takes in with a needle tip beside it, is cut out (after the redraw,
         # which would grow the needle back into the grey glow).
         return cut_probe_from_needle(refine(out, image), image) if self.refine_edges else out
+
+
+def continues_at_edge(coarse: np.ndarray, fine: np.ndarray, box: CropBox) -> bool:
+    """Whether ``fine`` (the crop's mask) goes on where ``coarse`` (the frame's) crosses the crop's
+    edge: it covers at least :data:`EDGE_CONTINUED_SHARE` of the coarse mask's pixels in the ring
+    :data:`EDGE_RING_PX` in from the crop's border (true where the coarse mask does not cross it)."""
+    ring = np.ones((box.size_px, box.size_px), bool)
+    ring[EDGE_RING_PX:-EDGE_RING_PX, EDGE_RING_PX:-EDGE_RING_PX] = False
+    crossing = coarse[box.slices] & ring
+    n = np.count_nonzero(crossing)
+    return n == 0 or np.count_nonzero(crossing & fine) >= EDGE_CONTINUED_SHARE * n
 
 
 def _track_holds(fine: Segmentation, taken: tuple[str, ...], box: CropBox, focus: Focus) -> bool:

@@ -11,7 +11,7 @@ from app.geometry.crop import FINE_TIP_MARGIN_PX, paste
 from app.perception import segmentation, yolo_seg
 from app.perception.memo import MemoSegmenter
 from app.perception.segmentation import DEFAULT_WEIGHTS, Focus, fine_weights
-from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter
+from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter, continues_at_edge
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer
 from app.sim.sampling import sample_scenario
@@ -39,8 +39,11 @@ def test_fine_masks_replace_the_coarse_ones_inside_the_crop_exactly(two, frame) 
     assert raw is not None and box is not None and not two.coarse_skipped
     coarse = two._model_masks(frame.image)
     fine = two._predict(two.fine, frame.image[box.slices], FINE_CROP_PX)
-    for c in ("needle", "needle_shadow"):
-        assert np.array_equal(raw.masks[c], paste(coarse.masks[c], fine.masks[c], box))
+    assert np.array_equal(raw.masks["needle"], paste(coarse.masks["needle"], fine.masks["needle"], box))
+    shadow = coarse.masks["needle_shadow"]  # the fine pass's where it goes on from the coarse one at the edge
+    if continues_at_edge(shadow, fine.masks["needle_shadow"], box):
+        shadow = paste(shadow, fine.masks["needle_shadow"], box)
+    assert np.array_equal(raw.masks["needle_shadow"], shadow)
     # the crop was placed on the needle tip the coarse masks gave, near the true one
     assert box.contains(frame.keypoints["needle_tip"].px, FINE_TIP_MARGIN_PX - 16)
     out = two.segment(frame.image, focus=Focus(light))
@@ -62,6 +65,7 @@ def test_a_weak_fine_shadow_is_not_taken(two, frame, monkeypatch) -> None:
     two._two_stage_masks(frame.image, Focus(light, kp["needle_tip"].px, shadow_tip_px=kp["needle_shadow_tip"].px))
     assert not two.coarse_skipped  # the shadow not taken: the track does not hold, the coarse pass looks
     monkeypatch.setattr(yolo_seg, "FINE_SHADOW_MIN_CONF", 0.0)  # none is
+    monkeypatch.setattr(yolo_seg, "EDGE_CONTINUED_SHARE", 0.0)  # and every fine shadow goes on at the edge
     assert np.array_equal(two._two_stage_masks(frame.image, Focus(light)).masks["needle_shadow"],
                           paste(coarse.masks["needle_shadow"], fine.masks["needle_shadow"], box))
 
@@ -124,3 +128,21 @@ def test_fine_weights_are_optional(tmp_path, monkeypatch) -> None:
     monkeypatch.setenv(segmentation.FINE_ENV, str(tmp_path / "nope.pt"))
     with pytest.raises(UserError, match="fine weights"):
         fine_weights()
+
+
+def test_a_fine_shadow_that_stops_short_of_the_crops_edge_is_not_pasted() -> None:
+    from app.geometry.crop import CropBox
+
+    box = CropBox(100, 100, 64)
+    coarse = np.zeros((300, 300), bool)
+    coarse[120:140, 40:200] = True  # a shadow running into the crop from the left and on through it
+    fine = np.zeros((64, 64), bool)
+    fine[20:40, 0:64] = True  # the fine pass goes on with it at both edges
+    assert continues_at_edge(coarse, fine, box)
+    fine[:, :] = False
+    fine[20:40, 30:64] = True  # meets it at the right edge only: half of the crossing pixels
+    assert continues_at_edge(coarse, fine, box)
+    fine[:, :] = False
+    fine[20:40, 30:50] = True  # sees it in the middle only: pasted, the shadow would end at the edge
+    assert not continues_at_edge(coarse, fine, box)
+    assert continues_at_edge(np.zeros((300, 300), bool), fine, box)  # nothing crosses: the fine pass's own
