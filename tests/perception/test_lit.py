@@ -85,5 +85,5 @@ def test_patch_medians_equal_one_by_one_medians_at_the_edges_too() -> None:
     x = np.array([0, 1, 2, 25, 49, 48, 10, 3])
     y = np.array([0, 39, 2, 20, 5, 38, 1, 37])
     k = 2
-    naive = [np.median(bright[max(0, j - k):j + k + 1, max(0, i - k):i + k + 1]) for i, j in zip(x, y)]
+    naive = [np.median(bright[max(0, j - k):j + k + 1, max(0, i - k):i + k + 1]) for i, j in zip(x, y, strict=True)]
     assert np.array_equal(patch_medians(bright, x, y, k), naive)
