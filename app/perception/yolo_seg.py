@@ -28,10 +28,6 @@ from app.perception.yolo_env import set_cpu_threads, ultralytics
 
 MIN_CONF = 0.25
 FINE_CROP_PX = 320  # the fine model's input: a 1:1 crop of the 1024-px frame
-# A fine-pass shadow less confident than this is not taken: inside its crop the shadow is then the
-# coarse pass's (none where the coarse pass was skipped). The fine model, trained on crops, draws
-# shadows where none is in view more often than the coarse one, and with lower confidence.
-FINE_SHADOW_MIN_CONF = 0.25
 # Where the coarse shadow runs into the fine crop, the fine shadow must meet at least this share of
 # it at the crop's edge, else the crop's shadow stays the coarse one: pasting a fine pass that sees
 # less there would cut the shadow at the crop's edge and put its end there.
@@ -110,10 +106,10 @@ class YoloSegmenter:
         if self.skip_coarse_when_tracked and focus.needle_tip_px is not None:
             box = fine_crop_box(focus.needle_tip_px, focus.light_px, hw, FINE_CROP_PX, focus.shadow_tip_px,
                                 focus.needle_dir)
-            fine, taken = self._predict_fine(image[box.slices])
-            if _track_holds(fine, taken, box, focus):  # no coarse pass
+            fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
+            if _track_holds(fine, box, focus):  # no coarse pass
                 self.last_crop, self.coarse_skipped = box, True
-                return pasted(Segmentation.empty(hw), fine, box, taken)
+                return pasted(Segmentation.empty(hw), fine, box)
         self.coarse_skipped = False
         coarse = self._model_masks(image)
         needle, shadow = extract_needle_and_shadow(coarse, None, light_tip_px=focus.light_px, image=image)
@@ -121,20 +117,14 @@ class YoloSegmenter:
             return None
         box = fine_crop_box(needle.tip_px, focus.light_px, hw, FINE_CROP_PX,
                             None if shadow is None else shadow.tip_px, needle.line.direction)
-        fine, taken = self._predict_fine(image[box.slices])
+        fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
         if not fine.masks["needle"].any():
             return None  # the fine model sees no needle where the coarse one put it: keep the coarse
+        taken = SEG_CLASSES
         if not continues_at_edge(coarse.masks["needle_shadow"], fine.masks["needle_shadow"], box):
-            taken = tuple(c for c in taken if c != "needle_shadow")
+            taken = tuple(c for c in SEG_CLASSES if c != "needle_shadow")
         self.last_crop = box
         return pasted(coarse, fine, box, taken)
-
-    def _predict_fine(self, crop: np.ndarray) -> tuple[Segmentation, tuple[str, ...]]:
-        """The fine model's masks of a crop, and the classes taken from it: all but a shadow less
-        confident than :data:`FINE_SHADOW_MIN_CONF`."""
-        fine = self._predict(self.fine, crop, FINE_CROP_PX)
-        weak = 0.0 < fine.confidence["needle_shadow"] < FINE_SHADOW_MIN_CONF
-        return fine, tuple(c for c in SEG_CLASSES if not (weak and c == "needle_shadow"))
 
     def _model_masks(self, image: np.ndarray) -> Segmentation:
         """The coarse model's masks at full resolution, before the redraw.
@@ -184,12 +174,12 @@ def continues_at_edge(coarse: np.ndarray, fine: np.ndarray, box: CropBox) -> boo
     return n == 0 or np.count_nonzero(crossing & fine) >= EDGE_CONTINUED_SHARE * n
 
 
-def _track_holds(fine: Segmentation, taken: tuple[str, ...], box: CropBox, focus: Focus) -> bool:
+def _track_holds(fine: Segmentation, box: CropBox, focus: Focus) -> bool:
     """Whether a crop placed on the tracked tips may stand for the whole frame: the fine pass sees
     the needle, and a shadow, and the tracked shadow tip lies inside the crop, clear of its edge.
     Without a tracked shadow tip the shadow may be anywhere on the light ray beyond the crop, and
     a crop cuts a shadow running out of it, so the coarse pass must look."""
-    return (fine.masks["needle"].any() and "needle_shadow" in taken and fine.masks["needle_shadow"].any()
+    return (fine.masks["needle"].any() and fine.masks["needle_shadow"].any()
             and focus.shadow_tip_px is not None and box.contains(focus.shadow_tip_px, SHADOW_PAST_PX))
 
 

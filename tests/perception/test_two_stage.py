@@ -8,7 +8,7 @@ import pytest
 
 from app.errors import UserError
 from app.geometry.crop import FINE_TIP_MARGIN_PX, paste
-from app.perception import segmentation, yolo_seg
+from app.perception import segmentation
 from app.perception.memo import MemoSegmenter
 from app.perception.segmentation import DEFAULT_WEIGHTS, Focus, fine_weights
 from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter, continues_at_edge
@@ -48,26 +48,6 @@ def test_fine_masks_replace_the_coarse_ones_inside_the_crop_exactly(two, frame) 
     assert box.contains(frame.keypoints["needle_tip"].px, FINE_TIP_MARGIN_PX - 16)
     out = two.segment(frame.image, focus=Focus(light))
     assert out.refined and out.masks["needle"].shape == frame.image.shape[:2]
-
-
-def test_a_weak_fine_shadow_is_not_taken(two, frame, monkeypatch) -> None:
-    light = frame.keypoints["light_tip"].px
-    coarse = two._model_masks(frame.image)
-    monkeypatch.setattr(yolo_seg, "FINE_SHADOW_MIN_CONF", 1.0)  # every fine shadow is weak
-    raw = two._two_stage_masks(frame.image, Focus(light))
-    box = two.last_crop
-    fine = two._predict(two.fine, frame.image[box.slices], FINE_CROP_PX)
-    assert coarse.masks["needle_shadow"].any() and fine.masks["needle_shadow"].any()
-    assert np.array_equal(raw.masks["needle_shadow"], coarse.masks["needle_shadow"])  # the coarse one, crop too
-    assert raw.confidence["needle_shadow"] == coarse.confidence["needle_shadow"]
-    assert np.array_equal(raw.masks["needle"], paste(coarse.masks["needle"], fine.masks["needle"], box))
-    kp = frame.keypoints
-    two._two_stage_masks(frame.image, Focus(light, kp["needle_tip"].px, shadow_tip_px=kp["needle_shadow_tip"].px))
-    assert not two.coarse_skipped  # the shadow not taken: the track does not hold, the coarse pass looks
-    monkeypatch.setattr(yolo_seg, "FINE_SHADOW_MIN_CONF", 0.0)  # none is
-    monkeypatch.setattr(yolo_seg, "EDGE_CONTINUED_SHARE", 0.0)  # and every fine shadow goes on at the edge
-    assert np.array_equal(two._two_stage_masks(frame.image, Focus(light)).masks["needle_shadow"],
-                          paste(coarse.masks["needle_shadow"], fine.masks["needle_shadow"], box))
 
 
 def test_a_good_track_skips_the_coarse_pass(two, frame) -> None:
