@@ -3,8 +3,10 @@
 Two stages where a fine model is given (``fine_weights``): the coarse model on the whole frame,
 downscaled to its input; then the fine model on a 1:1 crop of the frame round the needle tip and
 the light ray beyond it (:func:`app.geometry.crop.fine_crop_box`), whose masks replace the coarse
-ones inside the crop. With a tracked needle tip in the :class:`Focus`, the crop is placed there
-and the coarse pass is skipped; a crop that shows no needle (the track lost) falls back to it.
+ones inside the crop (the shadow only where the fine one goes on from the coarse one at the crop's
+edge, :func:`continues_at_edge`). With tracked needle and shadow tips in the :class:`Focus`, the
+crop is placed there and the coarse pass is skipped while the crop shows both (:func:`_track_holds`);
+otherwise the coarse pass looks.
 """
 
 from __future__ import annotations
