@@ -62,6 +62,12 @@ LAST_HANDOFF_SCALE = 3.0
 STUCK_PERIODS = 100
 # Tips this near (px) make the same frame of that cycle: its poses drift ~0.1 px in 500 steps.
 SAME_FRAME_PX = 0.5
+# A hover that repeats no frame: image noise makes every frame new, so a tip that neither lands nor
+# backs off is caught by what it does not do instead. This many frames in a row with both shadows
+# in view that bring the hand-off's larger distance (tip → target, shadow → target shadow) no
+# nearer than STALL_GAIN_PX below its best count as one frame seen again (the tuning above).
+STALL_FRAMES = 100
+STALL_GAIN_PX = 1.0
 
 
 def _rounded_px(*points_px) -> tuple[float, ...]:
@@ -100,6 +106,8 @@ class PaperController(ControllerHooks):
         # repeated the one two back with a safety retreat between (:meth:`_spent_cycle`).
         self._recent: list[tuple[tuple[float, ...], str, float | None]] = []
         self._cycle_frames = 0
+        self._stall_best_px = math.inf  # the least hand-off distance since the last tuning, px
+        self._stall_frames = 0  # frames since it last came STALL_GAIN_PX nearer
 
     @staticmethod
     def _frame_key(f: Features) -> tuple[float, ...] | None:
@@ -115,18 +123,36 @@ class PaperController(ControllerHooks):
         if key is None:
             return
         if key in self._visited:
-            tuning = "step_tuning" in self.parts
-            finest = self.step_scale == MIN_STEP_SCALE or not tuning
-            if finest and "handoff_widening" in self.parts:  # finer steps did not help: tune the threshold
-                if self.insert_while_rotating:  # nor did that: widen the hand-off further
-                    self.handoff_scale = min(self.handoff_scale * 1.25, LAST_HANDOFF_SCALE)
-                else:
-                    self.insert_while_rotating = self.handoff_scale == MAX_HANDOFF_SCALE
-                    self.handoff_scale = min(self.handoff_scale * 1.25, MAX_HANDOFF_SCALE)
-            if tuning:
-                self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
-            self._visited.clear()
+            self._tune()
         self._visited.add(key)
+
+    def _tune(self) -> None:
+        """One stage of the tuning for a limit cycle: a finer step, then a wider hand-off."""
+        tuning = "step_tuning" in self.parts
+        finest = self.step_scale == MIN_STEP_SCALE or not tuning
+        if finest and "handoff_widening" in self.parts:  # finer steps did not help: tune the threshold
+            if self.insert_while_rotating:  # nor did that: widen the hand-off further
+                self.handoff_scale = min(self.handoff_scale * 1.25, LAST_HANDOFF_SCALE)
+            else:
+                self.insert_while_rotating = self.handoff_scale == MAX_HANDOFF_SCALE
+                self.handoff_scale = min(self.handoff_scale * 1.25, MAX_HANDOFF_SCALE)
+        if tuning:
+            self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
+        self._visited.clear()
+        self._stall_best_px, self._stall_frames = math.inf, 0
+
+    def _stalled(self, f: Features) -> bool:
+        """Whether this frame ends :data:`STALL_FRAMES` frames with both shadows in view that came
+        no nearer the hand-off (see there); the count starts again after a tuning."""
+        if f.needle_shadow_tip_px is None or f.target_shadow_px is None:
+            return False
+        far_px = max(math.hypot(*(f.needle_tip_px - f.target_px)),
+                     math.hypot(*(f.needle_shadow_tip_px - f.target_shadow_px)))
+        if far_px < self._stall_best_px - STALL_GAIN_PX:
+            self._stall_best_px, self._stall_frames = far_px, 0
+            return False
+        self._stall_frames += 1
+        return self._stall_frames >= STALL_FRAMES
 
     def inferred_overlap(self, f: Features, m: Measures) -> Measures:
         """Measures with ``d_n_ns_px = 0`` when the shadow just disappeared under the needle tip."""
@@ -151,7 +177,7 @@ class PaperController(ControllerHooks):
             return None
         retinal = f.target_type == "retinal"
         widened = (f" The hand-off radius is {sigma_app_px:.1f} px, widened from σ_app = {self.config.sigma_app_px:.1f} px "
-                   "because finer steps alone kept repeating the same frames." if sigma_app_px > self.config.sigma_app_px
+                   "because finer steps alone did not end a hover (frames seen again, or no nearer the hand-off)." if sigma_app_px > self.config.sigma_app_px
                    else "")
         return Decision(
             "landed", "f" if retinal else "e", STOP, m.numbers(),
@@ -266,6 +292,8 @@ class PaperController(ControllerHooks):
         if not f.needle_visible:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         self._track_cycle(f)
+        if ({"step_tuning", "handoff_widening"} & self.parts) and self._stalled(f):
+            self._tune()
         d = self.rules(f)
         if "cycle_stop" in self.parts and self._spent_cycle(f, d):
             return self.stuck_in_cycle(d)
