@@ -68,6 +68,11 @@ SAME_FRAME_PX = 0.5
 # nearer than STALL_GAIN_PX below its best count as one frame seen again (the tuning above).
 STALL_FRAMES = 100
 STALL_GAIN_PX = 1.0
+# A halved step doubles again (up to the full step) each time that distance has come this much
+# nearer since the step last changed: the cycle that halved it is over, and back at the full step
+# the hand-off is σ_app again. Without it a cycle far from the target left the rest of the approach
+# at 1/16 step, too slow to arrive, and the hand-off it widened there landed the tip wide.
+RECOVER_GAIN_PX = 20.0
 
 
 def _rounded_px(*points_px) -> tuple[float, ...]:
@@ -108,6 +113,7 @@ class PaperController(ControllerHooks):
         self._cycle_frames = 0
         self._stall_best_px = math.inf  # the least hand-off distance since the last tuning, px
         self._stall_frames = 0  # frames since it last came STALL_GAIN_PX nearer
+        self._recover_from_px: float | None = None  # that distance when the step last changed, px
 
     @staticmethod
     def _frame_key(f: Features) -> tuple[float, ...] | None:
@@ -139,15 +145,31 @@ class PaperController(ControllerHooks):
         if tuning:
             self.step_scale = max(self.step_scale / 2, MIN_STEP_SCALE)
         self._visited.clear()
-        self._stall_best_px, self._stall_frames = math.inf, 0
+        self._stall_best_px, self._stall_frames, self._recover_from_px = math.inf, 0, None
 
-    def _stalled(self, f: Features) -> bool:
+    @staticmethod
+    def _handoff_far_px(f: Features) -> float | None:
+        """The hand-off's larger distance, tip → target or shadow tip → target shadow (None unless
+        both shadows are in view)."""
+        if f.needle_shadow_tip_px is None or f.target_shadow_px is None:
+            return None
+        return max(math.hypot(*(f.needle_tip_px - f.target_px)),
+                   math.hypot(*(f.needle_shadow_tip_px - f.target_shadow_px)))
+
+    def _recover_step(self, far_px: float) -> None:
+        """Double a halved step once the hand-off came :data:`RECOVER_GAIN_PX` nearer; back at the
+        full step, undo the hand-off's widening too (see there)."""
+        if self._recover_from_px is None or self.step_scale == 1.0:
+            self._recover_from_px = far_px
+        elif far_px <= self._recover_from_px - RECOVER_GAIN_PX:
+            self.step_scale = min(2 * self.step_scale, 1.0)
+            self._recover_from_px = far_px
+            if self.step_scale == 1.0:
+                self.handoff_scale, self.insert_while_rotating = 1.0, False
+
+    def _stalled(self, far_px: float) -> bool:
         """Whether this frame ends :data:`STALL_FRAMES` frames with both shadows in view that came
         no nearer the hand-off (see there); the count starts again after a tuning."""
-        if f.needle_shadow_tip_px is None or f.target_shadow_px is None:
-            return False
-        far_px = max(math.hypot(*(f.needle_tip_px - f.target_px)),
-                     math.hypot(*(f.needle_shadow_tip_px - f.target_shadow_px)))
         if far_px < self._stall_best_px - STALL_GAIN_PX:
             self._stall_best_px, self._stall_frames = far_px, 0
             return False
@@ -292,8 +314,12 @@ class PaperController(ControllerHooks):
         if not f.needle_visible:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         self._track_cycle(f)
-        if ({"step_tuning", "handoff_widening"} & self.parts) and self._stalled(f):
-            self._tune()
+        far_px = self._handoff_far_px(f)
+        if far_px is not None and {"step_tuning", "handoff_widening"} & self.parts:
+            if self._stalled(far_px):
+                self._tune()
+            elif "step_tuning" in self.parts:
+                self._recover_step(far_px)
         d = self.rules(f)
         if "cycle_stop" in self.parts and self._spent_cycle(f, d):
             return self.stuck_in_cycle(d)

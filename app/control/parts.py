@@ -22,8 +22,8 @@ from app.errors import UserError
 
 # name → what it adds, one line each (the order is the order they are listed and reported in).
 PARTS: dict[str, str] = {
-    "step_tuning": "a frame seen again (a limit cycle), or 100 frames no nearer the hand-off (a hover), halves "
-                   "every step, down to 1/16 (the paper tuned its stuck cases' steps by hand)",
+    "step_tuning": "a frame seen again or 100 frames no nearer the hand-off halve every step, down to 1/16; "
+                   "it doubles back as the hand-off nears",
     "handoff_widening": "a cycle at the finest step widens the hand-off's σ_app (up to 2×), then inserts while "
                         "rotating, then widens it up to 3×",
     "cycle_stop": "a two-frame cycle through a safety retreat that outlasts the tuning stops for the surgeon "
