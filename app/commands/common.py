@@ -40,7 +40,8 @@ def add_parts_arg(p: argparse.ArgumentParser) -> None:
 
     p.add_argument("--parts", default="default", metavar="all|none|default|P,P,...",
                    help="the rules added to the paper's Algorithm 1 that 'paper' runs with (eyels+ always has "
-                        "all): default = none with oracle perception, all but " + ", ".join(ordered(IMAGE_OFF))
+                        "all): default = none with oracle perception, "
+                        + ("all but " + ", ".join(ordered(IMAGE_OFF)) if IMAGE_OFF else "all")
                         + " with image perception; parts: " + ", ".join(PARTS) + " (docs/api.md)")
 
 

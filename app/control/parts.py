@@ -11,7 +11,7 @@ Default: none with the oracle, so that the 1926-target study measures the paper'
 image perception, where they were traced, every part but those of :data:`IMAGE_OFF`: a part stays
 on if taking it out of all changes the figures of test-split episodes it was never traced on
 (``benchmarks/parts_ablation.py``), or if all it adds is caution (a safety retreat, finer steps, a
-stop for the surgeon or the light).
+stop for the surgeon or the light). Every part is on with image perception now.
 """
 
 from __future__ import annotations
@@ -43,9 +43,10 @@ PARTS: dict[str, str] = {
 }
 ALL: frozenset[str] = frozenset(PARTS)
 NONE: frozenset[str] = frozenset()
-# Off by default with image perception: taken out of all, it changed no record of the 30 yolo
-# test-split episodes (docs/closed-loop.md), and what it adds is not caution: it forgets a reading.
-IMAGE_OFF: frozenset[str] = frozenset({"phantom_shadow"})
+# Off by default with image perception (none now: phantom_shadow, off after it changed no record of
+# 30 yolo test-split episodes, was put back on when 6 of 200 stopped for the light without it,
+# docs/closed-loop.md).
+IMAGE_OFF: frozenset[str] = frozenset()
 IMAGE_DEFAULT: frozenset[str] = ALL - IMAGE_OFF
 DEFAULT = "default"
 WORDS = ("all", "none", DEFAULT)
