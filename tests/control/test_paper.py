@@ -352,3 +352,70 @@ def test_a_cycle_with_the_shadow_gone_at_one_pose_stops_for_the_surgeon_too():
     assert "safety" in {d.phase for d in going} and len(going) >= 2 * STUCK_PERIODS - 1
     assert last.phase == "stuck" and last.done
     assert "read 10.0 px from the tip at one and was gone at the other" in last.explanation
+
+
+def _hover_frames(n: int, seed: int = 0) -> list[Features]:
+    """``n`` frames of a tip held 10 px from a retinal target with its shadow read 17.5–18.5 px from
+    the target, wandering round it (no frame repeats): outside the hand-off, outside safety."""
+    rng = np.random.default_rng(seed)
+    frames = []
+    for k in range(n):
+        a = math.radians(60.0 + 0.1 * k)  # below the target (image y down), ~26 px from the tip
+        r = 18.0 + rng.uniform(-0.5, 0.5)
+        frames.append(frame(d_n_t=10.0, target_type="retinal", esp_x=500.0,
+                            shadow_tip=(500.0 + r * math.cos(a), 500.0 + r * math.sin(a))))
+    return frames
+
+
+def test_a_hover_that_repeats_no_frame_still_tunes_and_lands_on_a_wider_hand_off():
+    from app.control.paper import MIN_STEP_SCALE, STALL_FRAMES, PaperController
+
+    c = PaperController()
+    decisions = []
+    for f in _hover_frames(6 * STALL_FRAMES):
+        assert math.hypot(*(f.needle_shadow_tip_px - f.needle_tip_px)) > c.config.sigma_app_px
+        decisions.append(c.decide(f))
+        if len(decisions) == STALL_FRAMES - 1:
+            assert c.step_scale == 1.0  # not before STALL_FRAMES frames without coming nearer
+        if len(decisions) == STALL_FRAMES + 1:
+            assert c.step_scale == 0.5
+        if decisions[-1].done:
+            break
+    last = decisions[-1]
+    assert last.phase == "landed" and "widened from σ_app = 15.0 px" in last.explanation
+    # Four halvings to the finest step first, then one widening (15 → 18.75 px) is enough.
+    assert c.step_scale == MIN_STEP_SCALE and c.handoff_scale == 1.25
+    assert 5 * STALL_FRAMES <= len(decisions) <= 5 * STALL_FRAMES + 5
+
+
+def test_a_hover_that_keeps_coming_nearer_is_not_tuned():
+    from app.control.paper import STALL_FRAMES, PaperController
+
+    c = PaperController()
+    for i in range(3 * STALL_FRAMES):  # the shadow read 0.05 px nearer the target every frame
+        c.decide(frame(d_n_t=10.0, target_type="retinal", esp_x=500.0,
+                       shadow_tip=tuple(TARGET + (40.0 - 0.05 * i) * np.array([0.0, 1.0]))))
+    assert c.step_scale == 1.0 and c.handoff_scale == 1.0
+
+
+def test_a_step_halved_far_from_the_target_doubles_back_as_the_hand_off_nears():
+    from app.control.paper import MIN_STEP_SCALE, RECOVER_GAIN_PX, PaperController
+
+    c = PaperController()
+    up, down = frame(d_n_t=250.0, esp_x=650.0), frame(d_n_t=250.0, esp_x=750.0)  # rotating up, then down
+    i = 0
+    while c.handoff_scale < 2.0:  # an exact two-frame cycle: the finest step, then the widened hand-off
+        c.decide((up, down)[i % 2])
+        i += 1
+    assert c.step_scale == MIN_STEP_SCALE
+    scales = []
+    for k in range(200):  # aligned and inserting: tip and shadow 1 px nearer the target each frame
+        d = c.decide(frame(d_n_t=250.0 - k, esp_x=705.0, shadow_tip=(705.0, 440.0)))
+        scales.append(c.step_scale)
+        if c.step_scale == 1.0:
+            break
+    assert c.step_scale == 1.0 and c.handoff_scale == 1.0 and not c.insert_while_rotating
+    assert d.command.dr_mm == pytest.approx(c.config.step_r_mm)  # the full step again
+    # One doubling per RECOVER_GAIN_PX the hand-off's larger distance came nearer (four of them).
+    assert sorted(set(scales)) == [MIN_STEP_SCALE, 0.125, 0.25, 0.5, 1.0]
+    assert len(scales) >= 4 * RECOVER_GAIN_PX
