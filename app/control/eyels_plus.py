@@ -61,6 +61,7 @@ def _clip(x: float, bound: float) -> float:
 
 class EyeLSPlusController(PlusEstimates, PaperController):
     name = "eyels+"
+    hover_tuning = False  # its own retry and step recovery handle no progress (_escape_or_rules)
 
     def __init__(self, config: ControllerConfig | None = None) -> None:
         super().__init__(config)

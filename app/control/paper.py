@@ -86,6 +86,9 @@ def _sign(x: float) -> float:
 
 class PaperController(ControllerHooks):
     name = "paper"
+    # Whether a hover (STALL_FRAMES) tunes the steps and the hand-off, and progress undoes it
+    # (RECOVER_GAIN_PX). eyels+ says no: it has a no-progress retry and a step recovery of its own.
+    hover_tuning = True
 
     def __init__(self, config: ControllerConfig | None = None, parts: frozenset[str] = ALL) -> None:
         self.config = config or ControllerConfig()
@@ -315,7 +318,7 @@ class PaperController(ControllerHooks):
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         self._track_cycle(f)
         far_px = self._handoff_far_px(f)
-        if far_px is not None and {"step_tuning", "handoff_widening"} & self.parts:
+        if far_px is not None and self.hover_tuning and {"step_tuning", "handoff_widening"} & self.parts:
             if self._stalled(far_px):
                 self._tune()
             elif "step_tuning" in self.parts:
