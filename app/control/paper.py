@@ -86,8 +86,8 @@ def _sign(x: float) -> float:
 
 class PaperController(ControllerHooks):
     name = "paper"
-    # Whether a hover (STALL_FRAMES) tunes the steps and the hand-off, and progress undoes it
-    # (RECOVER_GAIN_PX). eyels+ says no: it has a no-progress retry and a step recovery of its own.
+    # Whether the part hover_tuning can act (STALL_FRAMES, RECOVER_GAIN_PX). eyels+ says no: it
+    # has a no-progress retry and a step recovery of its own.
     hover_tuning = True
 
     def __init__(self, config: ControllerConfig | None = None, parts: frozenset[str] = ALL) -> None:
@@ -202,7 +202,7 @@ class PaperController(ControllerHooks):
             return None
         retinal = f.target_type == "retinal"
         widened = (f" The hand-off radius is {sigma_app_px:.1f} px, widened from σ_app = {self.config.sigma_app_px:.1f} px "
-                   "because finer steps alone did not end a hover (frames seen again, or no nearer the hand-off)." if sigma_app_px > self.config.sigma_app_px
+                   "because finer steps alone did not end a limit cycle." if sigma_app_px > self.config.sigma_app_px
                    else "")
         return Decision(
             "landed", "f" if retinal else "e", STOP, m.numbers(),
@@ -318,7 +318,7 @@ class PaperController(ControllerHooks):
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         self._track_cycle(f)
         far_px = self._handoff_far_px(f)
-        if far_px is not None and self.hover_tuning and {"step_tuning", "handoff_widening"} & self.parts:
+        if far_px is not None and self.hover_tuning and "hover_tuning" in self.parts:
             if self._stalled(far_px):
                 self._tune()
             elif "step_tuning" in self.parts:

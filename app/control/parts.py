@@ -22,8 +22,8 @@ from app.errors import UserError
 
 # name → what it adds, one line each (the order is the order they are listed and reported in).
 PARTS: dict[str, str] = {
-    "step_tuning": "a frame seen again or 100 frames no nearer the hand-off halve every step, down to 1/16; "
-                   "it doubles back as the hand-off nears",
+    "step_tuning": "a frame seen again (a limit cycle) halves every step, down to 1/16 (the paper tuned its "
+                   "stuck cases' steps by hand)",
     "handoff_widening": "a cycle at the finest step widens the hand-off's σ_app (up to 2×), then inserts while "
                         "rotating, then widens it up to 3×",
     "cycle_stop": "a two-frame cycle through a safety retreat that outlasts the tuning stops for the surgeon "
@@ -40,13 +40,17 @@ PARTS: dict[str, str] = {
     "rim_entry": "a needle that is only a stub at the view's rim is inserted into view before it is steered",
     "joined_shadow": "a floating target's shadow read as joined to the needle's (the gap collapsing faster "
                      "than insertion closes it) is replaced by the gap the insertions leave",
+    "hover_tuning": "100 frames no nearer the hand-off tune like a frame seen again; a halved step doubles "
+                    "back each 20 px nearer",
 }
 ALL: frozenset[str] = frozenset(PARTS)
 NONE: frozenset[str] = frozenset()
-# Off by default with image perception (none now: phantom_shadow, off after it changed no record of
-# 30 yolo test-split episodes, was put back on when 6 of 200 stopped for the light without it,
-# docs/closed-loop.md).
-IMAGE_OFF: frozenset[str] = frozenset()
+# Off by default with image perception: on 200 yolo test-split episodes it landed more, but one
+# floating approach then reached the retina through a hole in the retina shield (a shadow end that
+# stood still while the needle came down, docs/shield.md); it stays off until the shield closes it.
+# (phantom_shadow, off after 30 test-split episodes, is on again: 6 of 200 stopped for the light
+# without it, docs/closed-loop.md.)
+IMAGE_OFF: frozenset[str] = frozenset({"hover_tuning"})
 IMAGE_DEFAULT: frozenset[str] = ALL - IMAGE_OFF
 DEFAULT = "default"
 WORDS = ("all", "none", DEFAULT)

@@ -388,6 +388,15 @@ def test_a_hover_that_repeats_no_frame_still_tunes_and_lands_on_a_wider_hand_off
     assert 5 * STALL_FRAMES <= len(decisions) <= 5 * STALL_FRAMES + 5
 
 
+def test_without_hover_tuning_a_hover_that_repeats_no_frame_is_not_tuned():
+    from app.control.paper import STALL_FRAMES, PaperController
+    from app.control.parts import ALL
+
+    c = PaperController(parts=ALL - {"hover_tuning"})
+    assert not any(c.decide(f).done for f in _hover_frames(6 * STALL_FRAMES))
+    assert c.step_scale == 1.0 and c.handoff_scale == 1.0
+
+
 def test_a_hover_that_keeps_coming_nearer_is_not_tuned():
     from app.control.paper import STALL_FRAMES, PaperController
 

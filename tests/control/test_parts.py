@@ -38,7 +38,7 @@ from tests.control.test_paper import frame, tip_of
 
 def test_the_registry_names_each_part_in_one_line():
     assert set(PARTS) == {"step_tuning", "handoff_widening", "cycle_stop", "inferred_overlap", "phantom_shadow",
-                          "maybe_met", "angle_minimising", "dark_retina", "rim_entry", "joined_shadow"}
+                          "maybe_met", "angle_minimising", "dark_retina", "rim_entry", "joined_shadow", "hover_tuning"}
     for name, what in PARTS.items():
         assert what and "\n" not in what and len(what) < 160, name
 
