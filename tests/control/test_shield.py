@@ -104,3 +104,42 @@ def test_margin_and_step_error_allowance_come_from_the_config(sim):
     loose = shield_for(state.scene, ShieldConfig(overshoot=1.0))
     cmd = NeedleCommand(0.3, 0.0, 0.0)
     assert loose.worst_loss_mm(state.needle, cmd) == pytest.approx(2.0 * tight.worst_loss_mm(state.needle, cmd))
+
+
+def _descent_from(clearance_mm: float, step_mm: float = 0.04, steps: int = 30):
+    """The scene of :func:`sim` and the poses of a descent along the needle axis that starts
+    ``clearance_mm`` from the retina."""
+    state = reset(scenario_for(5))
+    pose = state.needle
+    while _true_clearance(state, pose) > clearance_mm:
+        pose = pose.moved(NeedleCommand(0.05, 0.0, 0.0))
+    poses = [pose]
+    for _ in range(steps):
+        poses.append(poses[-1].moved(NeedleCommand(step_mm, 0.0, 0.0)))
+    return state, poses
+
+
+@pytest.mark.parametrize("standing", [True, False])
+def test_a_shadow_end_that_stands_still_while_the_needle_comes_down_is_not_trusted(standing):
+    from app.control.shield import GapSample
+
+    state, poses = _descent_from(1.2)
+    shield = shield_for(state.scene)
+    r = float(state.scene.needle_radius_mm)
+    trusted = []
+    for i, pose in enumerate(poses):
+        c = _true_clearance(state, pose)
+        assert c > 0.0
+        gap_px = 28.0 + 0.3 * (-1) ** i if standing else 22.0 * (c + r) + 0.3 * (-1) ** i
+        if i:
+            shield.moved(poses[i - 1], pose)
+        trusted.append(shield.observe(pose, GapSample(gap_px, 1.0, 6.0, None)).trusted_now)
+    if standing:
+        # Believed at first (nothing to compare with), then no longer once the needle has come down
+        # far enough that the tip's own shadow would have shrunk: the bound is not lifted again.
+        assert trusted[0] and not all(trusted)
+        first_doubt = trusted.index(False)
+        assert not any(trusted[first_doubt:])
+        assert _true_clearance(state, poses[first_doubt]) > 0.3  # well before the retina
+    else:  # a shadow that shrinks with the height stays trusted all the way down
+        assert all(trusted)
