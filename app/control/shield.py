@@ -52,17 +52,6 @@ GAIN_Z = 3.0  # standard errors added to the fitted gain
 AVG_FRAMES = 8  # trusted readings averaged (each carried to now)
 AVG_MIN_FRAMES = 3
 READ_CEILING_MM = 1.5  # a gap reading counts only for clearances below this (the gap is linear there)
-# A trusted reading must shrink as the needle comes down: the tip's shadow gap is about k times the
-# tip's height, so a reading at an earlier pose implies a least gain (its gap, less the perception's
-# bias, over the most height the registered eye allows there), and the gap must have shrunk by that
-# gain times the clearance lost since, less the two readings' noise. A shadow end that stands still
-# while the needle comes down (another shadow's, read where the tip's should be) fails that, and
-# from the clearance where it began to stand no reading is trusted until the needle backs out above
-# it (a light move does not end that doubt: the comparison would start again lower down). The gain
-# varies ~30 % with where the tip is under the light (p90 40 %, docs/shield.md): only this share of
-# the least gain is asked for.
-STAND_FRAMES = 40  # trusted readings looked back over
-STAND_GAIN_SHARE = 0.6
 
 
 @dataclass(frozen=True)
@@ -219,10 +208,6 @@ class RetinaShield:
         self._pose: Pose | None = None
         self._poses: deque[Pose] = deque(maxlen=MAX_AGE_FRAMES + 1)  # the poses of the last frames
         self._recent: deque[tuple[Pose, float, float]] = deque(maxlen=AVG_FRAMES)  # (pose, estimate, noise) mm
-        self._trail: deque[tuple[float, float, float]] = deque(maxlen=STAND_FRAMES)  # (clearance mm, gap px, noise px)
-        # Below this registered clearance no reading is trusted: a shadow end stood still from there
-        # down (:meth:`_stands_still`); the needle backing out above it ends the doubt.
-        self._doubt_below_mm: float | None = None
         self.gain = ShieldGain(self.eye.centre_tol_mm / max(self.eye.radius_mm - self.eye.centre_tol_mm, 1e-6))
 
     # -- what the shield knows -------------------------------------------------------------------
@@ -243,16 +228,7 @@ class RetinaShield:
         ``READING_Z`` noise deviations over the smallest gain bound at hand (the shield's own fit, the
         controller's, else the prior), less the shaft's radius; None above ``READ_CEILING_MM``."""
         tip = self._tip(captured)
-        clearance_reg_mm = self.eye.clearance_mm(tip, self.shaft_radius_mm)
-        since_mm = self._stands_still(clearance_reg_mm, s)
-        self._trail.append((clearance_reg_mm, s.gap_px, s.sigma_px))
-        if since_mm is not None:
-            self._doubt_below_mm = max(self._doubt_below_mm or since_mm, since_mm)
-        if self._doubt_below_mm is not None:
-            if clearance_reg_mm < self._doubt_below_mm:
-                return None
-            self._doubt_below_mm = None  # backed out above where the shadow end began to stand
-        self.gain.add(tip, clearance_reg_mm, s.gap_px)
+        self.gain.add(tip, self.eye.clearance_mm(tip, self.shaft_radius_mm), s.gap_px)
         measured = [k for k in (self.gain.k_high(tip, s.sigma_px), s.controller_k_high) if k is not None and k > 0]
         k_hi = min([SHIELD_PRIOR_K_PX_PER_MM, *measured])  # each an upper bound: the least holds
         excess_px = s.excess_px if k_hi < SHIELD_PRIOR_K_PX_PER_MM else 0.0  # the prior has that slack built in
@@ -264,21 +240,6 @@ class RetinaShield:
             return None
         self._recent.append((captured, est_mm, noise_mm))
         return max(est_mm - noise_mm, self._averaged_low_mm(captured))
-
-    def _stands_still(self, clearance_reg_mm: float, s: GapSample) -> float | None:
-        """The highest registered clearance (mm) of the last trusted readings since which this
-        reading's gap shrank less than the tip's shadow must have for the clearance lost (see
-        :data:`STAND_GAIN_SHARE`); None when it shrank enough since each of them."""
-        tol_mm = self.eye.radius_tol_mm + self.eye.centre_tol_mm
-        since_mm = None
-        for c_old, g_old, sigma_old in self._trail:
-            lost_mm = c_old - clearance_reg_mm
-            if lost_mm <= 0.0:
-                continue
-            k_least = STAND_GAIN_SHARE * max(g_old - s.excess_px, 0.0) / (c_old + tol_mm + self.shaft_radius_mm)
-            if g_old - s.gap_px < k_least * lost_mm - READING_Z * math.hypot(sigma_old, s.sigma_px):
-                since_mm = c_old if since_mm is None else max(since_mm, c_old)
-        return since_mm
 
     def _averaged_low_mm(self, at: Pose) -> float:
         """The recent readings, each carried to ``at``, averaged with outliers left out: image noise
@@ -301,7 +262,6 @@ class RetinaShield:
     def light_moved(self) -> None:
         """The light moved: the gap per mm changes with it, so the gain is measured afresh."""
         self.gain.reset()
-        self._trail.clear()
 
     def observe_clearance(self, pose: Pose, clearance_low_mm: float | None, age_frames: int = 0) -> ShieldState:
         """One frame with a conservative clearance (mm, needle surface to retina) from any sensor,
