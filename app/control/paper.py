@@ -170,6 +170,17 @@ class PaperController(ControllerHooks):
             if self.step_scale == 1.0:
                 self.handoff_scale, self.insert_while_rotating = 1.0, False
 
+    def _track_hover(self, f: Features) -> None:
+        """The part hover_tuning on one frame: a hover tunes (:meth:`_stalled`), progress recovers
+        the step (:meth:`_recover_step`); frames without both shadows count for neither."""
+        far_px = self._handoff_far_px(f)
+        if far_px is None:
+            return
+        if self._stalled(far_px):
+            self._tune()
+        elif "step_tuning" in self.parts:
+            self._recover_step(far_px)
+
     def _stalled(self, far_px: float) -> bool:
         """Whether this frame ends :data:`STALL_FRAMES` frames with both shadows in view that came
         no nearer the hand-off (see there); the count starts again after a tuning."""
@@ -317,12 +328,8 @@ class PaperController(ControllerHooks):
         if not f.needle_visible:
             return Decision("no_needle", None, STOP, {}, "The needle tip is not in view: stopping.", done=True)
         self._track_cycle(f)
-        far_px = self._handoff_far_px(f)
-        if far_px is not None and self.hover_tuning and "hover_tuning" in self.parts:
-            if self._stalled(far_px):
-                self._tune()
-            elif "step_tuning" in self.parts:
-                self._recover_step(far_px)
+        if self.hover_tuning and "hover_tuning" in self.parts:
+            self._track_hover(f)
         d = self.rules(f)
         if "cycle_stop" in self.parts and self._spent_cycle(f, d):
             return self.stuck_in_cycle(d)

@@ -11,7 +11,7 @@ Default: none with the oracle, so that the 1926-target study measures the paper'
 image perception, where they were traced, every part but those of :data:`IMAGE_OFF`: a part stays
 on if taking it out of all changes the figures of test-split episodes it was never traced on
 (``benchmarks/parts_ablation.py``), or if all it adds is caution (a safety retreat, finer steps, a
-stop for the surgeon or the light). Every part is on with image perception now.
+stop for the surgeon or the light).
 """
 
 from __future__ import annotations
