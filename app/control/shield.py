@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from app.control.base import LIGHT_NEEDED, Decision
+from app.control.descent import DescentCheck, DescentReading
 from app.control.gap import GapNoise, read_gap
 from app.control.guard import gain_bound
 from app.control.height import MODEL_REL, line_fit
@@ -113,6 +114,7 @@ class GapSample:
     sigma_px: float  # the image's gap noise (one standard deviation)
     excess_px: float  # how much longer the perception may read the gap (its calibrated bias)
     controller_k_high: float | None  # the controller's measured gain bound (px/mm), if it has one
+    light_run_px: float  # the light tip to the needle tip in the image
 
 
 class ShieldReader:
@@ -146,7 +148,9 @@ class ShieldReader:
         if maybe_met(f, reading.gap_px, self.sigma_app_px) or shadow_implausible(f, self._plausible, None):
             return None
         k_hi, _, measured = gain_bound(controller, f)
-        return GapSample(reading.gap_px, self.noise.settled_sigma_px, f.gap_excess_px, k_hi if measured else None)
+        light_run = float(np.linalg.norm(np.asarray(f.needle_tip_px) - np.asarray(f.light_tip_px)))
+        return GapSample(reading.gap_px, self.noise.settled_sigma_px, f.gap_excess_px, k_hi if measured else None,
+                         light_run)
 
 
 class ShieldGain:
@@ -208,7 +212,9 @@ class RetinaShield:
         self._pose: Pose | None = None
         self._poses: deque[Pose] = deque(maxlen=MAX_AGE_FRAMES + 1)  # the poses of the last frames
         self._recent: deque[tuple[Pose, float, float]] = deque(maxlen=AVG_FRAMES)  # (pose, estimate, noise) mm
-        self.gain = ShieldGain(self.eye.centre_tol_mm / max(self.eye.radius_mm - self.eye.centre_tol_mm, 1e-6))
+        slack = self.eye.centre_tol_mm / max(self.eye.radius_mm - self.eye.centre_tol_mm, 1e-6)
+        self.gain = ShieldGain(slack)
+        self.descent = DescentCheck(self.shaft_radius_mm, self._height_tol_mm, slack)
 
     # -- what the shield knows -------------------------------------------------------------------
     def _tip(self, pose: Pose) -> np.ndarray:
@@ -223,17 +229,33 @@ class RetinaShield:
             low = self._clearance_low_mm(captured, sample)
         return self.observe_clearance(pose, low, age_frames)
 
+    @property
+    def _height_tol_mm(self) -> float:
+        """How much farther from the retina than the registered sphere the needle may truly be."""
+        return self.eye.radius_tol_mm + self.eye.centre_tol_mm
+
     def _clearance_low_mm(self, captured: Pose, s: GapSample) -> float | None:
         """A conservative clearance (mm) at the captured pose from one gap reading: the gap less
         ``READING_Z`` noise deviations over the smallest gain bound at hand (the shield's own fit, the
-        controller's, else the prior), less the shaft's radius; None above ``READ_CEILING_MM``."""
+        controller's, else the prior), less the shaft's radius. None (not trusted) where the gap did not
+        shrink with the descent as the tip's shadow must (:class:`~app.control.descent.DescentCheck`),
+        where it would put the needle farther from the retina than the registered eye allows, and above
+        ``READ_CEILING_MM``."""
         tip = self._tip(captured)
-        self.gain.add(tip, self.eye.clearance_mm(tip, self.shaft_radius_mm), s.gap_px)
+        registered = self.eye.clearance_mm(tip, self.shaft_radius_mm)
+        if not self.descent.follows(DescentReading(tip, registered, s.gap_px, s.light_run_px, s.sigma_px,
+                                                   s.excess_px)):
+            return None
+        self.gain.add(tip, registered, s.gap_px)
         measured = [k for k in (self.gain.k_high(tip, s.sigma_px), s.controller_k_high) if k is not None and k > 0]
         k_hi = min([SHIELD_PRIOR_K_PX_PER_MM, *measured])  # each an upper bound: the least holds
         excess_px = s.excess_px if k_hi < SHIELD_PRIOR_K_PX_PER_MM else 0.0  # the prior has that slack built in
         est_mm = (s.gap_px - excess_px) / k_hi - self.shaft_radius_mm
         noise_mm = READING_Z * s.sigma_px / k_hi
+        # A gain fitted to a gap that hardly changes with the clearance (a shadow end standing still)
+        # is small, and the clearance it reads large: the registered eye caps what a reading may claim.
+        if est_mm - noise_mm > registered + self._height_tol_mm:
+            return None
         # Far from the retina the gap follows the light ray's run to a curved retina, no longer the
         # clearance: such readings can overstate it, and the registered eye bounds it there anyway.
         if est_mm - noise_mm > READ_CEILING_MM:
@@ -260,8 +282,10 @@ class RetinaShield:
         return self._poses[max(0, len(self._poses) - age_frames)]
 
     def light_moved(self) -> None:
-        """The light moved: the gap per mm changes with it, so the gain is measured afresh."""
+        """The light moved: the gap per mm changes with it, so the gain and the descent are measured
+        afresh."""
         self.gain.reset()
+        self.descent.reset()
 
     def observe_clearance(self, pose: Pose, clearance_low_mm: float | None, age_frames: int = 0) -> ShieldState:
         """One frame with a conservative clearance (mm, needle surface to retina) from any sensor,

@@ -8,7 +8,9 @@ retina tilt at most ``MAX_TILT_DEG``, 0.05–1.5 mm clearance), from exact proje
   which the shield and the guard bound by a prior;
 - H = h · (LP + gap) / gap, with LP the light-to-tip distance in the image. For a point light at
   height H over a flat retina seen from above, gap / (LP + gap) = h / H exactly, so H is the light's
-  effective height: a gain k = (LP + gap) / H that follows the light's place in the image.
+  effective height: a gain k = (LP + gap) / H that follows the light's place in the image;
+- with ``--pairs``, how much H changes between a higher and a lower tip near each other (the
+  descent test's allowance, :mod:`app.control.descent`).
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from app.control.descent import MEMORY_CLEARANCE_MM, MIN_DROP_MM, NEAR_XY_MM
 from app.control.shield import MAX_TILT_DEG, NEAR_TARGET_PX
 from app.geometry.scalar import cast_shadow_xyz, project_xyz
 from app.sim.sampling import sample_scenario
@@ -44,35 +47,74 @@ class GainSample:
         return self.height_mm * (self.lp_px + self.gap_px) / self.gap_px
 
 
+class _Scene:
+    """One sampled scene's exact projections: the light, the target, the retina (mm and px)."""
+
+    def __init__(self, seed: int) -> None:
+        state = reset(sample_scenario(seed))
+        sc = state.scene
+        self.seed = seed
+        self.camera = sc.camera
+        self.radius, self.shaft = float(sc.eye_radius_mm), float(sc.needle_radius_mm)
+        self.light = tuple(float(v) for v in state.light.tip_xyz(sc.light_rcm_xyz))
+        self.target = np.asarray(state.target_mm, dtype=float)
+        self.target_px = np.array(project_xyz(sc.camera, tuple(self.target)))
+        self.light_px = np.array(project_xyz(sc.camera, self.light))
+
+    def sample(self, lateral: np.ndarray, height_mm: float) -> GainSample | None:
+        """The tip over ``lateral`` (x, y mm) at ``height_mm`` above the retina, where the shield
+        would trust its gap; None elsewhere."""
+        if lateral @ lateral >= (self.radius - height_mm) ** 2:
+            return None
+        tip = (float(lateral[0]), float(lateral[1]), -math.sqrt((self.radius - height_mm) ** 2 - lateral @ lateral))
+        shadow = cast_shadow_xyz(self.light, tip, self.radius)
+        if shadow is None:
+            return None
+        tip_px = np.array(project_xyz(self.camera, tip))
+        gap = float(np.linalg.norm(tip_px - np.array(project_xyz(self.camera, shadow))))
+        tilt = math.degrees(math.acos(min(1.0, abs(tip[2]) / math.dist(tip, (0.0, 0.0, 0.0)))))
+        if gap < 1e-6 or tilt > MAX_TILT_DEG or float(np.linalg.norm(tip_px - self.target_px)) > NEAR_TARGET_PX:
+            return None
+        return GainSample(self.seed, height_mm, gap, float(np.linalg.norm(tip_px - self.light_px)), tilt)
+
+    def lateral_near_target(self, rng: np.random.Generator) -> np.ndarray:
+        u = rng.normal(size=2)
+        return self.target[:2] + u / np.linalg.norm(u) * rng.uniform(0.0, NEAR_TARGET_MM)
+
+
 def samples(seeds: range, per_scene: int = 40, rng_seed: int = 1) -> list[GainSample]:
     """Tip positions drawn per scene (``sample_scenario(seed)``), kept where the shield trusts a gap."""
     rng = np.random.default_rng(rng_seed)
     out: list[GainSample] = []
     for seed in seeds:
-        state = reset(sample_scenario(seed))
-        sc = state.scene
-        radius, shaft = float(sc.eye_radius_mm), float(sc.needle_radius_mm)
-        light = tuple(float(v) for v in state.light.tip_xyz(sc.light_rcm_xyz))
-        target = np.asarray(state.target_mm, dtype=float)
-        target_px = np.array(project_xyz(sc.camera, tuple(target)))
-        light_px = np.array(project_xyz(sc.camera, light))
+        scene = _Scene(seed)
         for _ in range(per_scene):
-            u = rng.normal(size=2)
-            lateral = target[:2] + u / np.linalg.norm(u) * rng.uniform(0.0, NEAR_TARGET_MM)
-            h = rng.uniform(*CLEARANCE_MM) + shaft
-            if lateral @ lateral >= (radius - h) ** 2:
-                continue
-            tip = (float(lateral[0]), float(lateral[1]), -math.sqrt((radius - h) ** 2 - lateral @ lateral))
-            shadow = cast_shadow_xyz(light, tip, radius)
-            if shadow is None:
-                continue
-            tip_px = np.array(project_xyz(sc.camera, tip))
-            gap = float(np.linalg.norm(tip_px - np.array(project_xyz(sc.camera, shadow))))
-            tilt = math.degrees(math.acos(min(1.0, abs(tip[2]) / math.dist(tip, (0.0, 0.0, 0.0)))))
-            if gap < 1e-6 or tilt > MAX_TILT_DEG or float(np.linalg.norm(tip_px - target_px)) > NEAR_TARGET_PX:
-                continue
-            out.append(GainSample(seed, h, gap, float(np.linalg.norm(tip_px - light_px)), tilt))
+            lateral = scene.lateral_near_target(rng)
+            s = scene.sample(lateral, rng.uniform(*CLEARANCE_MM) + scene.shaft)
+            if s is not None:
+                out.append(s)
     return out
+
+
+def descent_pairs(seeds: range, per_scene: int = 30, rng_seed: int = 5) -> np.ndarray:
+    """How much the light's effective height H changes as the tip comes down: H at a lower tip over H
+    at a higher one, the lower at most ``NEAR_XY_MM`` sideways of the higher and at least
+    ``MIN_DROP_MM`` below it (the pairs :class:`app.control.descent.DescentCheck` compares; higher
+    tips up to ``MEMORY_CLEARANCE_MM``)."""
+    rng = np.random.default_rng(rng_seed)
+    ratios = []
+    for seed in seeds:
+        scene = _Scene(seed)
+        for _ in range(per_scene):
+            lateral = scene.lateral_near_target(rng)
+            high = rng.uniform(CLEARANCE_MM[0] + MIN_DROP_MM, MEMORY_CLEARANCE_MM)
+            low = rng.uniform(CLEARANCE_MM[0], high - MIN_DROP_MM)
+            u = rng.normal(size=2)
+            beside = lateral + u / np.linalg.norm(u) * rng.uniform(0.0, NEAR_XY_MM)
+            a, b = scene.sample(lateral, high + scene.shaft), scene.sample(beside, low + scene.shaft)
+            if a is not None and b is not None:
+                ratios.append(b.light_height_mm / a.light_height_mm)
+    return np.array(ratios)
 
 
 def within_scene_spread(rows: list[GainSample], min_per_scene: int = 10) -> dict[str, float]:
@@ -109,7 +151,14 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--scenes", type=int, default=300)
     p.add_argument("--per-scene", type=int, default=40)
+    p.add_argument("--pairs", action="store_true",
+                   help="the light height's change between a higher and a lower tip (the descent test's ρ)")
     a = p.parse_args(argv)
+    if a.pairs:
+        r = descent_pairs(range(a.scenes))
+        print(f"pairs: {len(r)}  H_low / H_high: min {r.min():.3f}  p1 {np.percentile(r, 1):.3f}  "
+              f"median {np.median(r):.3f}  p99 {np.percentile(r, 99):.3f}  max {r.max():.3f}")
+        return 0
     for key, value in within_scene_spread(samples(range(a.scenes), a.per_scene)).items():
         print(f"{key}: {value:.3f}")
     return 0
