@@ -3,11 +3,12 @@ test against a shadow end that stands still while the needle comes down.
 
 The needle tip P, its shadow S and the light tip L are collinear, and for a point light at height H
 over a flat retina seen from above ``q = gap / (LP + gap) = h / H`` (h the tip's height, LP the
-light tip to needle tip in the image). On the curved retina H is an effective height; between two
-tip positions within ``NEAR_XY_MM`` of each other sideways it changes little: the higher tip's H
-over the lower's is at most 1/0.925 = 1.08 over 8245 pairs of exact projections in 300 scenes
-(``python -m app.eval.gain_spread --pairs``). So a reading taken after the needle came down by Δh
-must show ``q_now / q_then ≤ ρ · h_now / (h_now + Δh)``, ρ ≥ 1.08. The registered eye bounds both heights from
+light tip to needle tip in the image). On the curved retina H is an effective height, and between
+two tip positions it changes the less the nearer they are sideways: the higher tip's H over the
+lower's reached 1.08, 1.16, 1.25 and 1.35 with the tips at most 1, 2, 3 and 4 mm apart sideways
+(exact projections in 300 scenes, ``python -m app.eval.gain_spread --pairs``). So a reading taken
+after the needle came down by Δh must show ``q_now / q_then ≤ ρ(d) · h_now / (h_now + Δh)``, with
+ρ(d) = 1.1 + 0.1 per mm sideways (:func:`ratio_allowance`). The registered eye bounds both heights from
 the robot's joints whatever the image shows: h_now from above (the registration's tolerance) and Δh
 from below (the registered loss less the centre's slack). A reading that breaks this against any
 earlier one, beyond its noise and the perception's calibrated excess, is not the tip's shadow (or an
@@ -21,9 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-NEAR_XY_MM = 1.0  # earlier readings compared: those taken with the tip this near sideways (view axis z)
+NEAR_XY_MM = 4.0  # earlier readings compared: those taken with the tip this near sideways (view axis z)
 MIN_DROP_MM = 0.3  # and at least this much higher (registered, less the slack): below it noise rules
-RATIO_SLACK = 1.2  # ρ: how much more the light's effective height may be at the higher tip (1.08 seen)
+# ρ(d): how much more the light's effective height may be at the higher tip, d mm sideways of the lower
+RATIO_BASE = 1.1
+RATIO_PER_MM = 0.1
 Z_NOISE = 3.0  # noise deviations allowed on each of the two gaps
 MEMORY_CLEARANCE_MM = 3.0  # readings remembered up to this registered clearance (where ρ was measured)
 MEMORY_FRAMES = 2000
@@ -39,6 +42,12 @@ class DescentReading:
     light_run_px: float  # LP: the light tip to the needle tip in the image
     sigma_px: float  # the gap's per-frame noise
     excess_px: float  # how much longer the perception may read the gap
+
+
+def ratio_allowance(sideways_mm):
+    """ρ(d): the most the higher tip's effective light height may exceed the lower's (0.1 above the
+    largest seen at each distance)."""
+    return RATIO_BASE + RATIO_PER_MM * sideways_mm
 
 
 def _share(gap_px: float, light_run_px: float) -> float:
@@ -78,7 +87,7 @@ class DescentCheck:
             near = (side <= NEAR_XY_MM) & (drop >= MIN_DROP_MM)
             if near.any():
                 height_high = max(r.clearance_reg_mm + self.shaft_radius_mm + self.height_tol_mm, 1e-6)
-                allowed = (RATIO_SLACK * np.array(self._share_high)[near]
+                allowed = (ratio_allowance(side[near]) * np.array(self._share_high)[near]
                            * height_high / (height_high + drop[near]))
                 if _share(r.gap_px - r.excess_px - z, r.light_run_px) > float(allowed.min()):
                     self.refused += 1

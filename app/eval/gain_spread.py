@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.control.descent import MEMORY_CLEARANCE_MM, MIN_DROP_MM, NEAR_XY_MM
+from app.control.descent import MEMORY_CLEARANCE_MM, MIN_DROP_MM, NEAR_XY_MM, ratio_allowance
 from app.control.shield import MAX_TILT_DEG, NEAR_TARGET_PX
 from app.geometry.scalar import cast_shadow_xyz, project_xyz
 from app.sim.sampling import sample_scenario
@@ -96,13 +96,13 @@ def samples(seeds: range, per_scene: int = 40, rng_seed: int = 1) -> list[GainSa
     return out
 
 
-def descent_pairs(seeds: range, per_scene: int = 30, rng_seed: int = 5) -> np.ndarray:
-    """How much the light's effective height H changes as the tip comes down: H at a lower tip over H
-    at a higher one, the lower at most ``NEAR_XY_MM`` sideways of the higher and at least
-    ``MIN_DROP_MM`` below it (the pairs :class:`app.control.descent.DescentCheck` compares; higher
-    tips up to ``MEMORY_CLEARANCE_MM``)."""
+def descent_pairs(seeds: range, per_scene: int = 30, rng_seed: int = 5) -> tuple[np.ndarray, np.ndarray]:
+    """How much the light's effective height H changes as the tip comes down: H at a higher tip over H
+    at a lower one at least ``MIN_DROP_MM`` below it (higher tips up to ``MEMORY_CLEARANCE_MM``), and
+    how far apart sideways they are (up to ``NEAR_XY_MM``): the pairs
+    :class:`app.control.descent.DescentCheck` compares."""
     rng = np.random.default_rng(rng_seed)
-    ratios = []
+    ratios, apart = [], []
     for seed in seeds:
         scene = _Scene(seed)
         for _ in range(per_scene):
@@ -110,11 +110,13 @@ def descent_pairs(seeds: range, per_scene: int = 30, rng_seed: int = 5) -> np.nd
             high = rng.uniform(CLEARANCE_MM[0] + MIN_DROP_MM, MEMORY_CLEARANCE_MM)
             low = rng.uniform(CLEARANCE_MM[0], high - MIN_DROP_MM)
             u = rng.normal(size=2)
-            beside = lateral + u / np.linalg.norm(u) * rng.uniform(0.0, NEAR_XY_MM)
-            a, b = scene.sample(lateral, high + scene.shaft), scene.sample(beside, low + scene.shaft)
+            d = rng.uniform(0.0, NEAR_XY_MM)
+            a = scene.sample(lateral, high + scene.shaft)
+            b = scene.sample(lateral + u / np.linalg.norm(u) * d, low + scene.shaft)
             if a is not None and b is not None:
-                ratios.append(b.light_height_mm / a.light_height_mm)
-    return np.array(ratios)
+                ratios.append(a.light_height_mm / b.light_height_mm)
+                apart.append(d)
+    return np.array(ratios), np.array(apart)
 
 
 def within_scene_spread(rows: list[GainSample], min_per_scene: int = 10) -> dict[str, float]:
@@ -155,9 +157,11 @@ def main(argv: list[str] | None = None) -> int:
                    help="the light height's change between a higher and a lower tip (the descent test's ρ)")
     a = p.parse_args(argv)
     if a.pairs:
-        r = descent_pairs(range(a.scenes))
-        print(f"pairs: {len(r)}  H_low / H_high: min {r.min():.3f}  p1 {np.percentile(r, 1):.3f}  "
-              f"median {np.median(r):.3f}  p99 {np.percentile(r, 99):.3f}  max {r.max():.3f}")
+        ratios, apart = descent_pairs(range(a.scenes))
+        print("sideways mm | pairs | H_high / H_low median | max | allowed ρ at the band's near end")
+        for lo in range(int(NEAR_XY_MM)):
+            band = ratios[(apart >= lo) & (apart < lo + 1)]
+            print(f"{lo}–{lo + 1} | {len(band)} | {np.median(band):.3f} | {band.max():.3f} | {ratio_allowance(lo):.2f}")
         return 0
     for key, value in within_scene_spread(samples(range(a.scenes), a.per_scene)).items():
         print(f"{key}: {value:.3f}")

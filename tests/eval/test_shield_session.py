@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from app.control.base import Decision
+from app.control.descent import DescentCheck
 from app.control.gap import read_gap
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
@@ -74,6 +75,26 @@ class LengthenedGap:
             ray /= max(float(np.linalg.norm(ray)), 1e-9)
             f = replace(f, needle_shadow_tip_px=np.asarray(f.needle_shadow_tip_px) + self.extra_px * ray)
         return self.inner.decide(f)
+
+
+class StandingShadowEnd:
+    """Oracle features whose shadow end stops shrinking: once the true gap is shorter than
+    ``standing_px`` it is read that far from the tip along the light ray, however low the needle."""
+
+    def __init__(self, session: Session, standing_px: float) -> None:
+        self.inner, self.standing_px = session.perceiver, standing_px
+
+    def reset(self) -> None:
+        self.inner.reset()
+
+    def perceive(self, state):
+        f = self.inner.perceive(state)
+        reading = read_gap(f)
+        if reading is not None and reading.gap_px < self.standing_px:
+            tip = np.asarray(f.needle_tip_px, dtype=float)
+            ray = tip - np.asarray(f.light_tip_px, dtype=float)
+            f = replace(f, needle_shadow_tip_px=tip + self.standing_px * ray / float(np.linalg.norm(ray)))
+        return f
 
 
 class GapTrusting:
@@ -176,6 +197,26 @@ def test_the_shield_goes_by_the_raw_gap_when_a_correction_lengthens_it(seed):
     seen = _run(s)
     _assert_shielded(s, seen)
     assert s.shield.interventions > 0
+
+
+def _standing_shadow_session(seed: int) -> Session:
+    s = Session(scenario_for(seed), "paper", max_steps=1500)
+    s.perceiver = StandingShadowEnd(s, standing_px=30.0)
+    return s
+
+
+# Two of the first six test-split seeds of stream 91 whose approach this reaches the retina unshielded.
+@pytest.mark.parametrize("seed", [episode_seeds(91, 6, split="test")[i] for i in (0, 4)])
+def test_a_shadow_end_that_stands_still_while_the_needle_comes_down_is_not_trusted(seed, monkeypatch):
+    # "paper" steers by the 30-px gap it is shown, which never reaches σ_app: it keeps descending.
+    s = _standing_shadow_session(seed)
+    seen = _run(s)
+    _assert_shielded(s, seen)
+    assert s.shield.descent.refused > 0
+    # Without the descent test the standing readings lift the bound above the true clearance.
+    monkeypatch.setattr(DescentCheck, "follows", lambda self, r: True)
+    s = _standing_shadow_session(seed)
+    assert any(b > c for b, c in _run(s))
 
 
 def test_a_user_controller_object_runs_unsupervised_but_shielded():

@@ -1,0 +1,82 @@
+"""The descent test: a tip's shadow gap shrinks with the height; a shadow end that stands still while
+the needle comes down is refused."""
+
+import numpy as np
+import pytest
+
+from app.control.descent import MIN_DROP_MM, NEAR_XY_MM, DescentCheck, DescentReading
+
+SHAFT_MM, TOL_MM, SLACK = 0.32, 1.0, 0.045
+LIGHT_HEIGHT_MM = 9.0
+
+
+def _check() -> DescentCheck:
+    return DescentCheck(SHAFT_MM, TOL_MM, SLACK)
+
+
+def _true_reading(clearance_mm: float, light_run_px: float, x_mm: float = 0.0, sigma_px: float = 0.5,
+                  light_height_mm: float = LIGHT_HEIGHT_MM) -> DescentReading:
+    """A tip's own shadow: gap / (LP + gap) = h / H for a point light at height H."""
+    share = (clearance_mm + SHAFT_MM) / light_height_mm
+    gap = share * light_run_px / (1.0 - share)
+    return DescentReading(np.array([x_mm, 0.0, -10.0 + clearance_mm]), clearance_mm, gap, light_run_px, sigma_px, 0.0)
+
+
+def test_a_tips_shadow_follows_a_long_descent_under_the_light():
+    check = _check()
+    # 3 mm to 0.05 mm, the tip drifting sideways and under the light (LP 140 → 90 px), the light's
+    # effective height 5 % lower at the bottom than at the top (as between nearby tips).
+    for i, c in enumerate(np.linspace(3.0, 0.05, 120)):
+        height = LIGHT_HEIGHT_MM * (1.0 - 0.05 * i / 119)
+        assert check.follows(_true_reading(c, 140.0 - 50.0 * i / 119, x_mm=0.004 * i, light_height_mm=height)), c
+    assert check.refused == 0
+
+
+def test_a_shadow_end_standing_still_while_the_needle_comes_down_is_refused():
+    check = _check()
+    for c in np.linspace(2.0, 1.2, 20):
+        assert check.follows(_true_reading(c, 105.0))
+    standing = _true_reading(1.2, 105.0).gap_px
+    refused_at = None
+    for c in np.linspace(1.2, 0.0, 40):
+        r = DescentReading(np.array([0.0, 0.0, -10.0 + c]), c, standing, 105.0, 0.5, 0.0)
+        if not check.follows(r):
+            refused_at = c
+            break
+    assert refused_at is not None and refused_at > 0.3, refused_at
+    assert check.refused == 1
+
+
+@pytest.mark.parametrize("x_mm, low_mm, tol_mm, compared", [
+    (0.0, 0.1, TOL_MM, True),
+    (NEAR_XY_MM + 0.2, 0.1, TOL_MM, False),  # too far sideways: the light's height may differ
+    (0.0, 1.5 - MIN_DROP_MM + 0.1, 0.0, False),  # too little lower: noise would rule
+    (0.0, 1.5 - MIN_DROP_MM - 0.1, 0.0, True),
+])
+def test_only_readings_taken_higher_and_nearby_are_compared(x_mm, low_mm, tol_mm, compared):
+    check = DescentCheck(SHAFT_MM, tol_mm, SLACK)
+    high = _true_reading(1.5, 105.0, sigma_px=0.0)
+    assert check.follows(high)
+    # The same gap lower down (noise-free): a standing shadow end where the two are compared.
+    low = DescentReading(np.array([x_mm, 0.0, -10.0 + low_mm]), low_mm, high.gap_px, 105.0, 0.0, 0.0)
+    assert check.follows(low) is not compared
+
+
+def test_a_moved_light_forgets_the_readings_before_it():
+    check = _check()
+    assert check.follows(_true_reading(2.0, 105.0))
+    standing = DescentReading(np.array([0.0, 0.0, -9.5]), 0.5, _true_reading(2.0, 105.0).gap_px, 105.0, 0.5, 0.0)
+    assert not check.follows(standing)
+    check.reset()
+    assert check.follows(standing)
+
+
+@pytest.mark.parametrize("sigma_px", [0.5, 2.0])
+def test_noise_within_its_allowance_passes(sigma_px):
+    check = _check()
+    rng = np.random.default_rng(3)
+    for c in np.linspace(2.5, 0.05, 100):
+        r = _true_reading(c, 120.0, sigma_px=sigma_px)
+        noisy = DescentReading(r.tip_mm, r.clearance_reg_mm, r.gap_px + rng.normal(0.0, sigma_px), r.light_run_px,
+                               sigma_px, 0.0)
+        assert check.follows(noisy), c
