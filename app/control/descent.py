@@ -4,15 +4,20 @@ test against a shadow end that stands still while the needle comes down.
 The needle tip P, its shadow S and the light tip L are collinear, and for a point light at height H
 over a flat retina seen from above ``q = gap / (LP + gap) = h / H`` (h the tip's height, LP the
 light tip to needle tip in the image). On the curved retina H is an effective height, and between
-two tip positions it changes the less the nearer they are sideways: the higher tip's H over the
-lower's reached 1.08, 1.16, 1.25 and 1.35 with the tips at most 1, 2, 3 and 4 mm apart sideways
-(exact projections in 300 scenes, ``python -m app.eval.gain_spread --pairs``). So a reading taken
-after the needle came down by Δh must show ``q_now / q_then ≤ ρ(d) · h_now / (h_now + Δh)``, with
-ρ(d) = 1.1 + 0.1 per mm sideways (:func:`ratio_allowance`). The registered eye bounds both heights from
-the robot's joints whatever the image shows: h_now from above (the registration's tolerance) and Δh
-from below (the registered loss less the centre's slack). A reading that breaks this against any
-earlier one, beyond its noise and the perception's calibrated excess, is not the tip's shadow (or an
-earlier one was not): the shield does not trust it and does not remember it.
+two tip positions it changes the less the nearer they are sideways: the one's H over the other's
+stayed within 1.11, 1.21, 1.28 and 1.37 (either way) with the tips at most 1, 2, 3 and 4 mm apart
+sideways (exact projections in 300 scenes, ``python -m app.eval.gain_spread --pairs``). So for two
+readings, ``q_low / q_high`` lies within ρ(d)^±1 of ``h_low / h_high`` (:func:`ratio_allowance`).
+
+The heights come from the robot's joints through the registered eye: ``h = c + r + e``, with c the
+registered clearance, r the shaft radius and e the registration's offset, unknown but the same for
+nearby tips (to the centre tolerance's slack per mm) and at most the eye's tolerance. Each pair of
+readings then bounds e from one side or both. The check keeps the interval of offsets that every
+reading so far allows; the tip's own shadow always leaves the true offset in it. A reading that
+would empty it is not the tip's shadow (or an earlier one was not): the shield does not trust it and
+does not remember it. A shadow end that stands still while the needle comes down needs a larger
+offset the lower the needle goes, while the earlier descent, where the gap did shrink, pinned the
+offset near its true value.
 """
 
 from __future__ import annotations
@@ -22,12 +27,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-NEAR_XY_MM = 4.0  # earlier readings compared: those taken with the tip this near sideways (view axis z)
-MIN_DROP_MM = 0.3  # and at least this much higher (registered, less the slack): below it noise rules
-# ρ(d): how much more the light's effective height may be at the higher tip, d mm sideways of the lower
-RATIO_BASE = 1.1
+NEAR_XY_MM = 4.0  # readings compared: those taken with the tips this near sideways (view axis z)
+MIN_APART_MM = 0.1  # and this far apart in registered clearance (less the slack): nearer, noise rules
+# ρ(d): the most the light's effective height may differ (either way) between tips d mm apart sideways
+RATIO_BASE = 1.15
 RATIO_PER_MM = 0.1
-Z_NOISE = 3.0  # noise deviations allowed on each of the two gaps
+Z_NOISE = 3.0  # noise deviations allowed on each gap
 MEMORY_CLEARANCE_MM = 3.0  # readings remembered up to this registered clearance (where ρ was measured)
 MEMORY_FRAMES = 2000
 
@@ -45,8 +50,8 @@ class DescentReading:
 
 
 def ratio_allowance(sideways_mm):
-    """ρ(d): the most the higher tip's effective light height may exceed the lower's (0.1 above the
-    largest seen at each distance)."""
+    """ρ(d): the most one tip's effective light height may exceed the other's, d mm apart sideways
+    (above the largest seen at each distance)."""
     return RATIO_BASE + RATIO_PER_MM * sideways_mm
 
 
@@ -57,43 +62,101 @@ def _share(gap_px: float, light_run_px: float) -> float:
     return gap_px / total if total > 0.0 else 0.0
 
 
+def _offsets_at_least(c_high, c_low, ratio, radius_mm):
+    """Lower and upper bounds on the offsets e with ``(c_low + r + e) ≥ ratio · (c_high + r + e)``
+    (arrays; ±inf where a side is free, lower > upper where none is)."""
+    a, k = ratio * (c_high + radius_mm) - (c_low + radius_mm), 1.0 - ratio
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lower = np.where(k > 0, a / k, np.where((k == 0) & (a > 0), np.inf, -np.inf))
+        upper = np.where(k < 0, a / k, np.inf)
+    return lower, upper
+
+
+def _offsets_at_most(c_high, c_low, ratio, radius_mm):
+    """The same for ``(c_low + r + e) ≤ ratio · (c_high + r + e)``."""
+    b, m = ratio * (c_high + radius_mm) - (c_low + radius_mm), 1.0 - ratio
+    with np.errstate(divide="ignore", invalid="ignore"):
+        upper = np.where(m > 0, b / m, np.where((m == 0) & (b < 0), -np.inf, np.inf))
+        lower = np.where(m < 0, b / m, -np.inf)
+    return lower, upper
+
+
 class DescentCheck:
-    """Remembers the readings of the present light placement and tests each new one against them."""
+    """Remembers the readings of the present light placement, and the registration offsets they allow."""
 
     def __init__(self, shaft_radius_mm: float, height_tol_mm: float, slack_rel: float) -> None:
         self.shaft_radius_mm = shaft_radius_mm
-        self.height_tol_mm = height_tol_mm  # the true clearance may exceed the registered one by this
-        self.slack_rel = slack_rel  # the registered loss of clearance is right to this per mm moved
+        self.height_tol_mm = height_tol_mm  # |e|: how far the true clearance may be from the registered
+        self.slack_rel = slack_rel  # how much e may change per mm the tip moves
         self.refused = 0
-        self._tips: deque[np.ndarray] = deque(maxlen=MEMORY_FRAMES)
-        self._clear: deque[float] = deque(maxlen=MEMORY_FRAMES)
-        self._share_high: deque[float] = deque(maxlen=MEMORY_FRAMES)
+        self.reset()
 
     def reset(self) -> None:
         """The light moved (its height and place change the shares): forget the readings."""
-        self._tips.clear()
-        self._clear.clear()
-        self._share_high.clear()
+        self._tips: deque[np.ndarray] = deque(maxlen=MEMORY_FRAMES)
+        self._clear: deque[float] = deque(maxlen=MEMORY_FRAMES)
+        self._share_low: deque[float] = deque(maxlen=MEMORY_FRAMES)
+        self._share_high: deque[float] = deque(maxlen=MEMORY_FRAMES)
+        # The offsets allowed so far, each bound with the tip it holds at (e drifts as the tip moves).
+        self._lower: tuple[float, np.ndarray | None] = (-self.height_tol_mm, None)
+        self._upper: tuple[float, np.ndarray | None] = (self.height_tol_mm, None)
+
+    def offsets_mm(self, tip_mm: np.ndarray) -> tuple[float, float]:
+        """The registration offsets (true less registered clearance, mm) still allowed at ``tip_mm``."""
+        (lo, lo_tip), (hi, hi_tip) = self._lower, self._upper
+        lo = lo if lo_tip is None else lo - self.slack_rel * float(np.linalg.norm(tip_mm - lo_tip))
+        hi = hi if hi_tip is None else hi + self.slack_rel * float(np.linalg.norm(tip_mm - hi_tip))
+        return max(lo, -self.height_tol_mm), min(hi, self.height_tol_mm)
 
     def follows(self, r: DescentReading) -> bool:
-        """Whether ``r`` shrank with the height as the tip's shadow must against every remembered
-        reading; a reading that does is remembered."""
+        """Whether ``r`` leaves an offset that every remembered reading allows; one that does is
+        remembered and narrows the interval."""
         z = Z_NOISE * r.sigma_px
+        q_low = _share(r.gap_px - r.excess_px - z, r.light_run_px)
+        q_high = _share(r.gap_px + z, r.light_run_px)
+        lo, hi = self.offsets_mm(r.tip_mm)
+        lo = max(lo, -(r.clearance_reg_mm + self.shaft_radius_mm))  # the tip is above the retina
         if self._tips:
             tips = np.array(self._tips)
             side = np.hypot(tips[:, 0] - r.tip_mm[0], tips[:, 1] - r.tip_mm[1])
-            moved = np.linalg.norm(tips - r.tip_mm, axis=1)
-            drop = np.array(self._clear) - r.clearance_reg_mm - self.slack_rel * moved
-            near = (side <= NEAR_XY_MM) & (drop >= MIN_DROP_MM)
-            if near.any():
-                height_high = max(r.clearance_reg_mm + self.shaft_radius_mm + self.height_tol_mm, 1e-6)
-                allowed = (ratio_allowance(side[near]) * np.array(self._share_high)[near]
-                           * height_high / (height_high + drop[near]))
-                if _share(r.gap_px - r.excess_px - z, r.light_run_px) > float(allowed.min()):
-                    self.refused += 1
-                    return False
+            slack = self.slack_rel * np.linalg.norm(tips - r.tip_mm, axis=1)
+            clear = np.array(self._clear)
+            m_low, m_high = np.array(self._share_low), np.array(self._share_high)
+            rho = ratio_allowance(side)
+            use = (side <= NEAR_XY_MM) & (np.abs(clear - r.clearance_reg_mm) - slack >= MIN_APART_MM)
+            if use.any():
+                # Each pair as (higher, lower), the offset taken at the new reading's tip: the other's
+                # differs by up to the slack, so its clearance is moved by that, the way that allows more.
+                mem_higher = clear > r.clearance_reg_mm
+                away = np.where(mem_higher, slack, -slack)  # moving the other's clearance this way loosens
+                share_lo_low = np.where(mem_higher, q_low, m_low)
+                share_lo_high = np.where(mem_higher, q_high, m_high)
+                share_hi_low = np.where(mem_higher, m_low, q_low)
+                share_hi_high = np.where(mem_higher, m_high, q_high)
+                # h_low / h_high ≥ (q_low / q_high) / ρ at the least, ≤ ρ (q_low / q_high) at the most.
+                ratio_min = share_lo_low / (rho * np.maximum(share_hi_high, 1e-9))
+                ratio_max = rho * share_lo_high / np.maximum(share_hi_low, 1e-9)
+                pairs = []
+                for ratio, bounds, shift in ((ratio_min, _offsets_at_least, -away), (ratio_max, _offsets_at_most, away)):
+                    other = clear + shift
+                    c_high = np.where(mem_higher, other, r.clearance_reg_mm)
+                    c_low = np.where(mem_higher, r.clearance_reg_mm, other)
+                    pairs.append(bounds(c_high, c_low, ratio, self.shaft_radius_mm))
+                lower = np.maximum(pairs[0][0], pairs[1][0])[use]
+                upper = np.minimum(pairs[0][1], pairs[1][1])[use]
+                lo = max(lo, float(lower.max()))
+                hi = min(hi, float(upper.min()))
+        if lo > hi:
+            self.refused += 1
+            return False
+        tip = np.asarray(r.tip_mm, dtype=float)
+        if lo > self._lower[0] or self._lower[1] is None:
+            self._lower = (lo, tip)
+        if hi < self._upper[0] or self._upper[1] is None:
+            self._upper = (hi, tip)
         if r.clearance_reg_mm <= MEMORY_CLEARANCE_MM:
-            self._tips.append(np.asarray(r.tip_mm, dtype=float))
+            self._tips.append(tip)
             self._clear.append(r.clearance_reg_mm)
-            self._share_high.append(_share(r.gap_px + z, r.light_run_px))
+            self._share_low.append(q_low)
+            self._share_high.append(q_high)
         return True

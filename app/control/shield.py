@@ -239,8 +239,8 @@ class RetinaShield:
         ``READING_Z`` noise deviations over the smallest gain bound at hand (the shield's own fit, the
         controller's, else the prior), less the shaft's radius. None (not trusted) where the gap did not
         shrink with the descent as the tip's shadow must (:class:`~app.control.descent.DescentCheck`),
-        where it would put the needle farther from the retina than the registered eye allows, and above
-        ``READ_CEILING_MM``."""
+        where it would put the needle farther from the retina than the registration offsets the
+        descent allows, and above ``READ_CEILING_MM``."""
         tip = self._tip(captured)
         registered = self.eye.clearance_mm(tip, self.shaft_radius_mm)
         if not self.descent.follows(DescentReading(tip, registered, s.gap_px, s.light_run_px, s.sigma_px,
@@ -253,8 +253,9 @@ class RetinaShield:
         est_mm = (s.gap_px - excess_px) / k_hi - self.shaft_radius_mm
         noise_mm = READING_Z * s.sigma_px / k_hi
         # A gain fitted to a gap that hardly changes with the clearance (a shadow end standing still)
-        # is small, and the clearance it reads large: the registered eye caps what a reading may claim.
-        if est_mm - noise_mm > registered + self._height_tol_mm:
+        # is small, and the clearance it reads large: no reading may claim more than the registered
+        # clearance plus the largest registration offset the descent so far allows.
+        if est_mm - noise_mm > registered + self.descent.offsets_mm(tip)[1]:
             return None
         # Far from the retina the gap follows the light ray's run to a curved retina, no longer the
         # clearance: such readings can overstate it, and the registered eye bounds it there anyway.

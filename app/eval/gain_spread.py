@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.control.descent import MEMORY_CLEARANCE_MM, MIN_DROP_MM, NEAR_XY_MM, ratio_allowance
+from app.control.descent import MEMORY_CLEARANCE_MM, MIN_APART_MM, NEAR_XY_MM, ratio_allowance
 from app.control.shield import MAX_TILT_DEG, NEAR_TARGET_PX
 from app.geometry.scalar import cast_shadow_xyz, project_xyz
 from app.sim.sampling import sample_scenario
@@ -98,7 +98,7 @@ def samples(seeds: range, per_scene: int = 40, rng_seed: int = 1) -> list[GainSa
 
 def descent_pairs(seeds: range, per_scene: int = 30, rng_seed: int = 5) -> tuple[np.ndarray, np.ndarray]:
     """How much the light's effective height H changes as the tip comes down: H at a higher tip over H
-    at a lower one at least ``MIN_DROP_MM`` below it (higher tips up to ``MEMORY_CLEARANCE_MM``), and
+    at a lower one at least ``MIN_APART_MM`` below it (higher tips up to ``MEMORY_CLEARANCE_MM``), and
     how far apart sideways they are (up to ``NEAR_XY_MM``): the pairs
     :class:`app.control.descent.DescentCheck` compares."""
     rng = np.random.default_rng(rng_seed)
@@ -107,8 +107,8 @@ def descent_pairs(seeds: range, per_scene: int = 30, rng_seed: int = 5) -> tuple
         scene = _Scene(seed)
         for _ in range(per_scene):
             lateral = scene.lateral_near_target(rng)
-            high = rng.uniform(CLEARANCE_MM[0] + MIN_DROP_MM, MEMORY_CLEARANCE_MM)
-            low = rng.uniform(CLEARANCE_MM[0], high - MIN_DROP_MM)
+            high = rng.uniform(CLEARANCE_MM[0] + MIN_APART_MM, MEMORY_CLEARANCE_MM)
+            low = rng.uniform(CLEARANCE_MM[0], high - MIN_APART_MM)
             u = rng.normal(size=2)
             d = rng.uniform(0.0, NEAR_XY_MM)
             a = scene.sample(lateral, high + scene.shaft)
@@ -158,10 +158,12 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     if a.pairs:
         ratios, apart = descent_pairs(range(a.scenes))
-        print("sideways mm | pairs | H_high / H_low median | max | allowed ρ at the band's near end")
+        print("sideways mm | pairs | H_high / H_low median | least | most | allowed ρ^±1 at the band's near end")
         for lo in range(int(NEAR_XY_MM)):
             band = ratios[(apart >= lo) & (apart < lo + 1)]
-            print(f"{lo}–{lo + 1} | {len(band)} | {np.median(band):.3f} | {band.max():.3f} | {ratio_allowance(lo):.2f}")
+            rho = ratio_allowance(lo)
+            print(f"{lo}–{lo + 1} | {len(band)} | {np.median(band):.3f} | {band.min():.3f} | {band.max():.3f} | "
+                  f"{1 / rho:.3f}–{rho:.3f}")
         return 0
     for key, value in within_scene_spread(samples(range(a.scenes), a.per_scene)).items():
         print(f"{key}: {value:.3f}")

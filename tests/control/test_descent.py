@@ -4,7 +4,7 @@ the needle comes down is refused."""
 import numpy as np
 import pytest
 
-from app.control.descent import MIN_DROP_MM, NEAR_XY_MM, DescentCheck, DescentReading
+from app.control.descent import MIN_APART_MM, NEAR_XY_MM, DescentCheck, DescentReading
 
 SHAFT_MM, TOL_MM, SLACK = 0.32, 1.0, 0.045
 LIGHT_HEIGHT_MM = 9.0
@@ -47,19 +47,27 @@ def test_a_shadow_end_standing_still_while_the_needle_comes_down_is_refused():
     assert check.refused == 1
 
 
-@pytest.mark.parametrize("x_mm, low_mm, tol_mm, compared", [
-    (0.0, 0.1, TOL_MM, True),
-    (NEAR_XY_MM + 0.2, 0.1, TOL_MM, False),  # too far sideways: the light's height may differ
-    (0.0, 1.5 - MIN_DROP_MM + 0.1, 0.0, False),  # too little lower: noise would rule
-    (0.0, 1.5 - MIN_DROP_MM - 0.1, 0.0, True),
+@pytest.mark.parametrize("x_mm, low_mm, gap_factor, compared", [
+    (0.0, 0.1, 1.0, True),  # the same gap 1.4 mm lower: a standing shadow end
+    (NEAR_XY_MM + 0.2, 0.1, 1.0, False),  # too far sideways: the light's height may differ
+    (0.0, 1.5 - MIN_APART_MM + 0.05, 0.5, False),  # half the gap, too little lower: noise would rule
+    (0.0, 1.5 - MIN_APART_MM - 0.1, 0.5, True),
 ])
-def test_only_readings_taken_higher_and_nearby_are_compared(x_mm, low_mm, tol_mm, compared):
-    check = DescentCheck(SHAFT_MM, tol_mm, SLACK)
+def test_only_readings_near_sideways_and_apart_in_height_are_compared(x_mm, low_mm, gap_factor, compared):
+    check = _check()
     high = _true_reading(1.5, 105.0, sigma_px=0.0)
     assert check.follows(high)
-    # The same gap lower down (noise-free): a standing shadow end where the two are compared.
-    low = DescentReading(np.array([x_mm, 0.0, -10.0 + low_mm]), low_mm, high.gap_px, 105.0, 0.0, 0.0)
+    low = DescentReading(np.array([x_mm, 0.0, -10.0 + low_mm]), low_mm, gap_factor * high.gap_px, 105.0, 0.0, 0.0)
     assert check.follows(low) is not compared
+
+
+def test_a_descent_pins_the_registration_offset():
+    check = _check()
+    for c in np.linspace(3.0, 0.8, 60):
+        assert check.follows(_true_reading(c, 110.0, sigma_px=0.5))
+    lo, hi = check.offsets_mm(np.array([0.0, 0.0, -9.2]))
+    assert -TOL_MM < lo <= 0.0 <= hi < TOL_MM  # the true offset (0) stays in, the tolerance narrows
+    assert hi - lo < 1.0
 
 
 def test_a_moved_light_forgets_the_readings_before_it():

@@ -17,5 +17,5 @@ def test_the_shield_prior_bounds_the_gain_and_the_light_height_varies_less_than_
 def test_the_descent_tests_allowance_holds_for_exact_shadows():
     ratios, apart = descent_pairs(range(40))
     assert len(ratios) > 500
-    assert (ratios <= ratio_allowance(apart)).all()
+    assert (ratios <= ratio_allowance(apart)).all() and (1.0 / ratios <= ratio_allowance(apart)).all()
     assert ratios.max() > 1.02  # the light's effective height does change between the tips
