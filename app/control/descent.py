@@ -13,11 +13,13 @@ The heights come from the robot's joints through the registered eye: ``h = c + r
 registered clearance, r the shaft radius and e the registration's offset, unknown but the same for
 nearby tips (to the centre tolerance's slack per mm) and at most the eye's tolerance. Each pair of
 readings then bounds e from one side or both. The check keeps the interval of offsets that every
-reading so far allows; the tip's own shadow always leaves the true offset in it. A reading that
-would empty it is not the tip's shadow (or an earlier one was not): the shield does not trust it and
+reading so far allows; the tip's own shadow leaves the true offset in it, or near it with an image
+perception's steady error (``OFFSET_MISS_MM``). A reading that would empty it by more than that is
+not the tip's shadow (or an earlier one was not): the shield does not trust it and
 does not remember it. A shadow end that stands still while the needle comes down needs a larger
 offset the lower the needle goes, while the earlier descent, where the gap did shrink, pinned the
-offset near its true value.
+offset near its true value. A moved light casts other shadows, so the readings are forgotten then;
+the offsets, the eye's, are kept.
 """
 
 from __future__ import annotations
@@ -33,6 +35,10 @@ MIN_APART_MM = 0.1  # and this far apart in registered clearance (less the slack
 RATIO_BASE = 1.15
 RATIO_PER_MM = 0.1
 Z_NOISE = 3.0  # noise deviations allowed on each gap
+NOISE_FLOOR_PX = 0.5  # the least deviation taken: a steady reading can still be off
+# How far the offsets the readings allow may miss the true one: the shares' model and a perception's
+# steady error (a yolo descent pinned it to within 0.05–0.08 mm of the truth, on the wrong side).
+OFFSET_MISS_MM = 0.2
 MEMORY_CLEARANCE_MM = 3.0  # readings remembered up to this registered clearance (where ρ was measured)
 MEMORY_FRAMES = 2000
 
@@ -92,14 +98,18 @@ class DescentCheck:
         self.reset()
 
     def reset(self) -> None:
-        """The light moved (its height and place change the shares): forget the readings."""
+        """A new approach: forget the readings and the offsets they allowed."""
+        self.light_moved()
+        self._lower: tuple[float, np.ndarray | None] = (-self.height_tol_mm, None)
+        self._upper: tuple[float, np.ndarray | None] = (self.height_tol_mm, None)
+
+    def light_moved(self) -> None:
+        """The light moved: its height and place change the shares, so the readings are forgotten.
+        The registration offsets they allowed are the eye's, not the light's: they are kept."""
         self._tips: deque[np.ndarray] = deque(maxlen=MEMORY_FRAMES)
         self._clear: deque[float] = deque(maxlen=MEMORY_FRAMES)
         self._share_low: deque[float] = deque(maxlen=MEMORY_FRAMES)
         self._share_high: deque[float] = deque(maxlen=MEMORY_FRAMES)
-        # The offsets allowed so far, each bound with the tip it holds at (e drifts as the tip moves).
-        self._lower: tuple[float, np.ndarray | None] = (-self.height_tol_mm, None)
-        self._upper: tuple[float, np.ndarray | None] = (self.height_tol_mm, None)
 
     def offsets_mm(self, tip_mm: np.ndarray) -> tuple[float, float]:
         """The registration offsets (true less registered clearance, mm) still allowed at ``tip_mm``."""
@@ -108,10 +118,14 @@ class DescentCheck:
         hi = hi if hi_tip is None else hi + self.slack_rel * float(np.linalg.norm(tip_mm - hi_tip))
         return max(lo, -self.height_tol_mm), min(hi, self.height_tol_mm)
 
+    def highest_offset_mm(self, tip_mm: np.ndarray) -> float:
+        """The largest registration offset at ``tip_mm`` the readings allow, their miss included."""
+        return min(self.offsets_mm(tip_mm)[1] + OFFSET_MISS_MM, self.height_tol_mm)
+
     def follows(self, r: DescentReading) -> bool:
-        """Whether ``r`` leaves an offset that every remembered reading allows; one that does is
-        remembered and narrows the interval."""
-        z = Z_NOISE * r.sigma_px
+        """Whether ``r`` leaves an offset that every remembered reading allows (to ``OFFSET_MISS_MM``);
+        one that does is remembered and narrows the interval."""
+        z = Z_NOISE * max(r.sigma_px, NOISE_FLOOR_PX)
         q_low = _share(r.gap_px - r.excess_px - z, r.light_run_px)
         q_high = _share(r.gap_px + z, r.light_run_px)
         lo, hi = self.offsets_mm(r.tip_mm)
@@ -146,7 +160,7 @@ class DescentCheck:
                 upper = np.minimum(pairs[0][1], pairs[1][1])[use]
                 lo = max(lo, float(lower.max()))
                 hi = min(hi, float(upper.min()))
-        if lo > hi:
+        if lo > hi + OFFSET_MISS_MM:
             self.refused += 1
             return False
         tip = np.asarray(r.tip_mm, dtype=float)

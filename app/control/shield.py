@@ -255,7 +255,7 @@ class RetinaShield:
         # A gain fitted to a gap that hardly changes with the clearance (a shadow end standing still)
         # is small, and the clearance it reads large: no reading may claim more than the registered
         # clearance plus the largest registration offset the descent so far allows.
-        if est_mm - noise_mm > registered + self.descent.offsets_mm(tip)[1]:
+        if est_mm - noise_mm > registered + self.descent.highest_offset_mm(tip):
             return None
         # Far from the retina the gap follows the light ray's run to a curved retina, no longer the
         # clearance: such readings can overstate it, and the registered eye bounds it there anyway.
@@ -286,7 +286,7 @@ class RetinaShield:
         """The light moved: the gap per mm changes with it, so the gain and the descent are measured
         afresh."""
         self.gain.reset()
-        self.descent.reset()
+        self.descent.light_moved()
 
     def observe_clearance(self, pose: Pose, clearance_low_mm: float | None, age_frames: int = 0) -> ShieldState:
         """One frame with a conservative clearance (mm, needle surface to retina) from any sensor,

@@ -50,8 +50,8 @@ def test_a_shadow_end_standing_still_while_the_needle_comes_down_is_refused():
 @pytest.mark.parametrize("x_mm, low_mm, gap_factor, compared", [
     (0.0, 0.1, 1.0, True),  # the same gap 1.4 mm lower: a standing shadow end
     (NEAR_XY_MM + 0.2, 0.1, 1.0, False),  # too far sideways: the light's height may differ
-    (0.0, 1.5 - MIN_APART_MM + 0.05, 0.5, False),  # half the gap, too little lower: noise would rule
-    (0.0, 1.5 - MIN_APART_MM - 0.1, 0.5, True),
+    (0.0, 1.5 - MIN_APART_MM + 0.05, 0.3, False),  # a third of the gap, too little lower: noise would rule
+    (0.0, 1.5 - MIN_APART_MM - 0.1, 0.3, True),
 ])
 def test_only_readings_near_sideways_and_apart_in_height_are_compared(x_mm, low_mm, gap_factor, compared):
     check = _check()
@@ -70,13 +70,32 @@ def test_a_descent_pins_the_registration_offset():
     assert hi - lo < 1.0
 
 
-def test_a_moved_light_forgets_the_readings_before_it():
+def test_a_moved_light_forgets_the_readings_but_keeps_the_offsets_they_allowed():
     check = _check()
     assert check.follows(_true_reading(2.0, 105.0))
     standing = DescentReading(np.array([0.0, 0.0, -9.5]), 0.5, _true_reading(2.0, 105.0).gap_px, 105.0, 0.5, 0.0)
     assert not check.follows(standing)
-    check.reset()
-    assert check.follows(standing)
+    check.light_moved()
+    assert check.follows(standing)  # one reading of the new light: nothing to compare it with
+
+    check = _check()
+    for c in np.linspace(3.0, 1.0, 40):
+        assert check.follows(_true_reading(c, 110.0))
+    pinned = check.offsets_mm(np.array([0.0, 0.0, -9.0]))
+    check.light_moved()
+    assert check.offsets_mm(np.array([0.0, 0.0, -9.0])) == pinned
+    # Under the new light the shadow end stands still from 1 mm down: it needs an offset above the
+    # pinned ones (and their allowed miss) before the needle is 0.2 mm from the retina.
+    gap = _true_reading(1.0, 90.0, light_height_mm=12.0).gap_px
+    refused_at = None
+    for c in np.linspace(1.0, 0.0, 41):
+        if not check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c]), c, gap, 90.0, 0.5, 0.0)):
+            refused_at = c
+            break
+    assert refused_at is not None and refused_at > 0.2, refused_at
+
+    check.reset()  # a new approach: the offsets too
+    assert check.offsets_mm(np.array([0.0, 0.0, -9.0])) == (-TOL_MM, TOL_MM)
 
 
 @pytest.mark.parametrize("sigma_px", [0.5, 2.0])
