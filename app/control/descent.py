@@ -39,7 +39,7 @@ NOISE_FLOOR_PX = 0.5  # the least deviation taken: a steady reading can still be
 # How far the offsets the readings allow may miss the true one: the shares' model and a perception's
 # steady error (a yolo descent pinned it to within 0.05–0.08 mm of the truth, on the wrong side).
 OFFSET_MISS_MM = 0.2
-MEMORY_CLEARANCE_MM = 3.0  # readings remembered up to this registered clearance (where ρ was measured)
+MEMORY_CLEARANCE_MM = 3.0  # readings tested and remembered up to this registered clearance (ρ measured there)
 MEMORY_FRAMES = 2000
 
 
@@ -125,6 +125,8 @@ class DescentCheck:
     def follows(self, r: DescentReading) -> bool:
         """Whether ``r`` leaves an offset that every remembered reading allows (to ``OFFSET_MISS_MM``);
         one that does is remembered and narrows the interval."""
+        if r.clearance_reg_mm > MEMORY_CLEARANCE_MM:  # above where ρ was measured: neither tested nor kept
+            return True
         z = Z_NOISE * max(r.sigma_px, NOISE_FLOOR_PX)
         q_low = _share(r.gap_px - r.excess_px - z, r.light_run_px)
         q_high = _share(r.gap_px + z, r.light_run_px)
@@ -168,9 +170,8 @@ class DescentCheck:
             self._lower = (lo, tip)
         if hi < self._upper[0] or self._upper[1] is None:
             self._upper = (hi, tip)
-        if r.clearance_reg_mm <= MEMORY_CLEARANCE_MM:
-            self._tips.append(tip)
-            self._clear.append(r.clearance_reg_mm)
-            self._share_low.append(q_low)
-            self._share_high.append(q_high)
+        self._tips.append(tip)
+        self._clear.append(r.clearance_reg_mm)
+        self._share_low.append(q_low)
+        self._share_high.append(q_high)
         return True

@@ -4,7 +4,13 @@ the needle comes down is refused."""
 import numpy as np
 import pytest
 
-from app.control.descent import MIN_APART_MM, NEAR_XY_MM, DescentCheck, DescentReading
+from app.control.descent import (
+    MEMORY_CLEARANCE_MM,
+    MIN_APART_MM,
+    NEAR_XY_MM,
+    DescentCheck,
+    DescentReading,
+)
 
 SHAFT_MM, TOL_MM, SLACK = 0.32, 1.0, 0.045
 LIGHT_HEIGHT_MM = 9.0
@@ -107,3 +113,13 @@ def test_noise_within_its_allowance_passes(sigma_px):
         noisy = DescentReading(r.tip_mm, r.clearance_reg_mm, r.gap_px + rng.normal(0.0, sigma_px), r.light_run_px,
                                sigma_px, 0.0)
         assert check.follows(noisy), c
+
+
+def test_readings_above_where_the_allowance_was_measured_are_neither_tested_nor_kept():
+    check = _check()
+    assert check.follows(_true_reading(MEMORY_CLEARANCE_MM + 0.5, 105.0, sigma_px=0.0))
+    far = _true_reading(MEMORY_CLEARANCE_MM + 1.5, 105.0, sigma_px=0.0)
+    assert check.follows(DescentReading(far.tip_mm, far.clearance_reg_mm, 0.2 * far.gap_px, 105.0, 0.0, 0.0))
+    low = _true_reading(0.5, 105.0, sigma_px=0.0)
+    standing = DescentReading(low.tip_mm, low.clearance_reg_mm, _true_reading(2.5, 105.0).gap_px, 105.0, 0.0, 0.0)
+    assert check.follows(standing)  # nothing remembered to compare it with
