@@ -45,12 +45,10 @@ PARTS: dict[str, str] = {
 }
 ALL: frozenset[str] = frozenset(PARTS)
 NONE: frozenset[str] = frozenset()
-# Off by default with image perception: on 200 yolo test-split episodes it landed more, but one
-# floating approach then reached the retina through a hole in the retina shield (a shadow end that
-# stood still while the needle came down, docs/shield.md); it stays off until the shield closes it.
-# (phantom_shadow, off after 30 test-split episodes, is on again: 6 of 200 stopped for the light
-# without it, docs/closed-loop.md.)
-IMAGE_OFF: frozenset[str] = frozenset({"hover_tuning"})
+# Off by default with image perception: none. (hover_tuning was off until the retina shield refused
+# a shadow end that stood still while the needle came down, docs/shield.md; phantom_shadow, off after
+# 30 test-split episodes, is on again: 6 of 200 stopped for the light without it, docs/closed-loop.md.)
+IMAGE_OFF: frozenset[str] = frozenset()
 IMAGE_DEFAULT: frozenset[str] = ALL - IMAGE_OFF
 DEFAULT = "default"
 WORDS = ("all", "none", DEFAULT)

@@ -49,7 +49,7 @@ def test_parts_are_chosen_by_word_or_list():
     assert resolve_parts("default", "oracle") == NONE == default_parts("oracle")
     assert resolve_parts("default", "yolo") == IMAGE_DEFAULT == resolve_parts(None, "classical")
     assert IMAGE_DEFAULT == ALL - IMAGE_OFF and IMAGE_OFF < ALL and "handoff_widening" in IMAGE_DEFAULT
-    assert "phantom_shadow" in IMAGE_DEFAULT and "hover_tuning" not in IMAGE_DEFAULT
+    assert "phantom_shadow" in IMAGE_DEFAULT and "hover_tuning" in IMAGE_DEFAULT
     assert label(ALL) == "all" and label(NONE) == "none" and label({"rim_entry", "step_tuning"}) == "step_tuning,rim_entry"
 
 
