@@ -24,7 +24,6 @@ the offsets, the eye's, are kept.
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -106,10 +105,15 @@ class DescentCheck:
     def light_moved(self) -> None:
         """The light moved: its height and place change the shares, so the readings are forgotten.
         The registration offsets they allowed are the eye's, not the light's: they are kept."""
-        self._tips: deque[np.ndarray] = deque(maxlen=MEMORY_FRAMES)
-        self._clear: deque[float] = deque(maxlen=MEMORY_FRAMES)
-        self._share_low: deque[float] = deque(maxlen=MEMORY_FRAMES)
-        self._share_high: deque[float] = deque(maxlen=MEMORY_FRAMES)
+        # One row per remembered reading (tip x, y, z mm, registered clearance mm, q_low, q_high), a
+        # ring: once full the oldest is overwritten (the test is over all rows, in any order).
+        self._rows = np.empty((MEMORY_FRAMES, 6))
+        self._kept = 0
+
+    @property
+    def remembered(self) -> int:
+        """How many readings of the present light placement are remembered."""
+        return min(self._kept, MEMORY_FRAMES)
 
     def offsets_mm(self, tip_mm: np.ndarray) -> tuple[float, float]:
         """The registration offsets (true less registered clearance, mm) still allowed at ``tip_mm``."""
@@ -132,12 +136,11 @@ class DescentCheck:
         q_high = _share(r.gap_px + z, r.light_run_px)
         lo, hi = self.offsets_mm(r.tip_mm)
         lo = max(lo, -(r.clearance_reg_mm + self.shaft_radius_mm))  # the tip is above the retina
-        if self._tips:
-            tips = np.array(self._tips)
+        if self._kept:
+            rows = self._rows[:self.remembered]
+            tips, clear, m_low, m_high = rows[:, :3], rows[:, 3], rows[:, 4], rows[:, 5]
             side = np.hypot(tips[:, 0] - r.tip_mm[0], tips[:, 1] - r.tip_mm[1])
             slack = self.slack_rel * np.linalg.norm(tips - r.tip_mm, axis=1)
-            clear = np.array(self._clear)
-            m_low, m_high = np.array(self._share_low), np.array(self._share_high)
             rho = ratio_allowance(side)
             use = (side <= NEAR_XY_MM) & (np.abs(clear - r.clearance_reg_mm) - slack >= MIN_APART_MM)
             if use.any():
@@ -170,8 +173,6 @@ class DescentCheck:
             self._lower = (lo, tip)
         if hi < self._upper[0] or self._upper[1] is None:
             self._upper = (hi, tip)
-        self._tips.append(tip)
-        self._clear.append(r.clearance_reg_mm)
-        self._share_low.append(q_low)
-        self._share_high.append(q_high)
+        self._rows[self._kept % MEMORY_FRAMES] = (*tip, r.clearance_reg_mm, q_low, q_high)
+        self._kept += 1
         return True

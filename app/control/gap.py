@@ -23,6 +23,7 @@ RESIDUAL_CAP_PX = 12.0  # the watchdog rejects shadows farther off the ray: one 
 class GapReading:
     gap_px: float  # tip to shadow tip, as the paper's σ_app rule measures it
     across_px: float  # distance of the shadow tip off the light→tip ray (noise in a real image)
+    light_run_px: float  # the light tip to the needle tip
 
 
 def read_gap(f: Features) -> GapReading | None:
@@ -35,9 +36,9 @@ def read_gap(f: Features) -> GapReading | None:
     ux, uy = px - lx, py - ly
     n = math.hypot(ux, uy)
     if not math.isfinite(n) or n < 1e-6:  # light over the tip: no ray direction, only the distance
-        return GapReading(math.hypot(sx - px, sy - py), 0.0)
+        return GapReading(math.hypot(sx - px, sy - py), 0.0, n)
     dx, dy = sx - px, sy - py
-    return GapReading(math.hypot(dx, dy), abs(dx * uy - dy * ux) / n)
+    return GapReading(math.hypot(dx, dy), abs(dx * uy - dy * ux) / n, n)
 
 
 class GapNoise:

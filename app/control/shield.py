@@ -79,9 +79,14 @@ class EyeModel:
         """The registered sphere's clearance for a tip (no tolerance taken off)."""
         return self.radius_mm - float(np.linalg.norm(tip_mm - np.asarray(self.centre_mm))) - shaft_radius_mm
 
+    @property
+    def tolerance_mm(self) -> float:
+        """How far the true clearance may be from the registered sphere's: both tolerances."""
+        return self.radius_tol_mm + self.centre_tol_mm
+
     def clearance_low_mm(self, tip_mm: np.ndarray, shaft_radius_mm: float) -> float:
         """A lower bound on the true clearance: the registered one less both tolerances."""
-        return self.clearance_mm(tip_mm, shaft_radius_mm) - self.radius_tol_mm - self.centre_tol_mm
+        return self.clearance_mm(tip_mm, shaft_radius_mm) - self.tolerance_mm
 
     def loss_high_mm(self, tip_mm: np.ndarray, new_tip_mm: np.ndarray) -> float:
         """An upper bound on the clearance a tip motion can lose (negative: it surely gains).
@@ -148,9 +153,8 @@ class ShieldReader:
         if maybe_met(f, reading.gap_px, self.sigma_app_px) or shadow_implausible(f, self._plausible, None):
             return None
         k_hi, _, measured = gain_bound(controller, f)
-        light_run = float(np.linalg.norm(np.asarray(f.needle_tip_px) - np.asarray(f.light_tip_px)))
         return GapSample(reading.gap_px, self.noise.settled_sigma_px, f.gap_excess_px, k_hi if measured else None,
-                         light_run)
+                         reading.light_run_px)
 
 
 class ShieldGain:
@@ -214,7 +218,7 @@ class RetinaShield:
         self._recent: deque[tuple[Pose, float, float]] = deque(maxlen=AVG_FRAMES)  # (pose, estimate, noise) mm
         slack = self.eye.centre_tol_mm / max(self.eye.radius_mm - self.eye.centre_tol_mm, 1e-6)
         self.gain = ShieldGain(slack)
-        self.descent = DescentCheck(self.shaft_radius_mm, self._height_tol_mm, slack)
+        self.descent = DescentCheck(self.shaft_radius_mm, self.eye.tolerance_mm, slack)
 
     # -- what the shield knows -------------------------------------------------------------------
     def _tip(self, pose: Pose) -> np.ndarray:
@@ -228,11 +232,6 @@ class RetinaShield:
         if sample is not None and self._tilt_deg(captured) <= MAX_TILT_DEG:
             low = self._clearance_low_mm(captured, sample)
         return self.observe_clearance(pose, low, age_frames)
-
-    @property
-    def _height_tol_mm(self) -> float:
-        """How much farther from the retina than the registered sphere the needle may truly be."""
-        return self.eye.radius_tol_mm + self.eye.centre_tol_mm
 
     def _clearance_low_mm(self, captured: Pose, s: GapSample) -> float | None:
         """A conservative clearance (mm) at the captured pose from one gap reading: the gap less
@@ -283,8 +282,8 @@ class RetinaShield:
         return self._poses[max(0, len(self._poses) - age_frames)]
 
     def light_moved(self) -> None:
-        """The light moved: the gap per mm changes with it, so the gain and the descent are measured
-        afresh."""
+        """The light moved: the gap per mm changes with it, so the gain is measured afresh and the
+        descent's readings are forgotten (the registration offsets they allowed are kept)."""
         self.gain.reset()
         self.descent.light_moved()
 
