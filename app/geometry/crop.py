@@ -8,6 +8,7 @@ training crops (``eyels dataset --crop``, jittered) and the segmenter's fine pas
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -125,3 +126,35 @@ def downscale(image: np.ndarray, width_px: int | None) -> np.ndarray:
     if width_px is None or width_px == w:
         return image
     return cv2.resize(image, (width_px, max(32, round(h * width_px / w))), interpolation=cv2.INTER_AREA)
+
+
+def _upscale_span(nonzero: np.ndarray, src_px: int, dst_px: int) -> tuple[int, int, int, int] | None:
+    """The source span [s0, s1) and its destination [d0, d1) that an INTER_LINEAR upscale of
+    ``src_px`` to ``dst_px`` needs for the source cells ``nonzero`` (sorted indices) to reach every
+    destination pixel they touch: the span is widened by 2 zero cells each side and its ends put on
+    a whole period of the two grids (so that each destination pixel keeps its source weights), or
+    the frame's border. None where a period is too long to gain anything."""
+    g = math.gcd(src_px, dst_px)
+    period_src, period_dst = src_px // g, dst_px // g
+    if 4 * period_src > src_px:
+        return None
+    s0 = max(0, (int(nonzero[0]) - 2) // period_src * period_src)
+    s1 = min(src_px, -(-(int(nonzero[-1]) + 3) // period_src) * period_src)
+    return s0, s1, s0 // period_src * period_dst, min(dst_px, s1 // period_src * period_dst)
+
+
+def upscaled_above(soft: np.ndarray, out_hw: tuple[int, int], level: float = 0.5) -> np.ndarray:
+    """(H, W) bool: ``cv2.resize(soft, (W, H), INTER_LINEAR) > level`` (``level`` ≥ 0), bit for bit,
+    resized only over the box of ``soft``'s nonzero cells: an instance mask is zero outside its box,
+    and a whole frame's float upscale costs ~1.5 ms an instance."""
+    h, w = out_hw
+    out = np.zeros((h, w), bool)
+    rows, cols = np.flatnonzero(soft.any(axis=1)), np.flatnonzero(soft.any(axis=0))
+    if rows.size == 0:
+        return out
+    ys, xs = _upscale_span(rows, soft.shape[0], h), _upscale_span(cols, soft.shape[1], w)
+    if ys is None or xs is None:
+        return cv2.resize(soft, (w, h), interpolation=cv2.INTER_LINEAR) > level
+    (r0, r1, y0, y1), (c0, c1, x0, x1) = ys, xs
+    out[y0:y1, x0:x1] = cv2.resize(soft[r0:r1, c0:c1], (x1 - x0, y1 - y0), interpolation=cv2.INTER_LINEAR) > level
+    return out

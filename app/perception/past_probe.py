@@ -40,6 +40,7 @@ class WorkImage:
     min_rgb: np.ndarray  # uint8 min channel (the glow's saturated core)
     # unlit() per (probe_min_value, probe_max_value): finding the probe and cutting it both need it
     _unlit: dict[tuple[float, float], np.ndarray] = field(default_factory=dict, compare=False, repr=False)
+    _glow: dict[GlareParams, np.ndarray | None] = field(default_factory=dict, compare=False, repr=False)
 
     @staticmethod
     def of(image: np.ndarray) -> WorkImage:
@@ -59,10 +60,16 @@ class WorkImage:
             self._unlit[key] = self.low_chroma() & (self.value >= key[0]) & (self.value <= key[1])
         return self._unlit[key]
 
+    def glow(self, glare: GlareParams) -> np.ndarray | None:
+        """The light tip's glow centre in work px (:func:`app.perception.glare.glow_centre`), or None."""
+        if glare not in self._glow:
+            self._glow[glare] = glow_centre(self.min_rgb, glare)
+        return self._glow[glare]
+
 
 def find_probe(grey: np.ndarray, work: WorkImage, glare: GlareParams = DEFAULT_GLARE) -> ProbeEnd | None:
     """The probe's glowing end, looked for only where it can touch the needle-like ``grey``."""
-    centre = glow_centre(work.min_rgb, glare)
+    centre = work.glow(glare)
     if centre is None or not any_near(grey, centre, glare.cut_length_px + 2 * glare.max_half_width_px):
         return None
     return probe_end(centre, work.unlit(glare), glare)
@@ -97,14 +104,15 @@ def _yolo_bar(mask: np.ndarray) -> tuple[np.ndarray, float]:
 
 
 def cut_probe_from_needle(seg: Segmentation, image: np.ndarray, glare: GlareParams = DEFAULT_GLARE,
-                          join: JoinParams = DEFAULT_JOIN) -> Segmentation:
+                          join: JoinParams = DEFAULT_JOIN, work: WorkImage | None = None) -> Segmentation:
     """``seg`` (full resolution) with the probe's end out of its needle mask and the needle carried
     past it; unchanged when the mask does not reach into the probe's end (~4 ms to find that out:
-    the image at work scale, the glow's blob filter and, with a glow near the mask, its axis)."""
+    the image at work scale, the glow's blob filter and, with a glow near the mask, its axis).
+    ``work``: ``image`` at work scale, where it is made already."""
     full = seg.masks["needle"]
     if not full.any():
         return seg
-    work = WorkImage.of(image)
+    work = WorkImage.of(image) if work is None else work
     h, w = full.shape
     grey = (cv2.resize(full.astype(np.uint8) * 255, work.value.shape[::-1], interpolation=cv2.INTER_AREA) > 127)
     grey = grey.astype(np.uint8)

@@ -10,6 +10,7 @@ needle is what is grey (steel) rather than red (fundus), the shadow what is dark
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import cv2
@@ -100,12 +101,14 @@ def _greyness(rgb: np.ndarray) -> np.ndarray:
     return grey.astype(np.uint8)
 
 
-def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfig()) -> Segmentation:
-    """``seg`` with needle and shadow masks redrawn on ``image``'s pixels (full resolution)."""
+def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfig(),
+           hull: Callable[[], np.ndarray | None] | None = None) -> Segmentation:
+    """``seg`` with needle and shadow masks redrawn on ``image``'s pixels (full resolution).
+    ``hull``: gives ``image``'s :func:`window_hull`, where it is being found already."""
     masks = dict(seg.masks)
     if not any(m.any() for m in masks.values()):
         return seg
-    hull = window_hull(image)
+    hull = window_hull(image) if hull is None else hull()
     outside = ~hull_mask(hull, image.shape[:2])  # the masks end at the window's rim
     pad = cfg.band_px + 1
     needle = masks["needle"]

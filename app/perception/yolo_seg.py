@@ -15,13 +15,20 @@ from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
 
-import cv2
 import numpy as np
 
-from app.geometry.crop import SHADOW_PAST_PX, CropBox, downscale, fine_crop_box, paste
+from app.geometry.crop import (
+    SHADOW_PAST_PX,
+    CropBox,
+    downscale,
+    fine_crop_box,
+    paste,
+    upscaled_above,
+)
 from app.perception.classical import ClassicalParams, ClassicalSegmenter
 from app.perception.extract import extract_needle_and_shadow
-from app.perception.past_probe import WorkImage, cut_probe_from_needle
+from app.perception.frame_views import FrameViews, helper_thread
+from app.perception.past_probe import cut_probe_from_needle
 from app.perception.refine import refine
 from app.perception.runtime import chosen_runtime
 from app.perception.runtime import load as load_runtime
@@ -68,6 +75,7 @@ class YoloSegmenter:
         self.last_crop: CropBox | None = None  # the last frame's fine crop (None: single stage)
         self.coarse_skipped = False  # whether the last frame's coarse pass was skipped
         self.conf = conf
+        self._helper = None  # the thread a frame's image-only work runs on (made on first use)
         self.refine_edges = refine_edges
         # Where the model sees no needle at all, the thresholds are asked for one: the model misses
         # a stub seen end-on at the window's rim (yolo seed 483628757, lost from its first frame),
@@ -87,17 +95,18 @@ class YoloSegmenter:
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
                 focus: Focus | None = None) -> Segmentation:
+        if self._helper is None:
+            self._helper = helper_thread()
+        views = FrameViews(image, self._helper)  # found while the model runs
         seg = self._two_stage_masks(image, focus) if self.fine is not None and focus is not None else None
         if seg is None:
             self.last_crop, self.coarse_skipped = None, False
             seg = self._model_masks(image)
-        seg = self._finish(seg, image)
-        work = None  # built once, for the first fallback that is asked
+        seg = self._finish(seg, image, views)
         for fallback in self.needle_fallbacks:
             if seg.masks["needle"].any():
                 break
-            work = WorkImage.of(image) if work is None else work
-            needle, conf = fallback.needle_mask(image, work)
+            needle, conf = fallback.needle_mask(image, views.work())
             seg = replace(seg, masks={**seg.masks, "needle": needle}, confidence={**seg.confidence, "needle": conf})
         return seg
 
@@ -151,18 +160,19 @@ class YoloSegmenter:
             name = self._class_of.get(int(cls[i]))
             if name not in out.masks:
                 continue
-            # one instance at a time: a stack of full-resolution float masks costs ~1 ms a frame
-            m = soft[i] if soft.shape[1:] == (h, w) else cv2.resize(soft[i], (w, h), interpolation=cv2.INTER_LINEAR)
-            out.masks[name] |= m > 0.5
+            # one instance at a time, over its box: a stack of full-resolution float masks costs ~1 ms a frame
+            out.masks[name] |= soft[i] > 0.5 if soft.shape[1:] == (h, w) else upscaled_above(soft[i], (h, w))
             out.confidence[name] = max(out.confidence[name], float(conf[i]))
         return out
 
-    def _finish(self, out: Segmentation, image: np.ndarray) -> Segmentation:
+    def _finish(self, out: Segmentation, image: np.ndarray, views: FrameViews) -> Segmentation:
         # The masks come from prototypes at 1/4 of the model's input (~13 px cells here): their
         # edges are redrawn on the image's pixels (app.perception.refine). Then the probe's glowing
         # end, which the model takes in with a needle tip beside it, is cut out (after the redraw,
         # which would grow the needle back into the grey glow).
-        return cut_probe_from_needle(refine(out, image), image) if self.refine_edges else out
+        if not self.refine_edges:
+            return out
+        return cut_probe_from_needle(refine(out, image, hull=views.hull), image, work=views.work())
 
 
 def continues_at_edge(coarse: np.ndarray, fine: np.ndarray, box: CropBox) -> bool:

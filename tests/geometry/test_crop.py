@@ -1,3 +1,4 @@
+import cv2
 import numpy as np
 import pytest
 
@@ -10,6 +11,7 @@ from app.geometry.crop import (
     fine_crop_box,
     paste,
     training_crop_box,
+    upscaled_above,
 )
 
 HW = (1024, 1024)
@@ -81,3 +83,22 @@ def test_paste_replaces_exactly_the_box():
     assert not np.array_equal(out, full) and full is not out
     with pytest.raises(ValueError, match="paste"):
         paste(full, part[:100], box)
+
+
+@pytest.mark.parametrize("src_hw, out_hw", [((320, 320), (1024, 1024)), ((240, 320), (768, 1024)),
+                                            ((97, 130), (301, 517)), ((320, 320), (331, 331))])
+def test_upscaled_above_equals_the_whole_frame_upscale(src_hw, out_hw):
+    rng = np.random.default_rng(7)
+    for k in range(60):
+        soft = np.zeros(src_hw, np.float32)
+        y0, x0 = rng.integers(0, src_hw[0]), rng.integers(0, src_hw[1])
+        y1, x1 = rng.integers(y0, src_hw[0] + 1), rng.integers(x0, src_hw[1] + 1)
+        if k % 5 == 0:  # at the frame's border
+            y0, x1 = 0, src_hw[1]
+        soft[y0:y1, x0:x1] = rng.random((y1 - y0, x1 - x0), dtype=np.float32)
+        whole = cv2.resize(soft, out_hw[::-1], interpolation=cv2.INTER_LINEAR) > 0.5
+        assert np.array_equal(upscaled_above(soft, out_hw), whole)
+
+
+def test_upscaled_above_of_nothing_is_nothing():
+    assert not upscaled_above(np.zeros((320, 320), np.float32), (1024, 1024)).any()
