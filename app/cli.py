@@ -30,6 +30,9 @@ def main(argv: list[str] | None = None) -> int:
         seed = getattr(args, "seed", None)
         if isinstance(seed, int) and seed < 0:  # every seeded command: numpy refuses negative seeds
             raise UserError(f"--seed: {seed} (allowed: a whole number >= 0)")
+        from app.perception.stages import stages_off
+
+        stages_off()  # a wrong $EYELS_PERCEPTION_OFF is refused before anything starts or is written
         return int(args._run(args) or 0)
     except USER_ERRORS as e:
         print(f"eyels {args.command}: error: {e}", file=sys.stderr)

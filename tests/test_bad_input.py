@@ -82,3 +82,11 @@ def test_bad_input_exit_2_one_line(argv, names, tmp_path, capsys):
     assert len(err) == 1 and err[0].startswith(f"eyels {args[0]}: error: ")
     assert names in err[0]
     assert sorted(p.name for p in tmp_path.iterdir()) == before  # nothing written
+
+
+def test_a_wrong_perception_stage_in_the_environment_is_refused_first(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("EYELS_PERCEPTION_OFF", "redraw,probecut")
+    assert main(["bench", "--n", "1", "--perception", "classical", "--out", str(tmp_path / "b")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [err[0]] and "EYELS_PERCEPTION_OFF: unknown stage 'probecut'" in err[0]
+    assert not (tmp_path / "b").exists()

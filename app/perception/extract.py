@@ -74,6 +74,7 @@ class ExtractConfig:
     check_light_beyond: bool = True  # a shadow end with no lit fundus beyond it is a cut, not the tip
     target_shadow_apart: bool = True  # a floating target's shadow cut out of the needle's (target_shadow)
     target_rim_apart: bool = True  # a retinal target's dark rim cut out of the needle's shadow (target_rim)
+    rim_cut: bool = True  # a shadow cut along the window's rim is not the tip's (cut_along_rim)
     # A shadow blob whose outline runs on the window's rim (within rim_px) over more than
     # max_rim_span of its length is a cut stub (cut_along_rim).
     rim_px: float = 8.0
@@ -139,7 +140,7 @@ def extract_needle_and_shadow(seg: Segmentation, trocar_px: np.ndarray | None,
             # Like the cap, the axis just behind the end is read from full-resolution masks only (the
             # classical thresholds' upscaled ends put its crossing up to 9 px long at p95, near the retina).
             shadow = replace(shadow, axis=None)
-        if shadow is not None and rim is not None and cut_along_rim(contour, shadow, rim, cfg.max_rim_span):
+        if shadow is not None and rim is not None and cfg.rim_cut and cut_along_rim(contour, shadow, rim, cfg.max_rim_span):
             shadow = None
         if shadow is not None and image is not None and cfg.check_light_beyond:
             occupied = mask | seg.masks["needle_shadow"]

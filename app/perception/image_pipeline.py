@@ -23,12 +23,13 @@ from app.perception.memo import MemoSegmenter
 from app.perception.pipeline import MASKS_KIND
 from app.perception.segmentation import Focus, Segmenter, make_segmenter
 from app.perception.smoothing import DirectionSmoother, PointSmoother
+from app.perception.stages import extract_config, stages_off
 
 
 @lru_cache(maxsize=4)
-def cached_segmenter(kind: str, weights: str | None) -> Segmenter:
+def cached_segmenter(kind: str, weights: str | None, off: frozenset[str] = frozenset()) -> Segmenter:
     """Loading YOLO weights takes a while; every episode of a benchmark shares one model."""
-    return make_segmenter(kind, weights)
+    return make_segmenter(kind, weights, off=off)
 
 
 class _Track:
@@ -58,7 +59,10 @@ class ImagePerception:
     """Per-frame image perception with smoothing across frames; ``timings_ms`` of the last frame."""
 
     def __init__(self, kind: str, weights: str | Path | None = None, smooth: bool = True,
-                 cfg: ExtractConfig | None = None, segmenter: Segmenter | None = None) -> None:
+                 cfg: ExtractConfig | None = None, segmenter: Segmenter | None = None,
+                 off: frozenset[str] | None = None) -> None:
+        # ``off``: the corrective stages switched off (app.perception.stages; default: $EYELS_PERCEPTION_OFF)
+        off = stages_off() if off is None else off
         # The model is shared by every episode; the frames it has just segmented are this one's.
         # The oracle segmenter reads the frame's truth masks, not only its image: it is not memoised.
         if segmenter is not None:  # your own (app.perception.segmentation.Segmenter), as it is
@@ -68,10 +72,10 @@ class ImagePerception:
             self.segmenter: Segmenter | MemoSegmenter = cached_segmenter("oracle", None)
             self.kind = MASKS_KIND
         else:
-            self.segmenter = MemoSegmenter(cached_segmenter(kind, None if weights is None else str(weights)))
+            self.segmenter = MemoSegmenter(cached_segmenter(kind, None if weights is None else str(weights), off))
             self.kind = self.segmenter.name  # "classical" when yolo fell back for lack of weights
-        self.smooth = smooth
-        self.cfg = cfg or ExtractConfig()
+        self.smooth = smooth and "smoothing" not in off
+        self.cfg = extract_config(off, cfg)
         self.needle, self.shadow = _Track(), _Track()
         self.timings_ms: dict[str, float] = {}
         self.last_image: np.ndarray | None = None  # the last frame's image, for the dashboard

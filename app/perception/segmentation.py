@@ -110,9 +110,11 @@ def fine_weights(choice: str | Path | None = None) -> Path | None:
     return Path(choice)
 
 
-def make_segmenter(kind: str, weights: str | Path | None = None, fine: str | Path | None = None) -> Segmenter:
+def make_segmenter(kind: str, weights: str | Path | None = None, fine: str | Path | None = None,
+                   off: frozenset[str] = frozenset()) -> Segmenter:
     """The segmenter of ``kind``; for ``yolo``, ``weights`` defaults to the shipped model and
-    ``fine`` (the fine pass's weights, or "off") to :func:`fine_weights`'s choice."""
+    ``fine`` (the fine pass's weights, or "off") to :func:`fine_weights`'s choice; ``off``: the
+    YOLO segmenter's stages switched off (:mod:`app.perception.stages`: redraw, probe_cut, needle_fallback)."""
     if kind not in SEGMENTERS:
         raise UserError(f"segmenter: unknown kind {kind!r} (allowed: {', '.join(SEGMENTERS)})")
     if kind == "oracle":
@@ -124,7 +126,8 @@ def make_segmenter(kind: str, weights: str | Path | None = None, fine: str | Pat
 
             fine_path = fine_weights(fine)
             try:
-                return YoloSegmenter(path, fine_weights=fine_path)
+                return YoloSegmenter(path, fine_weights=fine_path, refine_edges="redraw" not in off,
+                                     cut_probe="probe_cut" not in off, needle_fallback="needle_fallback" not in off)
             except Exception as e:  # corrupt, truncated or foreign files fail in many ways inside ultralytics
                 why = (str(e).strip().splitlines() or [type(e).__name__])[0][:160]
                 raise UserError(f"weights: {path} (fine: {fine_path}) is not a usable YOLO segmentation "

@@ -63,7 +63,7 @@ class YoloSegmenter:
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
                  threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True,
                  fine_weights: str | Path | None = None, skip_coarse_when_tracked: bool = True,
-                 runtime: str | None = None) -> None:
+                 runtime: str | None = None, cut_probe: bool = True) -> None:
         ultralytics()  # configured offline before anything of it is imported
         set_cpu_threads(threads)
         self.weights = Path(weights)
@@ -77,6 +77,7 @@ class YoloSegmenter:
         self.conf = conf
         self._helper = None  # the thread a frame's image-only work runs on (made on first use)
         self.refine_edges = refine_edges
+        self.cut_probe = cut_probe
         # Where the model sees no needle at all, the thresholds are asked for one: the model misses
         # a stub seen end-on at the window's rim (yolo seed 483628757, lost from its first frame),
         # which the grey-steel test finds (IoU 0.94). A frame with any needle pixels is the model's.
@@ -170,9 +171,8 @@ class YoloSegmenter:
         # edges are redrawn on the image's pixels (app.perception.refine). Then the probe's glowing
         # end, which the model takes in with a needle tip beside it, is cut out (after the redraw,
         # which would grow the needle back into the grey glow).
-        if not self.refine_edges:
-            return out
-        return cut_probe_from_needle(refine(out, image, hull=views.hull), image, work=views.work())
+        out = refine(out, image, hull=views.hull) if self.refine_edges else out
+        return cut_probe_from_needle(out, image, work=views.work()) if self.cut_probe else out
 
 
 def continues_at_edge(coarse: np.ndarray, fine: np.ndarray, box: CropBox) -> bool:
