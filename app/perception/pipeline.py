@@ -7,6 +7,8 @@ reads the simulator: the session gives the camera's image (:mod:`app.eval.percei
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 import numpy as np
 
 from app.perception.features import Features, Line2D
@@ -32,19 +34,21 @@ class Perceiver:
     """Segments each image (``classical``, ``yolo``, ``oracle-masks``, or your own ``segmenter``:
     :class:`app.perception.segmentation.Segmenter`), turns the masks and the operator's marks into
     features and smooths them over frames. ``weights`` picks the YOLO model (default: the shipped
-    one; without any, classical is used)."""
+    one; without any, classical is used); ``off`` names corrective stages to leave out
+    (:data:`app.perception.stages.STAGES`; default: those in $EYELS_PERCEPTION_OFF, else none)."""
 
     needs_image = True
 
     def __init__(self, kind: str = "classical", weights: str | None = None,
-                 segmenter: Segmenter | None = None) -> None:
+                 segmenter: Segmenter | None = None, off: Iterable[str] | str | None = None) -> None:
         if segmenter is None and kind not in IMAGE_PERCEPTIONS:
             raise ValueError(f"perception: unknown image kind {kind!r} (allowed: {', '.join(IMAGE_PERCEPTIONS)})")
         from app.perception.image_pipeline import ImagePerception
 
         self.kind = kind if segmenter is None else segmenter.name
         self.trocar = TrocarEstimator()
-        self.image = ImagePerception(kind, weights, segmenter=segmenter)
+        off = off.split(",") if isinstance(off, str) else off
+        self.image = ImagePerception(kind, weights, segmenter=segmenter, off=off)
 
     def reset(self) -> None:
         self.trocar.reset()

@@ -39,3 +39,14 @@ def test_the_yolo_segmenters_stages_switch_off() -> None:
     assert not seg.refine_edges and not seg.cut_probe and seg.needle_fallbacks == ()
     on = ImagePerception("yolo", off=frozenset()).segmenter.inner
     assert on.refine_edges and on.cut_probe and len(on.needle_fallbacks) == 2
+
+
+def test_a_perceiver_leaves_out_the_stages_it_is_given() -> None:
+    from app.perception.pipeline import Perceiver
+
+    p = Perceiver("classical", off="shadow_cap_fit, smoothing")
+    assert not p.image.cfg.shadow_cap_fit and not p.image.smooth
+    with pytest.raises(UserError, match="unknown stage 'smooth'"):
+        Perceiver("classical", off="smooth")
+    with pytest.raises(UserError, match="unknown stage 'bogus'"):
+        ImagePerception("classical", off={"bogus"})
