@@ -12,6 +12,7 @@ from tqdm import tqdm
 from app.eval.cluster import Cluster, add_cluster_args
 from app.eval.feat_eval import FeatureEvaluator
 from app.perception.segmentation import SEGMENTERS, make_segmenter
+from app.perception.stages import extract_config, stages_off
 from app.sim.approach import PHASES
 from app.sim.heldout import (
     HeldOut,
@@ -55,14 +56,16 @@ def heldout_renders(args: argparse.Namespace, tasks: list[HeldOutTask], cluster:
 def run(args: argparse.Namespace) -> int:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the yolo → classical fallback is reported below instead
-        seg = make_segmenter(args.segmenter, args.weights)
+        off = stages_off()  # as in the closed loop: $EYELS_PERCEPTION_OFF's stages left out
+        seg = make_segmenter(args.segmenter, args.weights, off=off)
     tasks = heldout_from_args(args)  # a bad --n, --phase or --fundus is refused before a cluster starts
     t0 = time.perf_counter()
-    ev = FeatureEvaluator(seg)
+    ev = FeatureEvaluator(seg, extract_config(off))
     with Cluster(args.workers, args.scheduler) as cluster:  # frames rendered there, judged here in order
         for smp in heldout_renders(args, tasks, cluster):
             ev.add(smp)
     where = "".join(f", {k} {v}" for k, v in (("fundus", args.fundus), ("phase", args.phase)) if v)
+    where += f", stages off: {','.join(sorted(off))}" if off else ""
     print(f"feat-eval: segmenter {seg.name}, {args.n} held-out renders (seed {args.seed}{where})"
           f" in {time.perf_counter() - t0:.0f} s")
     print(ev.report())
