@@ -95,7 +95,9 @@ def stages(a: argparse.Namespace, select: list[str]) -> None:
         kept = records(a.baseline)
         every = {s: kept[s] for s in episode_seeds(a.seed, a.n, a.split)}  # KeyError: not that run's episodes
     table = [("every stage", every)]
-    for stage in sorted(stages_off(a.only), key=a.only.split(",").index) if a.only else STAGES:
+    chosen = [s.strip() for s in a.only.split(",") if s.strip()] if a.only else list(STAGES)
+    stages_off(chosen)  # a name not listed is refused before any run
+    for stage in chosen:
         table.append((f"without `{stage}`", bench(a.out / f"without-{stage}", "default", select, a, stage)))
         print_table("stages", every, table)  # as each run ends: a long ablation shows what it has
 

@@ -61,9 +61,9 @@ class ImagePerception:
 
     def __init__(self, kind: str, weights: str | Path | None = None, smooth: bool = True,
                  cfg: ExtractConfig | None = None, segmenter: Segmenter | None = None,
-                 off: Iterable[str] | None = None) -> None:
+                 off: Iterable[str] | str | None = None) -> None:
         # ``off``: the corrective stages switched off (app.perception.stages; default: $EYELS_PERCEPTION_OFF)
-        off = stages_off(None if off is None else ",".join(off))
+        off = stages_off(off)
         # The model is shared by every episode; the frames it has just segmented are this one's.
         # The oracle segmenter reads the frame's truth masks, not only its image: it is not memoised.
         if segmenter is not None:  # your own (app.perception.segmentation.Segmenter), as it is

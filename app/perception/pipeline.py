@@ -47,7 +47,6 @@ class Perceiver:
 
         self.kind = kind if segmenter is None else segmenter.name
         self.trocar = TrocarEstimator()
-        off = off.split(",") if isinstance(off, str) else off
         self.image = ImagePerception(kind, weights, segmenter=segmenter, off=off)
 
     def reset(self) -> None:

@@ -1,5 +1,5 @@
 """The corrective stages of image perception, by name, so that each can be switched off and
-judged (issue 33: "stages earn their place"; ``benchmarks/stages_ablation.py``).
+judged (issue 33: "stages earn their place"; ``benchmarks/parts_ablation.py --stages``).
 
 Every stage is on by default. ``EYELS_PERCEPTION_OFF=stage,stage`` (or ``stages_off("…")``)
 switches the named ones off for every image perception made in that process and its benchmark
@@ -9,6 +9,7 @@ workers. A name not listed here is refused.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterable
 from dataclasses import replace
 
 from app.errors import UserError
@@ -34,10 +35,11 @@ _EXTRACT_FIELDS = {"shadow_cap_fit": "shadow_cap_fit", "shadow_axis_tip": "shado
                    "target_rim_apart": "target_rim_apart", "rim_cut": "rim_cut"}
 
 
-def stages_off(spec: str | None = None) -> frozenset[str]:
-    """The stages named in ``spec`` (comma-separated; default: $EYELS_PERCEPTION_OFF, else none)."""
+def stages_off(spec: str | Iterable[str] | None = None) -> frozenset[str]:
+    """The stages named in ``spec`` (comma-separated, or the names; default: $EYELS_PERCEPTION_OFF,
+    else none)."""
     spec = os.environ.get(STAGES_ENV, "") if spec is None else spec
-    names = frozenset(s.strip() for s in spec.split(",") if s.strip())
+    names = frozenset(s.strip() for s in (spec.split(",") if isinstance(spec, str) else spec) if s.strip())
     unknown = sorted(names - STAGES.keys())
     if unknown:
         raise UserError(f"{STAGES_ENV}: unknown stage {unknown[0]!r} (allowed: {', '.join(STAGES)})")

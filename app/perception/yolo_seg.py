@@ -75,7 +75,7 @@ class YoloSegmenter:
         self.last_crop: CropBox | None = None  # the last frame's fine crop (None: single stage)
         self.coarse_skipped = False  # whether the last frame's coarse pass was skipped
         self.conf = conf
-        self._helper = None  # the thread a frame's image-only work runs on (made on first use)
+        self._helper = helper_thread()  # the thread a frame's image-only work runs on (None: in line)
         self.refine_edges = refine_edges
         self.cut_probe = cut_probe
         # Where the model sees no needle at all, the thresholds are asked for one: the model misses
@@ -96,8 +96,6 @@ class YoloSegmenter:
 
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
                 focus: Focus | None = None) -> Segmentation:
-        if self._helper is None:
-            self._helper = helper_thread()
         views = FrameViews(image, self._helper)  # found while the model runs
         seg = self._two_stage_masks(image, focus) if self.fine is not None and focus is not None else None
         if seg is None:
@@ -172,7 +170,9 @@ class YoloSegmenter:
         # end, which the model takes in with a needle tip beside it, is cut out (after the redraw,
         # which would grow the needle back into the grey glow).
         out = refine(out, image, hull=views.hull) if self.refine_edges else out
-        return cut_probe_from_needle(out, image, work=views.work()) if self.cut_probe else out
+        out = cut_probe_from_needle(out, image, work=views.work()) if self.cut_probe else out
+        # The rim is found already: the features ask for it where the redraw did not (no masks).
+        return out if out.window_hull is not None else replace(out, window_hull=views.hull())
 
 
 def continues_at_edge(coarse: np.ndarray, fine: np.ndarray, box: CropBox) -> bool:

@@ -44,8 +44,7 @@ def test_yolo_masks_are_the_same_with_the_views_found_in_line(monkeypatch) -> No
     seg = make_segmenter("yolo")
     frames = _frames(3)
     beside = [seg.segment(im) for im in frames]
-    monkeypatch.setattr("app.perception.yolo_seg.helper_thread", lambda: None)
-    seg._helper = None
+    monkeypatch.setattr(seg, "_helper", None)
     inline = [seg.segment(im) for im in frames]
     assert any(s.masks["needle"].any() for s in beside)
     for a, b in zip(beside, inline, strict=True):
