@@ -157,6 +157,15 @@ class ShieldReader:
                          reading.light_run_px)
 
 
+@dataclass(frozen=True)
+class GainFits:
+    """What a fitted gain must agree with to be the tip's own shadow's."""
+
+    shaft_radius_mm: float
+    highest_offset_mm: float  # the largest registration offset the descent allows here (mm)
+    excess_px: float  # how much longer the perception may read the gap
+
+
 class ShieldGain:
     """The gap per mm of clearance, measured by the shield itself: a line fitted to the gaps of the
     last frames captured near the tip's present position against the registered eye's clearance at
@@ -174,8 +183,9 @@ class ShieldGain:
     def add(self, tip_mm: np.ndarray, clearance_reg_mm: float, gap_px: float) -> None:
         self.points.append((np.asarray(tip_mm, dtype=float), clearance_reg_mm, gap_px))
 
-    def k_high(self, tip_mm: np.ndarray, sigma_px: float) -> float | None:
-        """An upper bound on the gain (px/mm) at ``tip_mm``, or None without enough frames near it."""
+    def k_high(self, tip_mm: np.ndarray, sigma_px: float, fits: GainFits) -> float | None:
+        """An upper bound on the gain (px/mm) at ``tip_mm``, or None without enough frames near it or
+        where the frames do not read as the tip's own shadow (``fits``)."""
         near = [(t, c, g) for t, c, g in self.points if float(np.linalg.norm(t - tip_mm)) <= GAIN_RADIUS_MM]
         n = len(near)
         if n < GAIN_MIN_FRAMES:
@@ -191,9 +201,18 @@ class ShieldGain:
         across = max(float(np.sum(spread * spread)) - sxx, 0.0)
         if sxx < n * GAIN_MIN_SPREAD_MM**2 or across > GAIN_MAX_ACROSS**2 * sxx:
             return None
-        if slope <= 1.0:  # the gap does not follow the clearance here
+        # The gap must be shown to follow the clearance: a slope whose lower bound is near zero is
+        # no measurement of the gain (its upper bound would read a standing shadow end as height).
+        if slope - GAIN_Z * se <= 1.0:
             return None
-        return (slope + GAIN_Z * se) * (1.0 + MODEL_REL) * (1.0 + self.slack_rel)
+        k_hi = (slope + GAIN_Z * se) * (1.0 + MODEL_REL) * (1.0 + self.slack_rel)
+        # The tip's own shadow meets the tip at zero height: the line through the frames must reach
+        # a zero gap (less the perception's excess and noise) no lower than the highest registration
+        # offset allowed. A local line of the convex gap-height curve reaches it higher, never lower.
+        c_mean = float(np.mean([c for _, c, _ in near]))
+        g_mean = float(np.mean([g for _, _, g in near]))
+        offset_mm = (g_mean - fits.excess_px - READING_Z * sigma_px) / k_hi - c_mean - fits.shaft_radius_mm
+        return None if offset_mm > fits.highest_offset_mm else k_hi
 
 
 class RetinaShield:
@@ -246,7 +265,8 @@ class RetinaShield:
                                                    s.excess_px)):
             return None
         self.gain.add(tip, registered, s.gap_px)
-        measured = [k for k in (self.gain.k_high(tip, s.sigma_px), s.controller_k_high) if k is not None and k > 0]
+        fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip), s.excess_px)
+        measured = [k for k in (self.gain.k_high(tip, s.sigma_px, fits), s.controller_k_high) if k is not None and k > 0]
         k_hi = min([SHIELD_PRIOR_K_PX_PER_MM, *measured])  # each an upper bound: the least holds
         excess_px = s.excess_px if k_hi < SHIELD_PRIOR_K_PX_PER_MM else 0.0  # the prior has that slack built in
         est_mm = (s.gap_px - excess_px) / k_hi - self.shaft_radius_mm

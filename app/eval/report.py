@@ -62,6 +62,7 @@ def summarize(records: list[dict], wall_s: float) -> dict:
         # what the episodes show about the contact rate itself (0 in n: about 3/n)
         "contact_rate_upper_95": rate_upper_bound(contacts, len(records)),
         "min_clearance_mm": float(min(r["min_clearance_mm"] for r in records)),
+        **_shield_scores(records),
         "per_type": per_type,
         "xy_error_mm": error_stats([r["xy_error_mm"] for r in landed]),
         "steps": {"mean": float(steps.mean()), "median": float(np.median(steps)),
@@ -71,6 +72,21 @@ def summarize(records: list[dict], wall_s: float) -> dict:
     }
 
 
+def _shield_scores(records: list[dict]) -> dict:
+    """The episodes whose retina shield believed more clearance than there was, at any frame, and
+    the most it believed too much (mm); None where the records predate the score."""
+    over = [r["shield_over_truth_mm"] for r in records if "shield_over_truth_mm" in r]
+    if len(over) < len(records):
+        return {"shield_fooled": None, "shield_over_truth_max_mm": None}
+    return {"shield_fooled": sum(v > 0.0 for v in over), "shield_over_truth_max_mm": float(max(over))}
+
+
+def _fooled(s: dict) -> str:
+    if s.get("shield_fooled") is None:
+        return "not scored"
+    return f"{s['shield_fooled']} ({s['shield_over_truth_max_mm']:+.3f})"
+
+
 def summary_line(name: str, s: dict) -> str:
     """One controller's :func:`summarize` in a line, as the bench commands print it."""
     o, pt = s["outcomes"], s["per_type"]
@@ -78,7 +94,9 @@ def summary_line(name: str, s: dict) -> str:
     return (f"{name:>7}: landed {o['landed']}/{s['n']}, failed {o['failed']}, stuck {o['stuck']}, "
             f"contacts {s['contacts']} (rate ≤ {100 * s['contact_rate_upper_95']:.2f} % at 95 %), "
             f"median steps {s['steps']['median']:.0f}, "
-            f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', nan):.4f} mm, "
+            + ("" if s.get("shield_fooled") is None else
+               f"shield above the truth in {s['shield_fooled']} (by ≤ {s['shield_over_truth_max_mm']:.3f} mm), ")
+            + f"floating mean |dz| {pt['floating']['depth_to_target_mm'].get('mean_abs', nan):.4f} mm, "
             f"retinal clearance {pt['retinal']['final_clearance_mm'].get('min', nan):.3f}–"
             f"{pt['retinal']['final_clearance_mm'].get('max', nan):.3f} mm, "
             f"xy p95 {s['xy_error_mm'].get('p95_abs', nan):.3f} mm, wall {s['wall_s']:.1f} s")
@@ -126,15 +144,16 @@ def report_markdown(summaries: dict[str, dict], targets: dict[str, dict], meta: 
             L.append(f"| {kind} | ours | {100 * o['fraction']:.2f} % | "
                      + " | ".join(f"{m:.2f} ({v:.2f})" for m, v in zip(o["mean_mm"], o["var_mm2"], strict=True)) + " |")
     L += ["", "## Outcomes", "", "| | landed | failed | stuck | contacts | contact rate, 95 % upper bound | "
-          "min clearance (mm) | non-landed reasons |", "|---|---|---|---|---|---|---|---|",
+          "min clearance (mm) | shield above the truth (episodes, most mm) | non-landed reasons |",
+          "|---|---|---|---|---|---|---|---|---|",
           f"| paper (n = {PAPER_N}) | {PAPER_OUTCOMES['landed']} | {PAPER_OUTCOMES['failed']} | {PAPER_OUTCOMES['stuck']} | 0 | "
-          f"{100 * rate_upper_bound(0, PAPER_N):.2f} % | – | – |"]
+          f"{100 * rate_upper_bound(0, PAPER_N):.2f} % | – | – | – |"]
     for name in names:
         s = summaries[name]
         o = s["outcomes"]
         reasons = ", ".join(f"{k}: {v}" for k, v in s["non_landed_reasons"].items()) or "–"
         L.append(f"| {name} | {o['landed']} | {o['failed']} | {o['stuck']} | {s['contacts']} | "
-                 f"{100 * s['contact_rate_upper_95']:.2f} % | {s['min_clearance_mm']:.3f} | {reasons} |")
+                 f"{100 * s['contact_rate_upper_95']:.2f} % | {s['min_clearance_mm']:.3f} | {_fooled(s)} | {reasons} |")
     L += ["", "## Mean of needle tip's depth (z) error, landed episodes (mm)", "",
           "| type | reference | source | mean | mean abs | std | p95 abs |", "|---|---|---|---|---|---|---|"]
     for kind in ("floating", "retinal"):

@@ -138,6 +138,10 @@ class Session:
         self.outcome: str | None = None
         self.reason: str | None = None
         self.min_clearance_mm = self._clearance()
+        # Scoring only: the most the shield's clearance bound was above the true clearance (mm; a
+        # positive value is a shield that was fooled), and on how many frames it was above.
+        self.shield_over_truth_mm = -float("inf")
+        self.shield_over_frames = 0
         self.controller.reset()
         self.perceiver.reset()
 
@@ -173,6 +177,12 @@ class Session:
         """Give the retina shield this frame: the needle's pose and the frame's trusted reading."""
         self.shield.observe(self.robot.get_observation(), self.shield_reader.sample(features, self.controller),
                             age_frames=self.faults.config.latency_frames)
+        self._score_shield()
+
+    def _score_shield(self) -> None:
+        over = self.shield.state().bound_mm - self._clearance()
+        self.shield_over_truth_mm = max(self.shield_over_truth_mm, over)
+        self.shield_over_frames += over > 0.0
 
     def shielded(self, decision: Decision) -> Decision:
         """``decision`` as the retina shield lets it be sent from the needle's pose now."""
@@ -256,6 +266,7 @@ class Session:
         self.world.last = None
         applied = self.robot.send_action(self.faults.command(decision.command))
         self.shield.moved(before, self.robot.get_observation())
+        self._score_shield()
         self.features = features
         result = self.world.last  # the simulator's account of the motion (None: nothing moved it)
         contact, clipped = (False, None) if result is None else (result.contact, result.clipped)
