@@ -130,6 +130,7 @@ def episode_record(s: Session, start: SimState, seed: int, controller: str, perc
         "min_clearance_mm": round(s.min_clearance_mm, 5),
         "shield_over_truth_mm": round(s.shield_over_truth_mm, 5),
         "shield_over_frames": s.shield_over_frames,
+        "shield_refused": s.shield.descent.refused,  # readings the descent test caught not following the tip
         "final_clearance_mm": round(last.clearance_mm, 5),
         "depth_error_mm": round(float(tip[2] - target[2]), 5),
         "depth_to_retina_mm": round(float(vertical_clearance_mm(tip, sc.eye_radius_mm)), 5),
