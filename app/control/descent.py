@@ -16,7 +16,8 @@ readings then bounds e from one side or both. The check keeps the interval of of
 reading so far allows; the tip's own shadow leaves the true offset in it, or near it with an image
 perception's steady error (``OFFSET_MISS_MM``). A reading that would empty it by more than that is
 not the tip's shadow (or an earlier one was not): the shield does not trust it and
-does not remember it. A shadow end that stands still while the needle comes down needs a larger
+does not remember it, nor any later reading under the same light (:attr:`DescentCheck.caught`).
+A shadow end that stands still while the needle comes down needs a larger
 offset the lower the needle goes, while the earlier descent, where the gap did shrink, pinned the
 offset near its true value. A moved light casts other shadows, so the readings are forgotten then;
 the offsets, the eye's, are kept.
@@ -109,6 +110,7 @@ class DescentCheck:
         # ring: once full the oldest is overwritten (the test is over all rows, in any order).
         self._rows = np.empty((MEMORY_FRAMES, 6))
         self._kept = 0
+        self.caught = False  # a reading of this light placement was refused
 
     @property
     def remembered(self) -> int:
@@ -128,7 +130,11 @@ class DescentCheck:
 
     def follows(self, r: DescentReading) -> bool:
         """Whether ``r`` leaves an offset that every remembered reading allows (to ``OFFSET_MISS_MM``);
-        one that does is remembered and narrows the interval."""
+        one that does is remembered and narrows the interval. Once one is refused, no later reading
+        of the same light placement follows: the shadow end seen is not the tip's, and a standing end
+        read a little higher after each retraction would pass again."""
+        if self.caught:
+            return False
         if r.clearance_reg_mm > MEMORY_CLEARANCE_MM:  # above where ρ was measured: neither tested nor kept
             return True
         z = Z_NOISE * max(r.sigma_px, NOISE_FLOOR_PX)
@@ -167,6 +173,7 @@ class DescentCheck:
                 hi = min(hi, float(upper.min()))
         if lo > hi + OFFSET_MISS_MM:
             self.refused += 1
+            self.caught = True
             return False
         tip = np.asarray(r.tip_mm, dtype=float)
         if lo > self._lower[0] or self._lower[1] is None:

@@ -231,7 +231,6 @@ class RetinaShield:
         self._pending: float | None = None  # the last trusted reading, carried (confirms a jump)
         self._trusted_now = False
         self._retractions = 0  # budget-spent retractions since the last trusted reading
-        self._caught = False  # the descent test refused a reading of the present light placement
         self.interventions = 0
         self._pose: Pose | None = None
         self._poses: deque[Pose] = deque(maxlen=MAX_AGE_FRAMES + 1)  # the poses of the last frames
@@ -262,14 +261,8 @@ class RetinaShield:
         descent allows, and above ``READ_CEILING_MM``."""
         tip = self._tip(captured)
         registered = self.eye.clearance_mm(tip, self.shaft_radius_mm)
-        # Once the descent test has caught this light's shadow end not following the tip, its next
-        # readings are no more the tip's (a standing end, read a little higher after each retraction,
-        # passes the test again): none is trusted until the light moves.
-        if self._caught:
-            return None
         if not self.descent.follows(DescentReading(tip, registered, s.gap_px, s.light_run_px, s.sigma_px,
                                                    s.excess_px)):
-            self._caught = True
             return None
         self.gain.add(tip, registered, s.gap_px)
         fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip), s.excess_px)
@@ -313,7 +306,6 @@ class RetinaShield:
         descent's readings are forgotten (the registration offsets they allowed are kept)."""
         self.gain.reset()
         self.descent.light_moved()
-        self._caught = False
 
     def observe_clearance(self, pose: Pose, clearance_low_mm: float | None, age_frames: int = 0) -> ShieldState:
         """One frame with a conservative clearance (mm, needle surface to retina) from any sensor,

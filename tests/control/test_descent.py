@@ -123,3 +123,25 @@ def test_readings_above_where_the_allowance_was_measured_are_neither_tested_nor_
     low = _true_reading(0.5, 105.0, sigma_px=0.0)
     standing = DescentReading(low.tip_mm, low.clearance_reg_mm, _true_reading(2.5, 105.0).gap_px, 105.0, 0.0, 0.0)
     assert check.follows(standing)  # nothing remembered to compare it with
+
+
+def test_once_a_reading_is_refused_none_of_the_same_light_is_trusted_until_it_moves():
+    check = _check()
+    for c in np.linspace(2.0, 1.2, 20):
+        assert check.follows(_true_reading(c, 105.0))
+    standing = _true_reading(1.2, 105.0).gap_px
+    c = 1.2
+    while check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c]), c, standing, 105.0, 0.5, 0.0)):
+        c -= 0.03
+    assert check.caught
+    # The tip's own shadow 0.2 mm higher would pass on its own (a fresh check takes it) ...
+    higher = _true_reading(c + 0.2, 105.0)
+    fresh = _check()
+    for c_mm in np.linspace(2.0, 1.2, 20):
+        fresh.follows(_true_reading(c_mm, 105.0))
+    assert fresh.follows(higher)
+    # ... but not after the light's shadow end was caught, until the light moves.
+    assert not check.follows(higher)
+    assert check.refused == 1  # the later readings are not tested, so not counted
+    check.light_moved()
+    assert not check.caught and check.follows(higher)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from app.control.base import LIGHT_NEEDED, Decision
-from app.control.shield import ShieldConfig, shield_for
+from app.control.shield import GainFits, ShieldConfig, ShieldGain, shield_for
 from app.eval.episode import scenario_for
 from app.sim.state import NeedleCommand, reset
 
@@ -104,3 +104,39 @@ def test_margin_and_step_error_allowance_come_from_the_config(sim):
     loose = shield_for(state.scene, ShieldConfig(overshoot=1.0))
     cmd = NeedleCommand(0.3, 0.0, 0.0)
     assert loose.worst_loss_mm(state.needle, cmd) == pytest.approx(2.0 * tight.worst_loss_mm(state.needle, cmd))
+
+
+def _fitted(gap_of, clearances_mm, seed: int = 0):
+    """A shield gain fed frames straight down (clearance c at tip z = −c) with the gaps ``gap_of(c)``
+    plus 0.3 px of noise."""
+    rng = np.random.default_rng(seed)
+    gain = ShieldGain(slack_rel=0.045)
+    for c in clearances_mm:
+        gain.add(np.array([0.0, 0.0, -c]), float(c), float(gap_of(c) + rng.normal(0.0, 0.3)))
+    return gain, np.array([0.0, 0.0, -float(np.mean(clearances_mm))])
+
+
+FITS = GainFits(shaft_radius_mm=0.3, highest_offset_mm=0.5, excess_px=0.0)
+CLEARANCES_MM = np.linspace(0.7, 0.3, 12)
+
+
+def test_a_gap_that_follows_the_clearance_gives_a_gain_bound_above_its_slope():
+    gain, tip = _fitted(lambda c: 30.0 * (c + 0.3), CLEARANCES_MM)
+    k = gain.k_high(tip, 0.3, FITS)
+    assert k is not None and 30.0 < k < 45.0
+
+
+def test_a_standing_shadow_end_gives_no_gain():
+    # The gap hardly changes while the tip comes down 0.4 mm: the fitted slope is noise.
+    gain, tip = _fitted(lambda c: 22.0 + 1.0 * (c - 0.5), CLEARANCES_MM)
+    assert gain.k_high(tip, 0.3, FITS) is None
+
+
+def test_a_gain_whose_line_cannot_reach_the_tip_is_not_used():
+    # A clear slope of 12 px/mm, but 18 px of gap left where the tip would meet the retina: the
+    # line reaches a zero gap only with the registration ~1 mm off, more than the descent allows.
+    def gap(c):
+        return 12.0 * c + 18.0
+    gain, tip = _fitted(gap, CLEARANCES_MM)
+    assert gain.k_high(tip, 0.3, FITS) is None
+    assert gain.k_high(tip, 0.3, replace(FITS, highest_offset_mm=1.0)) is not None

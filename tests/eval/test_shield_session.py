@@ -219,6 +219,26 @@ def test_a_shadow_end_that_stands_still_while_the_needle_comes_down_is_not_trust
     assert any(b > c for b, c in _run(s))
 
 
+# Two of the first eight dev seeds of stream 91 where a gap-trusting controller shown a 24-px standing
+# end reached the retina while each caught reading was followed by trusted ones.
+@pytest.mark.parametrize("seed", [episode_seeds(91, 8, split="dev")[i] for i in (2, 6)])
+def test_a_caught_shadow_end_is_not_trusted_again_under_the_same_light(seed, monkeypatch):
+    def session() -> Session:
+        s = Session(scenario_for(seed), GapTrusting(), max_steps=800)
+        s.perceiver = StandingShadowEnd(s, standing_px=24.0)
+        return s
+
+    s = session()
+    seen = _run(s)
+    _assert_shielded(s, seen)
+    assert s.shield.descent.refused > 0
+    # Forgetting that the end was caught, the next readings pass the test again and reset the bound.
+    monkeypatch.setattr(DescentCheck, "caught", property(lambda self: False, lambda self, value: None), raising=False)
+    s = session()
+    _run(s)
+    assert any(r.contact for r in s.history)
+
+
 def test_a_user_controller_object_runs_unsupervised_but_shielded():
     s = Session(scenario_for(3), Reckless(), max_steps=5)
     assert s.controller.name == "reckless"
