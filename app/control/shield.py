@@ -29,7 +29,6 @@ import numpy as np
 from app.control.base import LIGHT_NEEDED, Decision
 from app.control.descent import DescentCheck, DescentReading
 from app.control.gap import GapNoise, read_gap
-from app.control.guard import gain_bound
 from app.control.height import MODEL_REL, line_fit
 from app.control.overlap import maybe_met
 from app.control.watchdog import WatchdogConfig, shadow_implausible
@@ -118,7 +117,6 @@ class GapSample:
     gap_px: float
     sigma_px: float  # the image's gap noise (one standard deviation)
     excess_px: float  # how much longer the perception may read the gap (its calibrated bias)
-    controller_k_high: float | None  # the controller's measured gain bound (px/mm), if it has one
     light_run_px: float  # the light tip to the needle tip in the image
 
 
@@ -139,7 +137,7 @@ class ShieldReader:
     def reset(self) -> None:
         self.noise.reset()
 
-    def sample(self, f: Features, controller) -> GapSample | None:
+    def sample(self, f: Features) -> GapSample | None:
         reading = read_gap(f)
         if reading is None:
             return None
@@ -152,9 +150,7 @@ class ShieldReader:
             return None
         if maybe_met(f, reading.gap_px, self.sigma_app_px) or shadow_implausible(f, self._plausible, None):
             return None
-        k_hi, _, measured = gain_bound(controller, f)
-        return GapSample(reading.gap_px, self.noise.settled_sigma_px, f.gap_excess_px, k_hi if measured else None,
-                         reading.light_run_px)
+        return GapSample(reading.gap_px, self.noise.settled_sigma_px, f.gap_excess_px, reading.light_run_px)
 
 
 @dataclass(frozen=True)
@@ -254,8 +250,8 @@ class RetinaShield:
 
     def _clearance_low_mm(self, captured: Pose, s: GapSample) -> float | None:
         """A conservative clearance (mm) at the captured pose from one gap reading: the gap less
-        ``READING_Z`` noise deviations over the smallest gain bound at hand (the shield's own fit, the
-        controller's, else the prior), less the shaft's radius. None (not trusted) where the gap did not
+        ``READING_Z`` noise deviations over the smaller gain bound at hand (the shield's own fit, else
+        the prior), less the shaft's radius. None (not trusted) where the gap did not
         shrink with the descent as the tip's shadow must (:class:`~app.control.descent.DescentCheck`),
         where it would put the needle farther from the retina than the registration offsets the
         descent allows, and above ``READ_CEILING_MM``."""
@@ -266,8 +262,10 @@ class RetinaShield:
             return None
         self.gain.add(tip, registered, s.gap_px)
         fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip), s.excess_px)
-        measured = [k for k in (self.gain.k_high(tip, s.sigma_px, fits), s.controller_k_high) if k is not None and k > 0]
-        k_hi = min([SHIELD_PRIOR_K_PX_PER_MM, *measured])  # each an upper bound: the least holds
+        # The shield's own fit, else the prior: a controller's gain bound is that controller's
+        # estimate, and the shield relies on none.
+        fitted = self.gain.k_high(tip, s.sigma_px, fits)
+        k_hi = SHIELD_PRIOR_K_PX_PER_MM if fitted is None else min(SHIELD_PRIOR_K_PX_PER_MM, fitted)
         excess_px = s.excess_px if k_hi < SHIELD_PRIOR_K_PX_PER_MM else 0.0  # the prior has that slack built in
         est_mm = (s.gap_px - excess_px) / k_hi - self.shaft_radius_mm
         noise_mm = READING_Z * s.sigma_px / k_hi

@@ -175,7 +175,7 @@ class Session:
 
     def show_shield(self, features: Features) -> None:
         """Give the retina shield this frame: the needle's pose and the frame's trusted reading."""
-        self.shield.observe(self.robot.get_observation(), self.shield_reader.sample(features, self.controller),
+        self.shield.observe(self.robot.get_observation(), self.shield_reader.sample(features),
                             age_frames=self.faults.config.latency_frames)
         self._score_shield()
 
