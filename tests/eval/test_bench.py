@@ -24,6 +24,8 @@ def test_landings_and_no_contact(bench_dir):
     assert len(by["paper"]) == len(by["eyels+"]) == 50
     assert [r["seed"] for r in by["paper"]] == [r["seed"] for r in by["eyels+"]] == episode_seeds(7, 50)
     assert not any(r["contact"] for r in rows) and min(r["min_clearance_mm"] for r in rows) > 0
+    # The retina shield never believed more clearance than there was, at any frame.
+    assert all(r["shield_over_truth_mm"] <= 0.0 and r["shield_over_frames"] == 0 for r in rows)
     assert sum(r["outcome"] == "landed" for r in by["paper"]) >= 48
     assert all(r["outcome"] == "landed" for r in by["eyels+"])
     floating = [abs(r["depth_error_mm"]) for r in by["eyels+"] if r["target_type"] == "floating"]
@@ -43,6 +45,8 @@ def test_summary_report_and_figures(bench_dir):
     for text in ("Information of target types", "0.0127", "2.6161", "0.3473", "0.3628",
                  "| paper (n = 1926) | 1922 | 1 | 3 | 0 | 0.16 % |"):
         assert text in report
+    assert all(c["shield_fooled"] == 0 and c["shield_over_truth_max_mm"] <= 0.0 for c in s["controllers"].values())
+    assert "| shield above the truth (episodes, most mm) |" in report
     for c in s["controllers"].values():  # the contact rate's bound follows from the episodes' count
         assert c["contact_rate_upper_95"] == rate_upper_bound(c["contacts"], c["n"])
         assert f"| {100 * c['contact_rate_upper_95']:.2f} % |" in report

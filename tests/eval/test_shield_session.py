@@ -213,10 +213,12 @@ def test_a_shadow_end_that_stands_still_while_the_needle_comes_down_is_not_trust
     seen = _run(s)
     _assert_shielded(s, seen)
     assert s.shield.descent.refused > 0
+    assert s.shield_over_truth_mm <= 0.0 and s.shield_over_frames == 0
     # Without the descent test the standing readings lift the bound above the true clearance.
     monkeypatch.setattr(DescentCheck, "follows", lambda self, r: True)
     s = _standing_shadow_session(seed)
     assert any(b > c for b, c in _run(s))
+    assert s.shield_over_truth_mm > 0.0 and s.shield_over_frames > 0  # as the bench scores it
 
 
 # Two of the first eight dev seeds of stream 91 where a gap-trusting controller shown a 24-px standing
