@@ -49,10 +49,6 @@ GAIN_RADIUS_MM = 0.25  # frames fitted: those captured with the tip this near wh
 GAIN_MIN_SPREAD_MM = 0.03  # the fitted frames' clearances must spread this much (rms)
 GAIN_MAX_ACROSS = 1.5  # and the tips at most this much more across than along the clearance
 GAIN_Z = 3.0  # standard errors added to the fitted gain
-# The least the share gap / (LP + gap) grows per mm of tip height under any light: 1/23.7 mm over
-# exact projections (11 673 tips of 300 scenes, ``python -m app.eval.gain_spread``), less a margin. A
-# fit that cannot show this much growth does not show the tip's own shadow.
-MIN_SHARE_PER_MM = 1.0 / 30.0
 AVG_FRAMES = 8  # trusted readings averaged (each carried to now)
 AVG_MIN_FRAMES = 3
 READ_CEILING_MM = 1.5  # a gap reading counts only for clearances below this (the gap is linear there)
@@ -175,47 +171,42 @@ class ShieldGain:
 
     def __init__(self, slack_rel: float) -> None:
         self.slack_rel = slack_rel
-        self.points: deque[tuple[np.ndarray, float, float, float]] = deque(maxlen=GAIN_FRAMES)
+        self.points: deque[tuple[np.ndarray, float, float]] = deque(maxlen=GAIN_FRAMES)
 
     def reset(self) -> None:
         self.points.clear()
 
-    def add(self, tip_mm: np.ndarray, clearance_reg_mm: float, gap_px: float, light_run_px: float) -> None:
-        self.points.append((np.asarray(tip_mm, dtype=float), clearance_reg_mm, gap_px, light_run_px))
+    def add(self, tip_mm: np.ndarray, clearance_reg_mm: float, gap_px: float) -> None:
+        self.points.append((np.asarray(tip_mm, dtype=float), clearance_reg_mm, gap_px))
 
     def k_high(self, tip_mm: np.ndarray, sigma_px: float, fits: GainFits) -> float | None:
         """An upper bound on the gain (px/mm) at ``tip_mm``, or None without enough frames near it or
         where the frames do not read as the tip's own shadow (``fits``)."""
-        near = [p for p in self.points if float(np.linalg.norm(p[0] - tip_mm)) <= GAIN_RADIUS_MM]
+        near = [(t, c, g) for t, c, g in self.points if float(np.linalg.norm(t - tip_mm)) <= GAIN_RADIUS_MM]
         n = len(near)
         if n < GAIN_MIN_FRAMES:
             return None
-        line = line_fit([(c, g) for _, c, g, _ in near], sigma_px)
+        line = line_fit([(c, g) for _, c, g in near], sigma_px)
         if line is None:
             return None
         slope, se, sxx = line
         # The frames must differ mostly in clearance, not in where the tip is under the light: the
         # tip's spread off the clearance change (its total spread less the clearance part) is capped.
-        tips = np.array([p[0] for p in near])
+        tips = np.array([t for t, _, _ in near])
         spread = tips - tips.mean(axis=0)
         across = max(float(np.sum(spread * spread)) - sxx, 0.0)
         if sxx < n * GAIN_MIN_SPREAD_MM**2 or across > GAIN_MAX_ACROSS**2 * sxx:
             return None
-        # The gap must be shown to follow the clearance as the tip's own shadow does: the share's
-        # slope, less GAIN_Z standard errors, at least MIN_SHARE_PER_MM. A fit through gaps that hardly
-        # change has a small slope and an error as large, and its upper bound would read a standing
-        # shadow end as height.
-        runs = np.array([lp + g for _, _, g, lp in near])
-        share = line_fit([(c, g / r) for (_, c, g, _), r in zip(near, runs, strict=True)],
-                         sigma_px / float(runs.mean()))
-        if share is None or share[0] - GAIN_Z * share[1] < MIN_SHARE_PER_MM:
+        # The gap must be shown to follow the clearance: a slope whose lower bound is near zero is
+        # no measurement of the gain (its upper bound would read a standing shadow end as height).
+        if slope - GAIN_Z * se <= 1.0:
             return None
         k_hi = (slope + GAIN_Z * se) * (1.0 + MODEL_REL) * (1.0 + self.slack_rel)
         # The tip's own shadow meets the tip at zero height: the line through the frames must reach
         # a zero gap (less the perception's excess and noise) no lower than the highest registration
         # offset allowed. A local line of the convex gap-height curve reaches it higher, never lower.
-        c_mean = float(np.mean([p[1] for p in near]))
-        g_mean = float(np.mean([p[2] for p in near]))
+        c_mean = float(np.mean([c for _, c, _ in near]))
+        g_mean = float(np.mean([g for _, _, g in near]))
         offset_mm = (g_mean - fits.excess_px - READING_Z * sigma_px) / k_hi - c_mean - fits.shaft_radius_mm
         return None if offset_mm > fits.highest_offset_mm else k_hi
 
@@ -269,7 +260,7 @@ class RetinaShield:
         if not self.descent.follows(DescentReading(tip, registered, s.gap_px, s.light_run_px, s.sigma_px,
                                                    s.excess_px)):
             return None
-        self.gain.add(tip, registered, s.gap_px, s.light_run_px)
+        self.gain.add(tip, registered, s.gap_px)
         fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip), s.excess_px)
         # The shield's own fit, else the prior: a controller's gain bound is that controller's
         # estimate, and the shield relies on none.

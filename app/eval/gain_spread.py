@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.control.descent import MEMORY_CLEARANCE_MM, MIN_APART_MM, NEAR_XY_MM, ratio_allowance
-from app.control.shield import MAX_TILT_DEG, MIN_SHARE_PER_MM, NEAR_TARGET_PX
+from app.control.shield import MAX_TILT_DEG, NEAR_TARGET_PX
 from app.geometry.scalar import cast_shadow_xyz, project_xyz
 from app.sim.sampling import sample_scenario
 from app.sim.state import reset
@@ -41,11 +41,6 @@ class GainSample:
     @property
     def k_px_per_mm(self) -> float:
         return self.gap_px / self.height_mm
-
-    @property
-    def share(self) -> float:
-        """gap / (LP + gap): h / H for a point light over a flat retina."""
-        return self.gap_px / (self.lp_px + self.gap_px)
 
     @property
     def light_height_mm(self) -> float:
@@ -99,23 +94,6 @@ def samples(seeds: range, per_scene: int = 40, rng_seed: int = 1) -> list[GainSa
             if s is not None:
                 out.append(s)
     return out
-
-
-def share_slopes(seeds: range, per_scene: int = 40, rng_seed: int = 1, step_mm: float = 0.05) -> np.ndarray:
-    """How fast the share gap / (LP + gap) grows with the tip's height (per mm), by the difference
-    ``step_mm`` below and above random tip positions where the shield trusts a gap: the least of
-    them bounds the slope the shield's own gain fit must show (``MIN_SHARE_PER_MM``)."""
-    rng = np.random.default_rng(rng_seed)
-    out = []
-    for seed in seeds:
-        scene = _Scene(seed)
-        for _ in range(per_scene):
-            lateral = scene.lateral_near_target(rng)
-            h = rng.uniform(*CLEARANCE_MM) + scene.shaft
-            low, high = scene.sample(lateral, h - step_mm), scene.sample(lateral, h + step_mm)
-            if low is not None and high is not None:
-                out.append((high.share - low.share) / (2.0 * step_mm))
-    return np.array(out)
 
 
 def descent_pairs(seeds: range, per_scene: int = 30, rng_seed: int = 5) -> tuple[np.ndarray, np.ndarray]:
@@ -189,9 +167,6 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     for key, value in within_scene_spread(samples(range(a.scenes), a.per_scene)).items():
         print(f"{key}: {value:.3f}")
-    slopes = share_slopes(range(a.scenes), a.per_scene)
-    print(f"share per mm of height: least {slopes.min():.4f} (1 / {1 / slopes.min():.1f} mm) over {len(slopes)} "
-          f"tips, median {np.median(slopes):.4f}; the shield's fit must show {MIN_SHARE_PER_MM:.4f}")
     return 0
 
 

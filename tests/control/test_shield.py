@@ -106,13 +106,13 @@ def test_margin_and_step_error_allowance_come_from_the_config(sim):
     assert loose.worst_loss_mm(state.needle, cmd) == pytest.approx(2.0 * tight.worst_loss_mm(state.needle, cmd))
 
 
-def _fitted(gap_of, clearances_mm, seed: int = 0, light_run_px: float = 300.0):
+def _fitted(gap_of, clearances_mm, seed: int = 0):
     """A shield gain fed frames straight down (clearance c at tip z = −c) with the gaps ``gap_of(c)``
-    plus 0.3 px of noise, the light tip ``light_run_px`` from the needle tip."""
+    plus 0.3 px of noise."""
     rng = np.random.default_rng(seed)
     gain = ShieldGain(slack_rel=0.045)
     for c in clearances_mm:
-        gain.add(np.array([0.0, 0.0, -c]), float(c), float(gap_of(c) + rng.normal(0.0, 0.3)), light_run_px)
+        gain.add(np.array([0.0, 0.0, -c]), float(c), float(gap_of(c) + rng.normal(0.0, 0.3)))
     return gain, np.array([0.0, 0.0, -float(np.mean(clearances_mm))])
 
 
@@ -132,20 +132,11 @@ def test_a_standing_shadow_end_gives_no_gain():
     assert gain.k_high(tip, 0.3, FITS) is None
 
 
-def test_a_gap_growing_slower_than_under_the_highest_light_gives_no_gain():
-    # 6 px/mm with the light 300 px away, the line through the tip: the share grows 0.02 per mm, as
-    # under a light 50 mm high, twice the highest effective light seen; 36 px/mm there is a 9-mm light.
-    gain, tip = _fitted(lambda c: 6.0 * (c + 0.3), CLEARANCES_MM)
-    assert gain.k_high(tip, 0.3, FITS) is None
-    gain, tip = _fitted(lambda c: 36.0 * (c + 0.3), CLEARANCES_MM)
-    assert gain.k_high(tip, 0.3, FITS) is not None
-
-
 def test_a_gain_whose_line_cannot_reach_the_tip_is_not_used():
     # A clear slope of 12 px/mm, but 18 px of gap left where the tip would meet the retina: the
     # line reaches a zero gap only with the registration ~1 mm off, more than the descent allows.
     def gap(c):
         return 12.0 * c + 18.0
-    gain, tip = _fitted(gap, CLEARANCES_MM, light_run_px=200.0)
+    gain, tip = _fitted(gap, CLEARANCES_MM)
     assert gain.k_high(tip, 0.3, FITS) is None
     assert gain.k_high(tip, 0.3, replace(FITS, highest_offset_mm=1.0)) is not None

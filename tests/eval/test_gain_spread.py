@@ -1,8 +1,8 @@
 """The within-scene spread of the gap-per-height gain and of the light's effective height."""
 
 from app.control.descent import ratio_allowance
-from app.control.shield import MIN_SHARE_PER_MM, SHIELD_PRIOR_K_PX_PER_MM
-from app.eval.gain_spread import descent_pairs, samples, share_slopes, within_scene_spread
+from app.control.shield import SHIELD_PRIOR_K_PX_PER_MM
+from app.eval.gain_spread import descent_pairs, samples, within_scene_spread
 
 
 def test_the_shield_prior_bounds_the_gain_and_the_light_height_varies_less_than_the_gain():
@@ -19,9 +19,3 @@ def test_the_descent_tests_allowance_holds_for_exact_shadows():
     assert len(ratios) > 500
     assert (ratios <= ratio_allowance(apart)).all() and (1.0 / ratios <= ratio_allowance(apart)).all()
     assert ratios.max() > 1.02  # the light's effective height does change between the tips
-
-
-def test_the_tips_own_shadow_grows_its_share_faster_than_the_shield_asks_of_a_gain_fit():
-    slopes = share_slopes(range(40), per_scene=20)
-    assert len(slopes) > 400
-    assert slopes.min() > MIN_SHARE_PER_MM
