@@ -177,10 +177,10 @@ class Session:
         """Give the retina shield this frame: the needle's pose and the frame's trusted reading."""
         self.shield.observe(self.robot.get_observation(), self.shield_reader.sample(features),
                             age_frames=self.faults.config.latency_frames)
-        self._score_shield()
+        self._score_shield(self._clearance())
 
-    def _score_shield(self) -> None:
-        over = self.shield.state().bound_mm - self._clearance()
+    def _score_shield(self, clearance_mm: float) -> None:
+        over = self.shield.state().bound_mm - clearance_mm
         self.shield_over_truth_mm = max(self.shield_over_truth_mm, over)
         self.shield_over_frames += over > 0.0
 
@@ -266,11 +266,11 @@ class Session:
         self.world.last = None
         applied = self.robot.send_action(self.faults.command(decision.command))
         self.shield.moved(before, self.robot.get_observation())
-        self._score_shield()
         self.features = features
         result = self.world.last  # the simulator's account of the motion (None: nothing moved it)
         contact, clipped = (False, None) if result is None else (result.contact, result.clipped)
         clear = self._clearance()
+        self._score_shield(clear)
         self.min_clearance_mm = min(self.min_clearance_mm, clear)
         rec = StepRecord(len(self.history), self.state, features, decision, applied, contact, clear, clipped)
         self.history.append(rec)
