@@ -5,7 +5,8 @@ the 1024-px frame, which is the size of the tip-to-shadow gap in the last millim
 retina (a coarse mask there reads ~22 px where the truth is 7 px). The model is good at *which*
 pixels are needle or shadow near enough; the image says exactly *where* their edges are. So in a
 band around each coarse mask the pixels are split in two by a threshold fitted to that band: the
-needle is what is grey (steel) rather than red (fundus), the shadow what is dark.
+needle is what is grey (steel) rather than red (fundus), the shadow what is dark. The needle's edge
+is then settled where grey steel covers half of a pixel (:func:`settle_rim`).
 """
 
 from __future__ import annotations
@@ -21,6 +22,9 @@ from app.perception.segmentation import Segmentation
 from app.perception.window import hull_mask, window_hull
 
 BLUE_SHARE = 0.88  # blue / max(red, green) at or above which a pixel may be steel
+# (3 |F|² - (ΣF)²) / |F|² of the colour around the needle, at or above which steel's grey can be
+# told from it (0 for grey, 2 for a pure primary; the fundus' orange is ~0.9).
+MIN_CHROMA = 0.2
 
 
 @dataclass(frozen=True)
@@ -35,6 +39,12 @@ class RefineConfig:
     # between two frames 0.01 mm apart, so the safety rule and the approach took turns until the
     # step limit). A needle shadow is about the needle's width, 0.64 mm: tens of px.
     shadow_open_radius_px: int = 1
+    # The greyness split puts the needle's edge 1-2 px inside the steel: a pixel half steel, half
+    # fundus is far from grey, and the cylinder's shading darkens its limb. So its edge is then
+    # settled on how much of each pixel grey steel covers (settle_rim), within this many px of it.
+    needle_rim_px: int = 2
+    rim_ref_px: int = 3  # the surroundings' colour is sampled this far beyond the rim's reach
+    rim_sigma_px: float = 4.0  # over this near (Gaussian σ, px)
 
 
 def _crop(mask: np.ndarray, pad: int) -> tuple[slice, slice] | None:
@@ -90,6 +100,54 @@ def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: n
     return np.isin(labels, keep[keep > 0])
 
 
+def _weighted_mean(values: np.ndarray, weight: np.ndarray, sigma_px: float) -> np.ndarray:
+    """Per pixel, the Gaussian-weighted mean of ``values`` (H, W, C) over the pixels where ``weight``
+    is set (NaN where none is near)."""
+    w = weight.astype(np.float32)
+    num = cv2.GaussianBlur(values.astype(np.float32) * w[..., None], (0, 0), sigma_px)
+    den = cv2.GaussianBlur(w, (0, 0), sigma_px)[..., None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(den > 1e-3, num / den, np.nan)
+
+
+def steel_cover(rgb: np.ndarray, around: np.ndarray) -> np.ndarray:
+    """How much of each pixel (N, 3) grey steel covers, given the colour ``around`` it (N, 3): the
+    pixel is taken as ``a s (1, 1, 1) + (1 - a) F``, steel of unknown brightness s over the
+    surroundings' colour F, solved for the cover a by least squares. NaN where F is too near
+    grey to tell steel from it."""
+    p = rgb.astype(np.float64) - around
+    f = around.astype(np.float64)
+    # p = u (1, 1, 1) - a F with u = a s: the 2×2 normal equations, per pixel.
+    sf, ff = f.sum(axis=1), np.einsum("ij,ij->i", f, f)
+    sp, fp = p.sum(axis=1), np.einsum("ij,ij->i", f, p)
+    det = 3.0 * ff - sf * sf  # 0 for a grey F
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a = (sf * sp - 3.0 * fp) / det
+        return np.where(det >= MIN_CHROMA * ff, a, np.nan)
+
+
+def settle_rim(mask: np.ndarray, rgb: np.ndarray, allowed: np.ndarray, cfg: RefineConfig) -> np.ndarray:
+    """The needle's ``mask`` (found inside its true edge) grown or cut, within ``cfg.needle_rim_px``
+    of its edge and where ``allowed``, to the pixels grey steel covers at least half of
+    (:func:`steel_cover`, against the colour around the needle there)."""
+    if not mask.any():
+        return mask
+    k = _kernel(cfg.needle_rim_px)
+    grown = cv2.dilate(mask.astype(np.uint8), k).astype(bool) & allowed
+    rim = grown & ~cv2.erode(mask.astype(np.uint8), k).astype(bool)
+    # The surroundings' colour is sampled clear of the blurred boundary, a few px beyond the
+    # farthest the edge may move.
+    far = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + 2 * cfg.rim_ref_px)).astype(bool)
+    near = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + cfg.rim_ref_px)).astype(bool)
+    around = _weighted_mean(rgb, far & ~near & allowed, cfg.rim_sigma_px)[rim]
+    cover = steel_cover(rgb[rim], around)
+    decided = np.isfinite(cover)
+    out = mask.copy()
+    ys, xs = np.nonzero(rim)
+    out[ys[decided], xs[decided]] = cover[decided] > 0.5
+    return out
+
+
 def _greyness(rgb: np.ndarray) -> np.ndarray:
     """uint8: 255 for neutral steel, low for the red fundus and for anything yellowish (the pale
     target and its mark are blue-poor, steel is neutral to bluish)."""
@@ -117,6 +175,8 @@ def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfi
         crop = image[box]
         out = np.zeros_like(needle)
         out[box] = _redraw(needle[box], _greyness(crop), cfg, outside[box])
+        if cfg.needle_rim_px > 0:
+            out[box] = settle_rim(out[box], crop, ~outside[box], cfg)
         masks["needle"] = out
     shadow = masks["needle_shadow"]
     box = _crop(shadow, pad)
