@@ -25,6 +25,7 @@ BLUE_SHARE = 0.88  # blue / max(red, green) at or above which a pixel may be ste
 # (3 |F|² - (ΣF)²) / |F|² of the colour around the needle, at or above which steel's grey can be
 # told from it (0 for grey, 2 for a pure primary; the fundus' orange is ~0.9).
 MIN_CHROMA = 0.2
+MIN_STEEL = 25.0  # 8-bit: the least brightness of steel a pixel at the needle's edge is taken to have
 
 
 @dataclass(frozen=True)
@@ -110,11 +111,11 @@ def _weighted_mean(values: np.ndarray, weight: np.ndarray, sigma_px: float) -> n
         return np.where(den > 1e-3, num / den, np.nan)
 
 
-def steel_cover(rgb: np.ndarray, around: np.ndarray) -> np.ndarray:
-    """How much of each pixel (N, 3) grey steel covers, given the colour ``around`` it (N, 3): the
-    pixel is taken as ``a s (1, 1, 1) + (1 - a) F``, steel of unknown brightness s over the
-    surroundings' colour F, solved for the cover a by least squares. NaN where F is too near
-    grey to tell steel from it."""
+def steel_cover(rgb: np.ndarray, around: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """How much of each pixel (N, 3) grey steel covers, and how bright that steel is, given the
+    colour ``around`` it (N, 3): the pixel is taken as ``a s (1, 1, 1) + (1 - a) F``, steel of
+    unknown brightness s over the surroundings' colour F, solved for (a, s) by least squares. Both
+    NaN where F is too near grey to tell steel from it."""
     p = rgb.astype(np.float64) - around
     f = around.astype(np.float64)
     # p = u (1, 1, 1) - a F with u = a s: the 2×2 normal equations, per pixel.
@@ -123,7 +124,9 @@ def steel_cover(rgb: np.ndarray, around: np.ndarray) -> np.ndarray:
     det = 3.0 * ff - sf * sf  # 0 for a grey F
     with np.errstate(divide="ignore", invalid="ignore"):
         a = (sf * sp - 3.0 * fp) / det
-        return np.where(det >= MIN_CHROMA * ff, a, np.nan)
+        u = (ff * sp - sf * fp) / det
+        ok = det >= MIN_CHROMA * ff
+        return np.where(ok, a, np.nan), np.where(ok, u / a, np.nan)
 
 
 def settle_rim(mask: np.ndarray, rgb: np.ndarray, allowed: np.ndarray, cfg: RefineConfig) -> np.ndarray:
@@ -140,11 +143,14 @@ def settle_rim(mask: np.ndarray, rgb: np.ndarray, allowed: np.ndarray, cfg: Refi
     far = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + 2 * cfg.rim_ref_px)).astype(bool)
     near = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + cfg.rim_ref_px)).astype(bool)
     around = _weighted_mean(rgb, far & ~near & allowed, cfg.rim_sigma_px)[rim]
-    cover = steel_cover(rgb[rim], around)
-    decided = np.isfinite(cover)
+    cover, steel = steel_cover(rgb[rim], around)
+    was = mask[rim]
+    # A pixel joins where steel covers most of it and that steel is lit (a darker copy of the
+    # surroundings, the needle's own shadow beside it, reads as black steel); it leaves where
+    # steel covers less than half of it.
+    now = np.where(was, ~(cover < 0.5), (cover > 0.5) & (steel >= MIN_STEEL))
     out = mask.copy()
-    ys, xs = np.nonzero(rim)
-    out[ys[decided], xs[decided]] = cover[decided] > 0.5
+    out[rim] = now
     return out
 
 
