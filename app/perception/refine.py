@@ -45,7 +45,7 @@ class RefineConfig:
     # settled on how much of each pixel grey steel covers (settle_rim), within this many px of it.
     needle_rim_px: int = 2
     rim_ref_px: int = 3  # the surroundings' colour is sampled this far beyond the rim's reach
-    rim_sigma_px: float = 4.0  # over this near (Gaussian σ, px)
+    rim_cell_px: int = 4  # over the 5 × 5 cells of this size (px) round each rim pixel
 
 
 def _crop(mask: np.ndarray, pad: int) -> tuple[slice, slice] | None:
@@ -101,14 +101,21 @@ def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: n
     return np.isin(labels, keep[keep > 0])
 
 
-def _weighted_mean(values: np.ndarray, weight: np.ndarray, sigma_px: float) -> np.ndarray:
-    """Per pixel, the Gaussian-weighted mean of ``values`` (H, W, C) over the pixels where ``weight``
-    is set (NaN where none is near)."""
-    w = weight.astype(np.float32)
-    num = cv2.GaussianBlur(values.astype(np.float32) * w[..., None], (0, 0), sigma_px)
-    den = cv2.GaussianBlur(w, (0, 0), sigma_px)[..., None]
+def _mean_near(rgb: np.ndarray, weight: np.ndarray, ys: np.ndarray, xs: np.ndarray,
+               cell_px: int) -> np.ndarray:
+    """At each pixel (``ys``, ``xs``), the mean colour of ``rgb`` (H, W, 3 uint8) over the pixels
+    where ``weight`` is set in the 5 × 5 cells of ``cell_px`` round it (NaN where none is)."""
+    h, w = weight.shape
+    size = (-(-w // cell_px), -(-h // cell_px))
+    inside = weight.astype(np.float32)
+    colour = cv2.resize(cv2.multiply(rgb.astype(np.float32), cv2.merge([inside] * 3)), size, interpolation=cv2.INTER_AREA)
+    count = cv2.resize(inside, size, interpolation=cv2.INTER_AREA)
+    colour, count = cv2.blur(colour, (5, 5)), cv2.blur(count, (5, 5))
+    cy = np.minimum(ys * size[1] // h, size[1] - 1)
+    cx = np.minimum(xs * size[0] // w, size[0] - 1)
+    n = count[cy, cx][:, None].astype(np.float64)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(den > 1e-3, num / den, np.nan)
+        return np.where(n > 1e-6, colour[cy, cx] / n, np.nan)
 
 
 def steel_cover(rgb: np.ndarray, around: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -142,15 +149,16 @@ def settle_rim(mask: np.ndarray, rgb: np.ndarray, allowed: np.ndarray, cfg: Refi
     # farthest the edge may move.
     far = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + 2 * cfg.rim_ref_px)).astype(bool)
     near = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + cfg.rim_ref_px)).astype(bool)
-    around = _weighted_mean(rgb, far & ~near & allowed, cfg.rim_sigma_px)[rim]
-    cover, steel = steel_cover(rgb[rim], around)
-    was = mask[rim]
+    ys, xs = np.nonzero(rim)
+    around = _mean_near(rgb, far & ~near & allowed, ys, xs, cfg.rim_cell_px)
+    cover, steel = steel_cover(rgb[ys, xs], around)
+    was = mask[ys, xs]
     # A pixel joins where steel covers most of it and that steel is lit (a darker copy of the
     # surroundings, the needle's own shadow beside it, reads as black steel); it leaves where
     # steel covers less than half of it.
     now = np.where(was, ~(cover < 0.5), (cover > 0.5) & (steel >= MIN_STEEL))
     out = mask.copy()
-    out[rim] = now
+    out[ys, xs] = now
     return out
 
 
