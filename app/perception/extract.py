@@ -56,9 +56,6 @@ class ExtractConfig:
     shadow_window_widths: tuple[float, float] | None = (3.0, 1.5)
     needle_tip_window_px: float = 200.0
     touch_px: int = 3  # shadow contour points this close to the needle are its occlusion edge
-    # ... on refined masks, whose needle edge is the steel's own (refine.settle_rim); an unrefined
-    # one may lie 1-2 px inside the steel.
-    refined_touch_px: int = 1
     needle_end_offset: float = 0.95  # half-widths from the needle blob's end back to its axis tip
     shadow_end_offset: float = 0.8  # the same for the shadow (measured on oracle masks)
     # The shadow tip: the centre of the ellipse through its end cap, on full-resolution masks only
@@ -233,9 +230,8 @@ def features_from_segmentation(seg: Segmentation, kps: Mapping[str, Mark], targe
 def config_for(seg: Segmentation, cfg: ExtractConfig = ExtractConfig()) -> ExtractConfig:
     """``cfg`` as it applies to ``seg``: a refined mask's end that is not a round cap is still
     taken for the shadow's tip (measured on held-out renders: rejecting them dropped the shadow
-    recall from 0.91 to 0.63), and its needle's edge is where the steel ends, so the shadow borders
-    it nearer (``refined_touch_px``)."""
-    return replace(cfg, cut_end_share=0.0, touch_px=cfg.refined_touch_px) if seg.refined else cfg
+    recall from 0.91 to 0.63)."""
+    return replace(cfg, cut_end_share=0.0) if seg.refined else cfg
 
 
 def shadow_pull_px(seg: Segmentation, cfg: ExtractConfig = ExtractConfig()) -> float:

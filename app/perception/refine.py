@@ -5,8 +5,7 @@ the 1024-px frame, which is the size of the tip-to-shadow gap in the last millim
 retina (a coarse mask there reads ~22 px where the truth is 7 px). The model is good at *which*
 pixels are needle or shadow near enough; the image says exactly *where* their edges are. So in a
 band around each coarse mask the pixels are split in two by a threshold fitted to that band: the
-needle is what is grey (steel) rather than red (fundus), the shadow what is dark. The needle's edge
-is then settled where grey steel covers half of a pixel (:func:`settle_rim`).
+needle is what is grey (steel) rather than red (fundus), the shadow what is dark.
 """
 
 from __future__ import annotations
@@ -22,10 +21,6 @@ from app.perception.segmentation import Segmentation
 from app.perception.window import hull_mask, window_hull
 
 BLUE_SHARE = 0.88  # blue / max(red, green) at or above which a pixel may be steel
-# (3 |F|² - (ΣF)²) / |F|² of the colour around the needle, at or above which steel's grey can be
-# told from it (0 for grey, 2 for a pure primary; the fundus' orange is ~0.9).
-MIN_CHROMA = 0.2
-MIN_STEEL = 25.0  # 8-bit: the least brightness of steel a pixel at the needle's edge is taken to have
 
 
 @dataclass(frozen=True)
@@ -40,12 +35,6 @@ class RefineConfig:
     # between two frames 0.01 mm apart, so the safety rule and the approach took turns until the
     # step limit). A needle shadow is about the needle's width, 0.64 mm: tens of px.
     shadow_open_radius_px: int = 1
-    # The greyness split puts the needle's edge 1-2 px inside the steel: a pixel half steel, half
-    # fundus is far from grey, and the cylinder's shading darkens its limb. So its edge is then
-    # settled on how much of each pixel grey steel covers (settle_rim), within this many px of it.
-    needle_rim_px: int = 2
-    rim_ref_px: int = 3  # the surroundings' colour is sampled this far beyond the rim's reach
-    rim_cell_px: int = 4  # over the 5 × 5 cells of this size (px) round each rim pixel
 
 
 def _crop(mask: np.ndarray, pad: int) -> tuple[slice, slice] | None:
@@ -101,67 +90,6 @@ def _redraw(coarse: np.ndarray, score: np.ndarray, cfg: RefineConfig, outside: n
     return np.isin(labels, keep[keep > 0])
 
 
-def _mean_near(rgb: np.ndarray, weight: np.ndarray, ys: np.ndarray, xs: np.ndarray,
-               cell_px: int) -> np.ndarray:
-    """At each pixel (``ys``, ``xs``), the mean colour of ``rgb`` (H, W, 3 uint8) over the pixels
-    where ``weight`` is set in the 5 × 5 cells of ``cell_px`` round it (NaN where none is)."""
-    h, w = weight.shape
-    size = (-(-w // cell_px), -(-h // cell_px))
-    inside = weight.astype(np.float32)
-    colour = cv2.resize(cv2.multiply(rgb.astype(np.float32), cv2.merge([inside] * 3)), size, interpolation=cv2.INTER_AREA)
-    count = cv2.resize(inside, size, interpolation=cv2.INTER_AREA)
-    colour, count = cv2.blur(colour, (5, 5)), cv2.blur(count, (5, 5))
-    cy = np.minimum(ys * size[1] // h, size[1] - 1)
-    cx = np.minimum(xs * size[0] // w, size[0] - 1)
-    n = count[cy, cx][:, None].astype(np.float64)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(n > 1e-6, colour[cy, cx] / n, np.nan)
-
-
-def steel_cover(rgb: np.ndarray, around: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """How much of each pixel (N, 3) grey steel covers, and how bright that steel is, given the
-    colour ``around`` it (N, 3): the pixel is taken as ``a s (1, 1, 1) + (1 - a) F``, steel of
-    unknown brightness s over the surroundings' colour F, solved for (a, s) by least squares. Both
-    NaN where F is too near grey to tell steel from it."""
-    p = rgb.astype(np.float64) - around
-    f = around.astype(np.float64)
-    # p = u (1, 1, 1) - a F with u = a s: the 2×2 normal equations, per pixel.
-    sf, ff = f.sum(axis=1), np.einsum("ij,ij->i", f, f)
-    sp, fp = p.sum(axis=1), np.einsum("ij,ij->i", f, p)
-    det = 3.0 * ff - sf * sf  # 0 for a grey F
-    with np.errstate(divide="ignore", invalid="ignore"):
-        a = (sf * sp - 3.0 * fp) / det
-        u = (ff * sp - sf * fp) / det
-        ok = det >= MIN_CHROMA * ff
-        return np.where(ok, a, np.nan), np.where(ok, u / a, np.nan)
-
-
-def settle_rim(mask: np.ndarray, rgb: np.ndarray, allowed: np.ndarray, cfg: RefineConfig) -> np.ndarray:
-    """The needle's ``mask`` (found inside its true edge) grown or cut, within ``cfg.needle_rim_px``
-    of its edge and where ``allowed``, to the pixels grey steel covers at least half of
-    (:func:`steel_cover`, against the colour around the needle there)."""
-    if not mask.any():
-        return mask
-    k = _kernel(cfg.needle_rim_px)
-    grown = cv2.dilate(mask.astype(np.uint8), k).astype(bool) & allowed
-    rim = grown & ~cv2.erode(mask.astype(np.uint8), k).astype(bool)
-    # The surroundings' colour is sampled clear of the blurred boundary, a few px beyond the
-    # farthest the edge may move.
-    far = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + 2 * cfg.rim_ref_px)).astype(bool)
-    near = cv2.dilate(mask.astype(np.uint8), _kernel(cfg.needle_rim_px + cfg.rim_ref_px)).astype(bool)
-    ys, xs = np.nonzero(rim)
-    around = _mean_near(rgb, far & ~near & allowed, ys, xs, cfg.rim_cell_px)
-    cover, steel = steel_cover(rgb[ys, xs], around)
-    was = mask[ys, xs]
-    # A pixel joins where steel covers most of it and that steel is lit (a darker copy of the
-    # surroundings, the needle's own shadow beside it, reads as black steel); it leaves where
-    # steel covers less than half of it.
-    now = np.where(was, ~(cover < 0.5), (cover > 0.5) & (steel >= MIN_STEEL))
-    out = mask.copy()
-    out[ys, xs] = now
-    return out
-
-
 def _greyness(rgb: np.ndarray) -> np.ndarray:
     """uint8: 255 for neutral steel, low for the red fundus and for anything yellowish (the pale
     target and its mark are blue-poor, steel is neutral to bluish)."""
@@ -189,8 +117,6 @@ def refine(seg: Segmentation, image: np.ndarray, cfg: RefineConfig = RefineConfi
         crop = image[box]
         out = np.zeros_like(needle)
         out[box] = _redraw(needle[box], _greyness(crop), cfg, outside[box])
-        if cfg.needle_rim_px > 0:
-            out[box] = settle_rim(out[box], crop, ~outside[box], cfg)
         masks["needle"] = out
     shadow = masks["needle_shadow"]
     box = _crop(shadow, pad)

@@ -8,7 +8,7 @@ import pytest
 
 from app.eval.oracle import oracle_features
 from app.perception.extract import features_from_segmentation
-from app.perception.refine import RefineConfig, _redraw, refine, settle_rim, steel_cover
+from app.perception.refine import RefineConfig, _redraw, refine
 from app.perception.segmentation import SEG_CLASSES, Segmentation
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer
@@ -106,56 +106,3 @@ def test_a_sliver_of_dark_steel_edge_joined_to_the_shadow_is_no_shadow() -> None
     assert plain[48:50, 30:95].mean() > 0.9
     assert not opened[:, 30:95].any()
     assert opened[bar].all()
-
-
-def test_steel_cover_is_read_whatever_the_steel_brightness() -> None:
-    """A pixel a·s·(1, 1, 1) + (1 − a)·F gives back a and s for dark and bright steel alike; over a
-    grey F nothing can be told."""
-    fundus = np.array([220.0, 105.0, 35.0])
-    for s in (40.0, 90.0, 230.0):
-        for a in (0.1, 0.45, 0.55, 0.9):
-            px = a * s + (1 - a) * fundus
-            cover, steel = steel_cover(px[None], fundus[None])
-            assert cover[0] == pytest.approx(a, abs=1e-9) and steel[0] == pytest.approx(s, abs=1e-6)
-    cover, steel = steel_cover(np.array([[100.0, 100.0, 100.0]]), np.array([[60.0, 61.0, 60.0]]))
-    assert np.isnan(cover[0]) and np.isnan(steel[0])
-
-
-def test_a_needle_edge_found_inside_a_shaded_blurred_steel_is_settled_on_the_edge() -> None:
-    """The redraw's greyness puts a blurred edge inside the steel (half steel, half fundus reads as
-    fundus), the more so where the cylinder's shading darkens its limb; the settled rim is the true
-    edge."""
-    h, w, r = 160, 300, 14.0
-    yy, xx = np.mgrid[0:h, 0:w].astype(float)
-    across = yy - 80.0
-    cover = np.clip(r - np.abs(across) + 0.5, 0.0, 1.0) * (xx >= 30) * (xx < 270)
-    shade = 60.0 + 170.0 * np.sqrt(np.clip(1.0 - (across / r) ** 2, 0.0, 1.0))  # dark limb, bright middle
-    fundus = np.array([215.0, 100.0, 30.0])
-    sharp = cover[..., None] * shade[..., None] + (1.0 - cover[..., None]) * fundus
-    image = np.clip(cv2.GaussianBlur(sharp, (0, 0), 1.5), 0, 255).astype(np.uint8)
-    truth = cover > 0.5
-    inside = cv2.erode(truth.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)  # 2 px in
-    cfg = RefineConfig()
-    settled = settle_rim(inside, image, np.ones((h, w), bool), cfg)
-    iou = lambda a, b: np.count_nonzero(a & b) / np.count_nonzero(a | b)  # noqa: E731
-    assert iou(inside, truth) < 0.9
-    assert iou(settled, truth) > 0.97
-    moved = settled ^ inside
-    reach = cv2.dilate(inside.astype(np.uint8), np.ones((2 * cfg.needle_rim_px + 1,) * 2, np.uint8)).astype(bool)
-    assert not (moved & ~reach).any()  # never farther than the rim's reach
-
-
-def test_the_needles_own_shadow_beside_its_edge_is_not_taken_for_dark_steel() -> None:
-    """A darker copy of the surroundings (the needle's shadow touching it near the retina) reads as
-    black steel over the fundus; the rim does not grow into it."""
-    h, w = 120, 200
-    needle = np.zeros((h, w), bool)
-    needle[40:70, 20:180] = True
-    image = np.empty((h, w, 3), np.uint8)
-    image[:] = (215, 100, 30)
-    image[70:100, 20:180] = (90, 42, 13)  # its shadow, right below it
-    image[needle] = (150, 150, 150)
-    inside = cv2.erode(needle.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
-    settled = settle_rim(inside, image, np.ones((h, w), bool), RefineConfig())
-    assert not settled[70:, :].any()  # nothing taken from the shadow
-    assert np.array_equal(settled[:70], needle[:70])  # the lit edges settled on the truth
