@@ -21,6 +21,12 @@ A shadow end that stands still while the needle comes down needs a larger
 offset the lower the needle goes, while the earlier descent, where the gap did shrink, pinned the
 offset near its true value. A moved light casts other shadows, so the readings are forgotten then;
 the offsets, the eye's, are kept.
+
+A standing end the perception keeps reading stands under the next light too, and its first
+readings there have no lower ones to be tested against. So once a reading was refused in an
+approach (:attr:`DescentCheck.doubted`), a later light placement's readings are tested and
+remembered but not trusted until a pair of them has shown the gap shrinking with the descent by
+more than both readings' noise, which no standing end does.
 """
 
 from __future__ import annotations
@@ -99,9 +105,10 @@ class DescentCheck:
 
     def reset(self) -> None:
         """A new approach: forget the readings and the offsets they allowed."""
-        self.light_moved()
         self._lower: tuple[float, np.ndarray | None] = (-self.height_tol_mm, None)
         self._upper: tuple[float, np.ndarray | None] = (self.height_tol_mm, None)
+        self.doubted = False  # a reading of this approach was refused: later lights must show a shrinking gap
+        self.light_moved()
 
     def light_moved(self) -> None:
         """The light moved: its height and place change the shares, so the readings are forgotten.
@@ -111,6 +118,7 @@ class DescentCheck:
         self._rows = np.empty((MEMORY_FRAMES, 6))
         self._kept = 0
         self.caught = False  # a reading of this light placement was refused
+        self.shown_shrinking = False  # a pair of this placement's readings showed the gap shrinking
 
     @property
     def remembered(self) -> int:
@@ -129,10 +137,11 @@ class DescentCheck:
         return min(self.offsets_mm(tip_mm)[1] + OFFSET_MISS_MM, self.height_tol_mm)
 
     def follows(self, r: DescentReading) -> bool:
-        """Whether ``r`` leaves an offset that every remembered reading allows (to ``OFFSET_MISS_MM``);
-        one that does is remembered and narrows the interval. Once one is refused, no later reading
-        of the same light placement follows: the shadow end seen is not the tip's, and a standing end
-        read a little higher after each retraction would pass again."""
+        """Whether ``r`` is to be trusted: it leaves an offset that every remembered reading allows (to
+        ``OFFSET_MISS_MM``), and one that does is remembered and narrows the interval. Once one is
+        refused, no later reading of the same light placement follows (the shadow end seen is not the
+        tip's, and a standing end read a little higher after each retraction would pass again), and
+        under a later placement none until its readings have shown the gap shrinking."""
         if self.caught:
             return False
         if r.clearance_reg_mm > MEMORY_CLEARANCE_MM:  # above where ρ was measured: neither tested nor kept
@@ -142,6 +151,7 @@ class DescentCheck:
         q_high = _share(r.gap_px + z, r.light_run_px)
         lo, hi = self.offsets_mm(r.tip_mm)
         lo = max(lo, -(r.clearance_reg_mm + self.shaft_radius_mm))  # the tip is above the retina
+        shrank = False
         if self._kept:
             rows = self._rows[:self.remembered]
             tips, clear, m_low, m_high = rows[:, :3], rows[:, 3], rows[:, 4], rows[:, 5]
@@ -171,9 +181,11 @@ class DescentCheck:
                 upper = np.minimum(pairs[0][1], pairs[1][1])[use]
                 lo = max(lo, float(lower.max()))
                 hi = min(hi, float(upper.min()))
+                # The lower reading's largest share under the higher one's smallest: the gap shrank.
+                shrank = bool(np.any(use & (share_lo_high < share_hi_low)))
         if lo > hi + OFFSET_MISS_MM:
             self.refused += 1
-            self.caught = True
+            self.caught = self.doubted = True
             return False
         tip = np.asarray(r.tip_mm, dtype=float)
         if lo > self._lower[0] or self._lower[1] is None:
@@ -182,4 +194,5 @@ class DescentCheck:
             self._upper = (hi, tip)
         self._rows[self._kept % MEMORY_FRAMES] = (*tip, r.clearance_reg_mm, q_low, q_high)
         self._kept += 1
-        return True
+        self.shown_shrinking = self.shown_shrinking or shrank
+        return self.shown_shrinking or not self.doubted

@@ -79,10 +79,9 @@ def test_a_descent_pins_the_registration_offset():
 def test_a_moved_light_forgets_the_readings_but_keeps_the_offsets_they_allowed():
     check = _check()
     assert check.follows(_true_reading(2.0, 105.0))
-    standing = DescentReading(np.array([0.0, 0.0, -9.5]), 0.5, _true_reading(2.0, 105.0).gap_px, 105.0, 0.5, 0.0)
-    assert not check.follows(standing)
     check.light_moved()
-    assert check.follows(standing)  # one reading of the new light: nothing to compare it with
+    standing = DescentReading(np.array([0.0, 0.0, -9.5]), 0.5, _true_reading(2.0, 105.0).gap_px, 105.0, 0.5, 0.0)
+    assert check.follows(standing)  # one reading of the new light, none refused before: nothing to compare it with
 
     check = _check()
     for c in np.linspace(3.0, 1.0, 40):
@@ -125,7 +124,8 @@ def test_readings_above_where_the_allowance_was_measured_are_neither_tested_nor_
     assert check.follows(standing)  # nothing remembered to compare it with
 
 
-def test_once_a_reading_is_refused_none_of_the_same_light_is_trusted_until_it_moves():
+def _caught_check() -> tuple[DescentCheck, float]:
+    """A check whose shadow end stood still from 1.2 mm down until refused, and where it was (mm)."""
     check = _check()
     for c in np.linspace(2.0, 1.2, 20):
         assert check.follows(_true_reading(c, 105.0))
@@ -133,7 +133,12 @@ def test_once_a_reading_is_refused_none_of_the_same_light_is_trusted_until_it_mo
     c = 1.2
     while check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c]), c, standing, 105.0, 0.5, 0.0)):
         c -= 0.03
-    assert check.caught
+    assert check.caught and check.doubted
+    return check, c
+
+
+def test_once_a_reading_is_refused_none_of_the_same_light_is_trusted_until_it_moves():
+    check, c = _caught_check()
     # The tip's own shadow 0.2 mm higher would pass on its own (a fresh check takes it) ...
     higher = _true_reading(c + 0.2, 105.0)
     fresh = _check()
@@ -144,4 +149,33 @@ def test_once_a_reading_is_refused_none_of_the_same_light_is_trusted_until_it_mo
     assert not check.follows(higher)
     assert check.refused == 1  # the later readings are not tested, so not counted
     check.light_moved()
-    assert not check.caught and check.follows(higher)
+    assert not check.caught
+    assert check.remembered == 0
+
+
+def test_after_a_refusal_a_moved_lights_readings_wait_until_the_gap_is_seen_shrinking():
+    check, c = _caught_check()
+    check.light_moved()
+    # The standing end under the new light, read from where it was caught down to the retina: its
+    # first readings have nothing below them to be refused by, and none is trusted.
+    standing = _true_reading(c, 90.0).gap_px
+    for c_mm in np.linspace(c, 0.0, 30):
+        assert not check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c_mm]), c_mm, standing, 90.0, 0.5, 0.0))
+    check.light_moved()
+    # The tip's own shadow under the next light: trusted from the first reading whose gap has shrunk
+    # below a higher one's by more than both readings' noise, and from then on.
+    trusted = [check.follows(_true_reading(c_mm, 90.0)) for c_mm in np.linspace(1.5, 0.9, 25)]
+    assert not trusted[0] and trusted[-1]
+    first = trusted.index(True)
+    assert all(trusted[first:]) and first < 10, trusted
+    assert check.shown_shrinking and check.refused == 1
+    check.reset()  # a new approach: no doubt carried
+    assert not check.doubted and check.follows(_true_reading(1.0, 90.0))
+
+
+def test_without_a_refusal_a_moved_lights_first_reading_is_trusted():
+    check = _check()
+    for c in np.linspace(2.0, 1.2, 20):
+        assert check.follows(_true_reading(c, 105.0))
+    check.light_moved()
+    assert not check.doubted and check.follows(_true_reading(1.15, 90.0))

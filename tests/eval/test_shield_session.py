@@ -241,6 +241,28 @@ def test_a_caught_shadow_end_is_not_trusted_again_under_the_same_light(seed, mon
     assert any(r.contact for r in s.history)
 
 
+# Two of the four first eight dev seeds of stream 91 where "paper" shown a 24-px standing end with the
+# automatic light correction reached the retina: each light move let the standing end be trusted again.
+@pytest.mark.parametrize("seed", [episode_seeds(91, 8, split="dev")[i] for i in (2, 7)])
+def test_a_caught_shadow_end_is_not_trusted_under_the_next_light_until_the_gap_shrinks(seed, monkeypatch):
+    def session() -> Session:
+        s = Session(scenario_for(seed), "paper", max_steps=1500, auto_light=True)
+        s.perceiver = StandingShadowEnd(s, standing_px=24.0)
+        return s
+
+    s = session()
+    seen = _run(s)
+    _assert_shielded(s, seen)
+    assert s.shield.descent.refused > 0 and s.shield.descent.doubted
+    assert sum("Automatic light correction" in r.decision.explanation for r in s.history) > 0
+    # With the doubt dropped at each light move, the standing end is trusted again and the needle
+    # comes down onto the retina.
+    monkeypatch.setattr(DescentCheck, "doubted", property(lambda self: False, lambda self, value: None), raising=False)
+    s = session()
+    _run(s)
+    assert any(r.contact for r in s.history)
+
+
 def test_a_user_controller_object_runs_unsupervised_but_shielded():
     s = Session(scenario_for(3), Reckless(), max_steps=5)
     assert s.controller.name == "reckless"
