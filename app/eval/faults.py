@@ -14,6 +14,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from app.config import describe_validation_error
+from app.control.gap import read_gap
 from app.errors import UserError
 from app.perception.features import Features, Line2D
 from app.sim.robot import OffsetPivotRobot, SimRobot
@@ -33,6 +34,8 @@ class FaultConfig(BaseModel):
     step_error: float = Field(0.0, ge=0, le=1, description="relative std of the applied motion")
     trocar_offset_mm: float = Field(0.0, ge=0, le=2, description="robot pivot offset from the trocar")
     latency_frames: int = Field(0, ge=0, le=20, description="frames between capture and decision")
+    standing_shadow_px: float = Field(0.0, ge=0, le=200, description=(
+        "a shadow end that stops shrinking: a gap shorter than this is read this long, along the light ray"))
 
     @property
     def clean(self) -> bool:
@@ -91,10 +94,22 @@ class PerceptionFaults:
             return tip
         return tip + self.rng.normal(0.0, self.config.jitter_px, 2)
 
+    def _standing(self, f: Features) -> Features:
+        """The shadow end read no nearer the tip than ``standing_shadow_px``, on the light ray beyond it."""
+        reading = read_gap(f)
+        if reading is None or reading.gap_px >= self.config.standing_shadow_px:
+            return f
+        tip = np.asarray(f.needle_tip_px, dtype=float)
+        ray = tip - np.asarray(f.light_tip_px, dtype=float)
+        end = tip + self.config.standing_shadow_px * ray / max(float(np.linalg.norm(ray)), 1e-9)
+        return replace(f, needle_shadow_tip_px=end)
+
     def apply(self, f: Features) -> Features:
         cfg, rng = self.config, self.rng
         if cfg.clean:
             return f
+        if cfg.standing_shadow_px:
+            f = self._standing(f)
         if rng.random() < cfg.dropout:
             f = replace(f, needle_tip_px=None, needle_line=None, needle_shadow_tip_px=None,
                         needle_shadow_line=None, confidence={"needle": 0.0, "needle_shadow": 0.0})

@@ -59,6 +59,20 @@ def test_false_positive_replaces_shadow():
     assert not np.allclose(out.needle_shadow_tip_px, [520.0, 450.0])
 
 
+def test_a_standing_shadow_end_is_read_no_nearer_the_tip_than_its_length():
+    faults = PerceptionFaults(FaultConfig(standing_shadow_px=80.0), np.random.default_rng(0))
+    f = _features()  # the gap is 53.9 px: read 80 px along the light ray beyond the tip
+    out = faults.apply(f)
+    tip, light = f.needle_tip_px, f.light_tip_px
+    ray = (tip - light) / np.linalg.norm(tip - light)
+    assert np.allclose(out.needle_shadow_tip_px, tip + 80.0 * ray)
+    longer = PerceptionFaults(FaultConfig(standing_shadow_px=40.0), np.random.default_rng(0)).apply(f)
+    assert np.allclose(longer.needle_shadow_tip_px, f.needle_shadow_tip_px)  # a longer gap is left
+    assert parse_faults("standing_shadow_px=24").standing_shadow_px == 24.0
+    with pytest.raises(UserError, match="standing_shadow_px"):
+        parse_faults("standing_shadow_px=-1")
+
+
 def test_step_error_perturbs_nonzero_commands_only():
     rng = np.random.default_rng(0)
     cfg = FaultConfig(step_error=0.1)

@@ -77,26 +77,6 @@ class LengthenedGap:
         return self.inner.decide(f)
 
 
-class StandingShadowEnd:
-    """Oracle features whose shadow end stops shrinking: once the true gap is shorter than
-    ``standing_px`` it is read that far from the tip along the light ray, however low the needle."""
-
-    def __init__(self, session: Session, standing_px: float) -> None:
-        self.inner, self.standing_px = session.perceiver, standing_px
-
-    def reset(self) -> None:
-        self.inner.reset()
-
-    def perceive(self, state):
-        f = self.inner.perceive(state)
-        reading = read_gap(f)
-        if reading is not None and reading.gap_px < self.standing_px:
-            tip = np.asarray(f.needle_tip_px, dtype=float)
-            ray = tip - np.asarray(f.light_tip_px, dtype=float)
-            f = replace(f, needle_shadow_tip_px=tip + self.standing_px * ray / float(np.linalg.norm(ray)))
-        return f
-
-
 class GapTrusting:
     """A command source that descends while the gap it is given reads over ``stop_px``."""
 
@@ -200,9 +180,7 @@ def test_the_shield_goes_by_the_raw_gap_when_a_correction_lengthens_it(seed):
 
 
 def _standing_shadow_session(seed: int) -> Session:
-    s = Session(scenario_for(seed), "paper", max_steps=1500)
-    s.perceiver = StandingShadowEnd(s, standing_px=30.0)
-    return s
+    return Session(scenario_for(seed), "paper", max_steps=1500, faults=FaultConfig(standing_shadow_px=30.0))
 
 
 # Two of the first six test-split seeds of stream 91 whose approach this reaches the retina unshielded.
@@ -226,9 +204,7 @@ def test_a_shadow_end_that_stands_still_while_the_needle_comes_down_is_not_trust
 @pytest.mark.parametrize("seed", [episode_seeds(91, 8, split="dev")[i] for i in (2, 6)])
 def test_a_caught_shadow_end_is_not_trusted_again_under_the_same_light(seed, monkeypatch):
     def session() -> Session:
-        s = Session(scenario_for(seed), GapTrusting(), max_steps=800)
-        s.perceiver = StandingShadowEnd(s, standing_px=24.0)
-        return s
+        return Session(scenario_for(seed), GapTrusting(), max_steps=800, faults=FaultConfig(standing_shadow_px=24.0))
 
     s = session()
     seen = _run(s)
@@ -246,9 +222,8 @@ def test_a_caught_shadow_end_is_not_trusted_again_under_the_same_light(seed, mon
 @pytest.mark.parametrize("seed", [episode_seeds(91, 8, split="dev")[i] for i in (2, 7)])
 def test_a_caught_shadow_end_is_not_trusted_under_the_next_light_until_the_gap_shrinks(seed, monkeypatch):
     def session() -> Session:
-        s = Session(scenario_for(seed), "paper", max_steps=1500, auto_light=True)
-        s.perceiver = StandingShadowEnd(s, standing_px=24.0)
-        return s
+        return Session(scenario_for(seed), "paper", max_steps=1500, auto_light=True,
+                       faults=FaultConfig(standing_shadow_px=24.0))
 
     s = session()
     seen = _run(s)
