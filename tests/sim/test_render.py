@@ -258,3 +258,17 @@ def test_needle_shadow_mask_matches_exact_ray_test():
         assert np.mean(exact == sure_in[v, u]) > 0.998
         checked += 1
     assert checked >= 3
+
+
+def test_a_layer_box_with_no_rows_fills_nothing():
+    # A shaft whose box meets the image along its top edge only (dev 1802903520 with yolo, after a
+    # light move): the box is 217 px wide and 0 rows high.
+    from app.sim.render.instruments import fill
+
+    poly = np.array([[198.3, -47.6], [214.9, -25.5], [230.0, -30.0]])
+    empty = np.zeros((0, 217), np.uint8)
+    fill(empty, poly, 1)
+    fill(empty, poly, 1, convex=False)
+    img = np.zeros((40, 40), np.uint8)
+    fill(img, np.array([[5.0, 5.0], [30.0, 5.0], [30.0, 30.0]]), 1)
+    assert img.sum() > 0

@@ -46,6 +46,10 @@ def tone_map(rgb: np.ndarray) -> np.ndarray:
 
 
 def fill(img: np.ndarray, poly_px: np.ndarray, colour, convex: bool = True) -> None:
+    """Fill the polygon (px) into ``img``; nothing where ``img`` has no pixels (a layer's box that
+    meets the image along an edge only: OpenCV 5 refuses a zero-row image)."""
+    if img.size == 0:
+        return
     pts = to_fixed(poly_px)
     if convex:
         cv2.fillConvexPoly(img, pts, colour, cv2.LINE_8, SHIFT)
