@@ -25,6 +25,9 @@ DEFAULT_LEVELS: dict[str, tuple[float, ...]] = {
     "trocar_offset_mm": (0.25, 0.5, 1.0),
     "latency_frames": (1, 2, 4),
 }
+# Faults that probe one safety rule rather than a way the system wears (the standing shadow end the
+# retina shield's descent test is built against): run with ``--faults``, not in the standard sweep.
+PROBES: frozenset[str] = frozenset({"standing_shadow_px"})
 
 
 def default_levels() -> list[FaultConfig]:

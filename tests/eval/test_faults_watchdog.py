@@ -12,6 +12,7 @@ from app.eval.bench import episode_seeds, episode_tasks
 from app.eval.cluster import Cluster
 from app.eval.episode import scenario_for
 from app.eval.fault_sweep import (
+    PROBES,
     default_levels,
     handoff_quality,
     parse_levels,
@@ -149,7 +150,8 @@ def test_sweep_rows_and_table():
         assert r["min_clearance_mm"] > 0 and r["contacts"] == 0
     assert sweep_table(rows).count("\n") == 4
     kinds = {next(iter(k for k, v in lv.model_dump().items() if v), "none") for lv in default_levels()}
-    assert kinds == {"none", *FaultConfig.model_fields}
+    assert kinds == {"none", *FaultConfig.model_fields} - PROBES  # every fault but the shield's probes
+    assert set(FaultConfig.model_fields) >= PROBES
 
 
 def test_handoff_quality_reads_only_landed_episodes_of_each_kind():
