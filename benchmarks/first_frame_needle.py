@@ -11,18 +11,12 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
+from app.eval.feat_eval import mask_iou
 from app.perception.segmentation import make_segmenter
 from app.sim import reset
 from app.sim.render import Renderer
-
-
-def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
-    union = int(np.count_nonzero(a | b))
-    return int(np.count_nonzero(a & b)) / union if union else 0.0
 
 
 def main(argv: list[str] | None = None) -> int:

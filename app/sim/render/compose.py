@@ -41,9 +41,7 @@ MAX_SOFTNESS_PX = 30.0
 def raster(polys: list[np.ndarray], box: Box, convex: bool = False, dtype=np.uint8) -> np.ndarray:
     """Polygons (px) filled with 1 into a buffer covering ``box``."""
     buf = np.zeros((box.height, box.width), dtype)
-    if box.empty:
-        return buf
-    for p in polys:
+    for p in polys:  # ins.fill leaves an empty box's buffer alone
         ins.fill(buf, p - [box.x0, box.y0], 1, convex=convex)
     return buf
 
