@@ -181,8 +181,10 @@ class DescentCheck:
                 upper = np.minimum(pairs[0][1], pairs[1][1])[use]
                 lo = max(lo, float(lower.max()))
                 hi = min(hi, float(upper.min()))
-                # The lower reading's largest share under the higher one's smallest: the gap shrank.
-                shrank = bool(np.any(use & (share_lo_high < share_hi_low)))
+                # The lower reading's largest share under the higher one's smallest: the gap shrank
+                # (asked only while in doubt: a refusal ends the placement, so it is never asked before).
+                if self.doubted and not self.shown_shrinking:
+                    shrank = bool(np.any(use & (share_lo_high < share_hi_low)))
         if lo > hi + OFFSET_MISS_MM:
             self.refused += 1
             self.caught = self.doubted = True
