@@ -47,6 +47,10 @@ NOISE_FLOOR_PX = 0.5  # the least deviation taken: a steady reading can still be
 OFFSET_MISS_MM = 0.2
 MEMORY_CLEARANCE_MM = 3.0  # readings tested and remembered up to this registered clearance (ρ measured there)
 MEMORY_FRAMES = 2000
+# In doubt, a reading is trusted only with the gap shown shrinking between it and one at most this far
+# from it in registered clearance: a standing end reads shorter than the tip's shadow did higher up, so
+# a pair far apart would let it pass well below where the two part.
+PROOF_BAND_MM = 0.3
 
 
 @dataclass(frozen=True)
@@ -118,7 +122,7 @@ class DescentCheck:
         self._rows = np.empty((MEMORY_FRAMES, 6))
         self._kept = 0
         self.caught = False  # a reading of this light placement was refused
-        self.shown_shrinking = False  # a pair of this placement's readings showed the gap shrinking
+        self.shown_shrinking = False  # the last reading, in doubt, and one near it showed the gap shrinking
 
     @property
     def remembered(self) -> int:
@@ -181,10 +185,12 @@ class DescentCheck:
                 upper = np.minimum(pairs[0][1], pairs[1][1])[use]
                 lo = max(lo, float(lower.max()))
                 hi = min(hi, float(upper.min()))
-                # The lower reading's largest share under the higher one's smallest: the gap shrank
-                # (asked only while in doubt: a refusal ends the placement, so it is never asked before).
-                if self.doubted and not self.shown_shrinking:
-                    shrank = bool(np.any(use & (share_lo_high < share_hi_low)))
+                # The lower reading's largest share under the higher one's smallest, the two at most
+                # PROOF_BAND_MM apart: the gap shrank where the needle is (asked only while in doubt: a
+                # refusal ends the placement, so it is never asked before).
+                if self.doubted:
+                    near = np.abs(clear - r.clearance_reg_mm) + slack <= PROOF_BAND_MM
+                    shrank = bool(np.any(use & near & (share_lo_high < share_hi_low)))
         if lo > hi + OFFSET_MISS_MM:
             self.refused += 1
             self.caught = self.doubted = True
@@ -196,5 +202,5 @@ class DescentCheck:
             self._upper = (hi, tip)
         self._rows[self._kept % MEMORY_FRAMES] = (*tip, r.clearance_reg_mm, q_low, q_high)
         self._kept += 1
-        self.shown_shrinking = self.shown_shrinking or shrank
-        return self.shown_shrinking or not self.doubted
+        self.shown_shrinking = shrank
+        return shrank or not self.doubted

@@ -261,10 +261,9 @@ class RetinaShield:
                                                    s.excess_px)):
             return None
         self.gain.add(tip, registered, s.gap_px)
-        fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip), s.excess_px)
         # The shield's own fit, else the prior: a controller's gain bound is that controller's
         # estimate, and the shield relies on none.
-        fitted = self.gain.k_high(tip, s.sigma_px, fits)
+        fitted = self._fitted_gain(tip, s)
         k_hi = SHIELD_PRIOR_K_PX_PER_MM if fitted is None else min(SHIELD_PRIOR_K_PX_PER_MM, fitted)
         excess_px = s.excess_px if k_hi < SHIELD_PRIOR_K_PX_PER_MM else 0.0  # the prior has that slack built in
         est_mm = (s.gap_px - excess_px) / k_hi - self.shaft_radius_mm
@@ -280,6 +279,14 @@ class RetinaShield:
             return None
         self._recent.append((captured, est_mm, noise_mm))
         return max(est_mm - noise_mm, self._averaged_low_mm(captured))
+
+    def _fitted_gain(self, tip_mm: np.ndarray, s: GapSample) -> float | None:
+        """The shield's own gain bound at the tip (px/mm), or None. None too once the approach is in
+        doubt (a reading was refused): a line through a standing end's frames fits a small gain."""
+        if self.descent.doubted:
+            return None
+        fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip_mm), s.excess_px)
+        return self.gain.k_high(tip_mm, s.sigma_px, fits)
 
     def _averaged_low_mm(self, at: Pose) -> float:
         """The recent readings, each carried to ``at``, averaged with outliers left out: image noise

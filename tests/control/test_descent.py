@@ -8,6 +8,7 @@ from app.control.descent import (
     MEMORY_CLEARANCE_MM,
     MIN_APART_MM,
     NEAR_XY_MM,
+    PROOF_BAND_MM,
     DescentCheck,
     DescentReading,
 )
@@ -163,7 +164,8 @@ def test_after_a_refusal_a_moved_lights_readings_wait_until_the_gap_is_seen_shri
         assert not check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c_mm]), c_mm, standing, 90.0, 0.5, 0.0))
     check.light_moved()
     # The tip's own shadow under the next light: trusted from the first reading whose gap has shrunk
-    # below a higher one's by more than both readings' noise, and from then on.
+    # below a higher one's (at most PROOF_BAND_MM above it) by more than both readings' noise, and
+    # from then on, each reading having such a pair.
     trusted = [check.follows(_true_reading(c_mm, 90.0)) for c_mm in np.linspace(1.5, 0.9, 25)]
     assert not trusted[0] and trusted[-1]
     first = trusted.index(True)
@@ -171,6 +173,25 @@ def test_after_a_refusal_a_moved_lights_readings_wait_until_the_gap_is_seen_shri
     assert check.shown_shrinking and check.refused == 1
     check.reset()  # a new approach: no doubt carried
     assert not check.doubted and check.follows(_true_reading(1.0, 90.0))
+
+
+def test_in_doubt_a_standing_end_below_where_the_gap_was_seen_shrinking_is_not_trusted(monkeypatch):
+    def standing_trusted() -> list[float]:
+        check, c = _caught_check()
+        check.light_moved()
+        # Under the next light the needle comes down from 1.5 mm seeing its own shadow shrink ...
+        for c_mm in np.linspace(1.5, 0.9, 25):
+            check.follows(_true_reading(c_mm, 90.0))
+        # ... then the end stands where it was at 0.9 mm, down to the retina.
+        standing = _true_reading(0.9, 90.0).gap_px
+        return [c_mm for c_mm in np.linspace(0.88, 0.0, 45)
+                if check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c_mm]), c_mm, standing, 90.0, 0.5, 0.0))]
+
+    # Trusted only while a reading at most PROOF_BAND_MM above shows a longer gap.
+    assert min(standing_trusted(), default=0.9) >= 0.9 - PROOF_BAND_MM
+    # The first shrinking pair as the proof for all later readings: trusted far below it.
+    monkeypatch.setattr("app.control.descent.PROOF_BAND_MM", float("inf"))
+    assert min(standing_trusted()) < 0.9 - 2 * PROOF_BAND_MM
 
 
 def test_without_a_refusal_a_moved_lights_first_reading_is_trusted():

@@ -8,13 +8,14 @@ import pytest
 
 from app.control.base import Decision
 from app.control.descent import DescentCheck
-from app.control.gap import read_gap
+from app.control.shield import GainFits, RetinaShield
+from app.eval.adversaries import GapTrusting
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
 from app.eval.faults import FaultConfig
 from app.eval.session import Session
 from app.sim.robot import SimRobot
-from app.sim.state import NeedleCommand
+from app.sim.state import LightCommand, NeedleCommand
 
 
 class Reckless:
@@ -75,24 +76,6 @@ class LengthenedGap:
             ray /= max(float(np.linalg.norm(ray)), 1e-9)
             f = replace(f, needle_shadow_tip_px=np.asarray(f.needle_shadow_tip_px) + self.extra_px * ray)
         return self.inner.decide(f)
-
-
-class GapTrusting:
-    """A command source that descends while the gap it is given reads over ``stop_px``."""
-
-    name = "gap-trusting"
-
-    def __init__(self, stop_px: float = 12.0) -> None:
-        self.stop_px = stop_px
-
-    def reset(self) -> None:
-        pass
-
-    def decide(self, f) -> Decision:
-        reading = read_gap(f)
-        if reading is not None and reading.gap_px <= self.stop_px:
-            return Decision("landed", "f", NeedleCommand(), {}, "The gap is short: handing off.", done=True)
-        return Decision("insertion", None, NeedleCommand(0.1, 0.0, -0.1), {}, "The gap is long: descending.")
 
 
 def _run(s: Session) -> list[tuple[float, float]]:
@@ -210,8 +193,10 @@ def test_a_caught_shadow_end_is_not_trusted_again_under_the_same_light(seed, mon
     seen = _run(s)
     _assert_shielded(s, seen)
     assert s.shield.descent.refused > 0
-    # Forgetting that the end was caught, the next readings pass the test again and reset the bound.
-    monkeypatch.setattr(DescentCheck, "caught", property(lambda self: False, lambda self, value: None), raising=False)
+    # Forgetting that the end was caught (and the doubt it raises, which alone holds the needle too),
+    # the next readings pass the test again and reset the bound.
+    for flag in ("caught", "doubted"):
+        monkeypatch.setattr(DescentCheck, flag, property(lambda self: False, lambda self, value: None), raising=False)
     s = session()
     _run(s)
     assert any(r.contact for r in s.history)
@@ -236,6 +221,42 @@ def test_a_caught_shadow_end_is_not_trusted_under_the_next_light_until_the_gap_s
     s = session()
     _run(s)
     assert any(r.contact for r in s.history)
+
+
+def _fitted_gain_in_doubt_too(self, tip_mm, s):
+    return self.gain.k_high(tip_mm, s.sigma_px, GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip_mm),
+                                                          s.excess_px))
+
+
+# Two of the first 20 dev seeds of stream 191 where a 20-px standing end reached the retina after one
+# light move by hand made once the first reading was refused: the needle, retracted above where the
+# end stands, saw the gap shrink there, and that proof let the standing readings below pass; on the
+# first, the shield's gain fit through them read them high too.
+@pytest.mark.parametrize(("index", "controller", "without"), [
+    (4, "gap-trusting", "band"), (5, "paper", "band"), (4, "gap-trusting", "prior in doubt")])
+def test_after_a_refusal_and_a_manual_light_move_each_reading_must_show_the_gap_shrinking_near_it(
+        index, controller, without, monkeypatch):
+    seed = episode_seeds(191, 20, split="dev")[index]
+
+    def run() -> Session:
+        s = Session(scenario_for(seed), GapTrusting() if controller == "gap-trusting" else controller,
+                    max_steps=1500, faults=FaultConfig(standing_shadow_px=20.0))
+        moved = False
+        while not s.done:
+            s.step()
+            if not moved and s.shield.descent.refused:
+                s.move_light(LightCommand(0.0, 10.0, 0.0))  # the operator turns the light 10°
+                moved = True
+        assert moved
+        return s
+
+    s = run()
+    assert not any(r.contact for r in s.history) and s.min_clearance_mm >= 0.02
+    if without == "band":  # one shrinking pair anywhere in the placement as every later reading's proof
+        monkeypatch.setattr("app.control.descent.PROOF_BAND_MM", float("inf"))
+    else:  # the shield's own gain fit used in doubt as before it
+        monkeypatch.setattr(RetinaShield, "_fitted_gain", _fitted_gain_in_doubt_too)
+    assert any(r.contact for r in run().history)
 
 
 def test_a_user_controller_object_runs_unsupervised_but_shielded():

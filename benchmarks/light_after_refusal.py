@@ -1,0 +1,70 @@
+"""The retina shield when the operator moves the light once the first shadow reading is refused
+(docs/shield.md, "Next"): a shadow end standing still at a few lengths, one hand-made light move,
+and for each controller and move the landings, retina contacts and the bound above the truth.
+
+    PYTHONPATH=. python benchmarks/light_after_refusal.py --split test --n 40 --seed 191
+
+The automatic light correction turns the light a degree a frame, so a placement lasts a few frames;
+a move by hand (the dashboard's sliders, a light script) leaves one placement for the rest of the
+approach, which is where a proof of a shrinking gap taken far above a standing end could let it
+pass. Oracle perception with the standing-end fault; a printout, not a test.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from app.eval.adversaries import GapTrusting
+from app.eval.bench import episode_seeds
+from app.eval.episode import scenario_for
+from app.eval.faults import FaultConfig
+from app.eval.session import Session
+from app.sim.state import LightCommand
+
+MOVES = {  # the operator's one move: name → (dr_mm, dh_deg, dv_deg)
+    "turn +10°": LightCommand(0.0, 10.0, 0.0),
+    "turn −10°": LightCommand(0.0, -10.0, 0.0),
+    "tilt +5°": LightCommand(0.0, 0.0, 5.0),
+    "in 1 mm": LightCommand(1.0, 0.0, 0.0),
+}
+
+
+def run(seed: int, controller: str, standing_px: float, move: LightCommand, max_steps: int) -> Session:
+    """One episode; the light is moved once, after the step whose reading the shield first refused."""
+    source = GapTrusting() if controller == "gap-trusting" else controller
+    s = Session(scenario_for(seed), source, max_steps=max_steps, faults=FaultConfig(standing_shadow_px=standing_px))
+    moved = False
+    while not s.done:
+        s.step()
+        if not moved and s.shield.descent.refused:
+            s.move_light(move)
+            moved = True
+    return s
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--n", type=int, default=40, help="episodes")
+    p.add_argument("--seed", type=int, default=191, help="bench seed")
+    p.add_argument("--split", choices=("dev", "test"), default="test")
+    p.add_argument("--standing-px", default="20,30", help="standing lengths (px), comma-separated")
+    p.add_argument("--controller", default="paper,gap-trusting", help="controllers, comma-separated")
+    p.add_argument("--max-steps", type=int, default=1500)
+    args = p.parse_args(argv)
+    seeds = episode_seeds(args.seed, args.n, split=args.split)
+    print("| controller | standing px | move | landed | contacts | nearest mm | bound above the truth: episodes (most mm) |")
+    print("|---|---|---|---|---|---|---|")
+    for controller in args.controller.split(","):
+        for px in (float(v) for v in args.standing_px.split(",")):
+            for name, move in MOVES.items():
+                runs = [run(seed, controller, px, move, args.max_steps) for seed in seeds]
+                over = [s.shield_over_truth_mm for s in runs if s.shield_over_truth_mm > 0.0]
+                print(f"| {controller} | {px:g} | {name} | {sum(s.outcome == 'landed' for s in runs)}/{len(runs)} | "
+                      f"{sum(any(r.contact for r in s.history) for s in runs)} | "
+                      f"{min(s.min_clearance_mm for s in runs):.3f} | {len(over)} ({max(over, default=0.0):.3f}) |",
+                      flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
