@@ -112,6 +112,7 @@ class DescentCheck:
         self._lower: tuple[float, np.ndarray | None] = (-self.height_tol_mm, None)
         self._upper: tuple[float, np.ndarray | None] = (self.height_tol_mm, None)
         self.doubted = False  # a reading of this approach was refused: later lights must show a shrinking gap
+        self._kept_any = False  # a reading of this approach was remembered
         self.light_moved()
 
     def light_moved(self) -> None:
@@ -122,7 +123,14 @@ class DescentCheck:
         self._rows = np.empty((MEMORY_FRAMES, 6))
         self._kept = 0
         self.caught = False  # a reading of this light placement was refused
+        self.moved = self._kept_any  # a light placement after the approach's first: its readings need proof
         self.shown_shrinking = False  # the last reading, in doubt, and one near it showed the gap shrinking
+
+    @property
+    def proof_needed(self) -> bool:
+        """Whether each reading must show the gap shrinking near it to be trusted: in doubt, and under
+        any light placement after the approach's first (its readings start with none below them)."""
+        return self.doubted or self.moved
 
     @property
     def remembered(self) -> int:
@@ -188,7 +196,7 @@ class DescentCheck:
                 # The lower reading's largest share under the higher one's smallest, the two at most
                 # PROOF_BAND_MM apart: the gap shrank where the needle is (asked only while in doubt: a
                 # refusal ends the placement, so it is never asked before).
-                if self.doubted:
+                if self.proof_needed:
                     near = np.abs(clear - r.clearance_reg_mm) + slack <= PROOF_BAND_MM
                     shrank = bool(np.any(use & near & (share_lo_high < share_hi_low)))
         if lo > hi + OFFSET_MISS_MM:
@@ -203,4 +211,5 @@ class DescentCheck:
         self._rows[self._kept % MEMORY_FRAMES] = (*tip, r.clearance_reg_mm, q_low, q_high)
         self._kept += 1
         self.shown_shrinking = shrank
-        return shrank or not self.doubted
+        self._kept_any = True
+        return shrank or not self.proof_needed

@@ -283,7 +283,7 @@ class RetinaShield:
     def _fitted_gain(self, tip_mm: np.ndarray, s: GapSample) -> float | None:
         """The shield's own gain bound at the tip (px/mm), or None. None too once the approach is in
         doubt (a reading was refused): a line through a standing end's frames fits a small gain."""
-        if self.descent.doubted:
+        if self.descent.proof_needed:
             return None
         fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip_mm), s.excess_px)
         return self.gain.k_high(tip_mm, s.sigma_px, fits)

@@ -82,7 +82,9 @@ def test_a_moved_light_forgets_the_readings_but_keeps_the_offsets_they_allowed()
     assert check.follows(_true_reading(2.0, 105.0))
     check.light_moved()
     standing = DescentReading(np.array([0.0, 0.0, -9.5]), 0.5, _true_reading(2.0, 105.0).gap_px, 105.0, 0.5, 0.0)
-    assert check.follows(standing)  # one reading of the new light, none refused before: nothing to compare it with
+    # One reading of the new light: nothing to compare it with, so not refused; remembered, and not
+    # trusted until a reading near it shows the gap shrinking.
+    assert not check.follows(standing) and check.refused == 0 and check.remembered == 1
 
     check = _check()
     for c in np.linspace(3.0, 1.0, 40):
@@ -95,7 +97,8 @@ def test_a_moved_light_forgets_the_readings_but_keeps_the_offsets_they_allowed()
     gap = _true_reading(1.0, 90.0, light_height_mm=12.0).gap_px
     refused_at = None
     for c in np.linspace(1.0, 0.0, 41):
-        if not check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c]), c, gap, 90.0, 0.5, 0.0)):
+        check.follows(DescentReading(np.array([0.0, 0.0, -10.0 + c]), c, gap, 90.0, 0.5, 0.0))
+        if check.refused:
             refused_at = c
             break
     assert refused_at is not None and refused_at > 0.2, refused_at
@@ -194,9 +197,14 @@ def test_in_doubt_a_standing_end_below_where_the_gap_was_seen_shrinking_is_not_t
     assert min(standing_trusted()) < 0.9 - 2 * PROOF_BAND_MM
 
 
-def test_without_a_refusal_a_moved_lights_first_reading_is_trusted():
+def test_without_a_refusal_a_moved_lights_readings_are_trusted_once_the_gap_shrinks_near_them():
     check = _check()
     for c in np.linspace(2.0, 1.2, 20):
         assert check.follows(_true_reading(c, 105.0))
     check.light_moved()
-    assert not check.doubted and check.follows(_true_reading(1.15, 90.0))
+    # The new light's first readings have none below them to be refused by: they wait for a pair.
+    trusted = [check.follows(_true_reading(c_mm, 90.0)) for c_mm in np.linspace(1.15, 0.6, 23)]
+    assert not trusted[0] and all(trusted[trusted.index(True):]) and trusted.index(True) < 10, trusted
+    assert not check.doubted and check.refused == 0
+    check.reset()  # a new approach's first light: trusted from its first reading
+    assert check.follows(_true_reading(1.0, 90.0))

@@ -215,9 +215,9 @@ def test_a_caught_shadow_end_is_not_trusted_under_the_next_light_until_the_gap_s
     _assert_shielded(s, seen)
     assert s.shield.descent.refused > 0 and s.shield.descent.doubted
     assert sum("Automatic light correction" in r.decision.explanation for r in s.history) > 0
-    # With the doubt dropped at each light move, the standing end is trusted again and the needle
-    # comes down onto the retina.
-    monkeypatch.setattr(DescentCheck, "doubted", property(lambda self: False, lambda self, value: None), raising=False)
+    # With no proof asked after a refusal or a light move, the standing end is trusted again under
+    # the next light and the needle comes down onto the retina.
+    monkeypatch.setattr(DescentCheck, "proof_needed", property(lambda self: False))
     s = session()
     _run(s)
     assert any(r.contact for r in s.history)
@@ -257,6 +257,34 @@ def test_after_a_refusal_and_a_manual_light_move_each_reading_must_show_the_gap_
     else:  # the shield's own gain fit used in doubt as before it
         monkeypatch.setattr(RetinaShield, "_fitted_gain", _fitted_gain_in_doubt_too)
     assert any(r.contact for r in run().history)
+
+
+# Dev seeds of stream 191 where a standing end reached the retina after the light was turned 10° by
+# hand once the needle came within 0.6 mm, nothing refused before: the new light's first readings had
+# none below them to be refused by, and the offsets the standing readings had walked up let them pass.
+@pytest.mark.parametrize(("index", "controller", "standing_px"), [(7, "paper", 30.0), (4, "gap-trusting", 20.0)])
+def test_a_light_moved_mid_approach_has_its_readings_trusted_only_once_the_gap_shrinks_near_them(
+        index, controller, standing_px, monkeypatch):
+    seed = episode_seeds(191, 20, split="dev")[index]
+
+    def run() -> Session:
+        s = Session(scenario_for(seed), GapTrusting() if controller == "gap-trusting" else controller,
+                    max_steps=1500, faults=FaultConfig(standing_shadow_px=standing_px))
+        moved = False
+        while not s.done:
+            rec = s.step()
+            if not moved and rec.clearance_mm < 0.6:
+                s.move_light(LightCommand(0.0, 10.0, 0.0))
+                moved = True
+        assert moved
+        return s
+
+    s = run()
+    assert not any(r.contact for r in s.history) and s.min_clearance_mm >= 0.02
+    # A moved light's readings trusted as its first light's are (tested against the pairs only):
+    monkeypatch.setattr(DescentCheck, "moved", property(lambda self: False, lambda self, value: None), raising=False)
+    s = run()
+    assert any(r.contact for r in s.history) and s.shield.descent.refused == 0
 
 
 def test_a_user_controller_object_runs_unsupervised_but_shielded():

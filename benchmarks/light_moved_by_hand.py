@@ -1,13 +1,15 @@
-"""The retina shield when the operator moves the light once the first shadow reading is refused
-(docs/shield.md, "Next"): a shadow end standing still at a few lengths, one hand-made light move,
-and for each controller and move the landings, retina contacts and the bound above the truth.
+"""The retina shield when the operator moves the light once during an approach (docs/shield.md,
+"Next"): a shadow end standing still at a few lengths, one hand-made light move, and for each
+controller and move the landings, retina contacts and the bound above the truth.
 
-    PYTHONPATH=. python benchmarks/light_after_refusal.py --split test --n 40 --seed 191
+    PYTHONPATH=. python benchmarks/light_moved_by_hand.py --split test --n 40 --seed 191 [--when 0.6]
 
-The automatic light correction turns the light a degree a frame, so a placement lasts a few frames;
-a move by hand (the dashboard's sliders, a light script) leaves one placement for the rest of the
-approach, which is where a proof of a shrinking gap taken far above a standing end could let it
-pass. Oracle perception with the standing-end fault; a printout, not a test.
+The move is made after the step whose reading the shield first refused (``--when refusal``), or
+once the needle first comes within ``--when MM`` of the retina (the simulator's truth picks the
+moment). The automatic light correction turns the light a degree a frame, so a placement lasts a
+few frames; a move by hand (the dashboard's sliders, a light script) leaves one placement for the
+rest of the approach, whose first readings have none below them to be refused by. Oracle
+perception with the standing-end fault; a printout, not a test.
 """
 
 from __future__ import annotations
@@ -29,17 +31,33 @@ MOVES = {  # the operator's one move: name → (dr_mm, dh_deg, dv_deg)
 }
 
 
-def run(seed: int, controller: str, standing_px: float, move: LightCommand, max_steps: int) -> Session:
-    """One episode; the light is moved once, after the step whose reading the shield first refused."""
+def run(seed: int, controller: str, standing_px: float, move: LightCommand, max_steps: int,
+        within_mm: float | None) -> Session:
+    """One episode; the light is moved once: after the step whose reading the shield first refused
+    (``within_mm`` None), or after the first step that leaves the needle within ``within_mm`` of the
+    retina."""
     source = GapTrusting() if controller == "gap-trusting" else controller
     s = Session(scenario_for(seed), source, max_steps=max_steps, faults=FaultConfig(standing_shadow_px=standing_px))
     moved = False
     while not s.done:
-        s.step()
-        if not moved and s.shield.descent.refused:
+        rec = s.step()
+        due = s.shield.descent.refused > 0 if within_mm is None else rec.clearance_mm < within_mm
+        if not moved and due:
             s.move_light(move)
             moved = True
     return s
+
+
+def _within_mm(text: str) -> float | None:
+    if text == "refusal":
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not value > 0.0:
+        raise argparse.ArgumentTypeError(f"{text!r}: give 'refusal' or a clearance in mm above 0")
+    return value
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -50,6 +68,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--standing-px", default="20,30", help="standing lengths (px), comma-separated")
     p.add_argument("--controller", default="paper,gap-trusting", help="controllers, comma-separated")
     p.add_argument("--max-steps", type=int, default=1500)
+    p.add_argument("--when", type=_within_mm, default=None, metavar="refusal|MM",
+                   help="move after the first refused reading (default), or once the needle is within MM of the retina")
     args = p.parse_args(argv)
     seeds = episode_seeds(args.seed, args.n, split=args.split)
     print("| controller | standing px | move | landed | contacts | nearest mm | bound above the truth: episodes (most mm) |")
@@ -57,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     for controller in args.controller.split(","):
         for px in (float(v) for v in args.standing_px.split(",")):
             for name, move in MOVES.items():
-                runs = [run(seed, controller, px, move, args.max_steps) for seed in seeds]
+                runs = [run(seed, controller, px, move, args.max_steps, args.when) for seed in seeds]
                 over = [s.shield_over_truth_mm for s in runs if s.shield_over_truth_mm > 0.0]
                 print(f"| {controller} | {px:g} | {name} | {sum(s.outcome == 'landed' for s in runs)}/{len(runs)} | "
                       f"{sum(any(r.contact for r in s.history) for s in runs)} | "
