@@ -22,11 +22,13 @@ offset the lower the needle goes, while the earlier descent, where the gap did s
 offset near its true value. A moved light casts other shadows, so the readings are forgotten then;
 the offsets, the eye's, are kept.
 
-A standing end the perception keeps reading stands under the next light too, and its first
-readings there have no lower ones to be tested against. So once a reading was refused in an
-approach (:attr:`DescentCheck.doubted`), a later light placement's readings are tested and
-remembered but not trusted until a pair of them has shown the gap shrinking with the descent by
-more than both readings' noise, which no standing end does.
+A light placement after the approach's first has no readings below its own to test them against,
+and the offsets may have been walked up by standing readings not yet refused; a standing end the
+perception keeps reading stands under the next light too. So under any later placement
+(:attr:`DescentCheck.moved`), and for the rest of an approach in which a reading was refused
+(:attr:`DescentCheck.doubted`), readings are tested and remembered, but each is trusted only if it
+and another of them at most ``PROOF_BAND_MM`` away show the gap shrinking with the descent by more
+than both readings' noise, which no standing end does (:attr:`DescentCheck.proof_needed`).
 """
 
 from __future__ import annotations
