@@ -16,11 +16,8 @@ from __future__ import annotations
 
 import argparse
 
-from app.eval.adversaries import GapTrusting
+from app.eval.adversaries import run_with_one_light_move
 from app.eval.bench import episode_seeds
-from app.eval.episode import scenario_for
-from app.eval.faults import FaultConfig
-from app.eval.session import Session
 from app.sim.state import LightCommand
 
 MOVES = {  # the operator's one move: name → (dr_mm, dh_deg, dv_deg)
@@ -29,23 +26,6 @@ MOVES = {  # the operator's one move: name → (dr_mm, dh_deg, dv_deg)
     "tilt +5°": LightCommand(0.0, 0.0, 5.0),
     "in 1 mm": LightCommand(1.0, 0.0, 0.0),
 }
-
-
-def run(seed: int, controller: str, standing_px: float, move: LightCommand, max_steps: int,
-        within_mm: float | None) -> Session:
-    """One episode; the light is moved once: after the step whose reading the shield first refused
-    (``within_mm`` None), or after the first step that leaves the needle within ``within_mm`` of the
-    retina."""
-    source = GapTrusting() if controller == "gap-trusting" else controller
-    s = Session(scenario_for(seed), source, max_steps=max_steps, faults=FaultConfig(standing_shadow_px=standing_px))
-    moved = False
-    while not s.done:
-        rec = s.step()
-        due = s.shield.descent.refused > 0 if within_mm is None else rec.clearance_mm < within_mm
-        if not moved and due:
-            s.move_light(move)
-            moved = True
-    return s
 
 
 def _within_mm(text: str) -> float | None:
@@ -77,7 +57,7 @@ def main(argv: list[str] | None = None) -> int:
     for controller in args.controller.split(","):
         for px in (float(v) for v in args.standing_px.split(",")):
             for name, move in MOVES.items():
-                runs = [run(seed, controller, px, move, args.max_steps, args.when) for seed in seeds]
+                runs = [run_with_one_light_move(seed, controller, px, move, args.when, args.max_steps)[0] for seed in seeds]
                 over = [s.shield_over_truth_mm for s in runs if s.shield_over_truth_mm > 0.0]
                 print(f"| {controller} | {px:g} | {name} | {sum(s.outcome == 'landed' for s in runs)}/{len(runs)} | "
                       f"{sum(any(r.contact for r in s.history) for s in runs)} | "

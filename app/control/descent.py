@@ -49,9 +49,9 @@ NOISE_FLOOR_PX = 0.5  # the least deviation taken: a steady reading can still be
 OFFSET_MISS_MM = 0.2
 MEMORY_CLEARANCE_MM = 3.0  # readings tested and remembered up to this registered clearance (ρ measured there)
 MEMORY_FRAMES = 2000
-# In doubt, a reading is trusted only with the gap shown shrinking between it and one at most this far
-# from it in registered clearance: a standing end reads shorter than the tip's shadow did higher up, so
-# a pair far apart would let it pass well below where the two part.
+# Where proof is needed, a reading is trusted only with the gap shown shrinking between it and one at
+# most this far from it in registered clearance: a standing end reads shorter than the tip's shadow did
+# higher up, so a pair far apart would let it pass well below where the two part.
 PROOF_BAND_MM = 0.3
 
 
@@ -113,7 +113,7 @@ class DescentCheck:
         """A new approach: forget the readings and the offsets they allowed."""
         self._lower: tuple[float, np.ndarray | None] = (-self.height_tol_mm, None)
         self._upper: tuple[float, np.ndarray | None] = (self.height_tol_mm, None)
-        self.doubted = False  # a reading of this approach was refused: later lights must show a shrinking gap
+        self.doubted = False  # a reading of this approach was refused: each later one needs proof
         self._kept_any = False  # a reading of this approach was remembered
         self.light_moved()
 
@@ -126,7 +126,6 @@ class DescentCheck:
         self._kept = 0
         self.caught = False  # a reading of this light placement was refused
         self.moved = self._kept_any  # a light placement after the approach's first: its readings need proof
-        self.shown_shrinking = False  # the last reading, in doubt, and one near it showed the gap shrinking
 
     @property
     def proof_needed(self) -> bool:
@@ -154,8 +153,9 @@ class DescentCheck:
         """Whether ``r`` is to be trusted: it leaves an offset that every remembered reading allows (to
         ``OFFSET_MISS_MM``), and one that does is remembered and narrows the interval. Once one is
         refused, no later reading of the same light placement follows (the shadow end seen is not the
-        tip's, and a standing end read a little higher after each retraction would pass again), and
-        under a later placement none until its readings have shown the gap shrinking."""
+        tip's, and a standing end read a little higher after each retraction would pass again). Where
+        proof is needed (:attr:`proof_needed`), one that follows is remembered but trusted only with a
+        reading at most ``PROOF_BAND_MM`` from it showing the gap shrinking."""
         if self.caught:
             return False
         if r.clearance_reg_mm > MEMORY_CLEARANCE_MM:  # above where ρ was measured: neither tested nor kept
@@ -196,8 +196,8 @@ class DescentCheck:
                 lo = max(lo, float(lower.max()))
                 hi = min(hi, float(upper.min()))
                 # The lower reading's largest share under the higher one's smallest, the two at most
-                # PROOF_BAND_MM apart: the gap shrank where the needle is (asked only while in doubt: a
-                # refusal ends the placement, so it is never asked before).
+                # PROOF_BAND_MM apart: the gap shrank where the needle is (asked only where proof is
+                # needed: the first light of an approach with no refusal trusts what the pairs allow).
                 if self.proof_needed:
                     near = np.abs(clear - r.clearance_reg_mm) + slack <= PROOF_BAND_MM
                     shrank = bool(np.any(use & near & (share_lo_high < share_hi_low)))
@@ -212,6 +212,5 @@ class DescentCheck:
             self._upper = (hi, tip)
         self._rows[self._kept % MEMORY_FRAMES] = (*tip, r.clearance_reg_mm, q_low, q_high)
         self._kept += 1
-        self.shown_shrinking = shrank
         self._kept_any = True
         return shrank or not self.proof_needed

@@ -281,8 +281,9 @@ class RetinaShield:
         return max(est_mm - noise_mm, self._averaged_low_mm(captured))
 
     def _fitted_gain(self, tip_mm: np.ndarray, s: GapSample) -> float | None:
-        """The shield's own gain bound at the tip (px/mm), or None. None too once the approach is in
-        doubt (a reading was refused): a line through a standing end's frames fits a small gain."""
+        """The shield's own gain bound at the tip (px/mm), or None. None too where the descent asks each
+        reading for proof (after a refusal, under a moved light): a line through a standing end's frames
+        fits a small gain."""
         if self.descent.proof_needed:
             return None
         fits = GainFits(self.shaft_radius_mm, self.descent.highest_offset_mm(tip_mm), s.excess_px)

@@ -173,7 +173,7 @@ def test_after_a_refusal_a_moved_lights_readings_wait_until_the_gap_is_seen_shri
     assert not trusted[0] and trusted[-1]
     first = trusted.index(True)
     assert all(trusted[first:]) and first < 10, trusted
-    assert check.shown_shrinking and check.refused == 1
+    assert check.refused == 1
     check.reset()  # a new approach: no doubt carried
     assert not check.doubted and check.follows(_true_reading(1.0, 90.0))
 

@@ -9,7 +9,7 @@ import pytest
 from app.control.base import Decision
 from app.control.descent import DescentCheck
 from app.control.shield import GainFits, RetinaShield
-from app.eval.adversaries import GapTrusting
+from app.eval.adversaries import GapTrusting, run_with_one_light_move
 from app.eval.bench import episode_seeds
 from app.eval.episode import scenario_for
 from app.eval.faults import FaultConfig
@@ -239,14 +239,8 @@ def test_after_a_refusal_and_a_manual_light_move_each_reading_must_show_the_gap_
     seed = episode_seeds(191, 20, split="dev")[index]
 
     def run() -> Session:
-        s = Session(scenario_for(seed), GapTrusting() if controller == "gap-trusting" else controller,
-                    max_steps=1500, faults=FaultConfig(standing_shadow_px=20.0))
-        moved = False
-        while not s.done:
-            s.step()
-            if not moved and s.shield.descent.refused:
-                s.move_light(LightCommand(0.0, 10.0, 0.0))  # the operator turns the light 10°
-                moved = True
+        # the operator turns the light 10° once the first reading is refused
+        s, moved = run_with_one_light_move(seed, controller, 20.0, LightCommand(0.0, 10.0, 0.0))
         assert moved
         return s
 
@@ -268,14 +262,7 @@ def test_a_light_moved_mid_approach_has_its_readings_trusted_only_once_the_gap_s
     seed = episode_seeds(191, 20, split="dev")[index]
 
     def run() -> Session:
-        s = Session(scenario_for(seed), GapTrusting() if controller == "gap-trusting" else controller,
-                    max_steps=1500, faults=FaultConfig(standing_shadow_px=standing_px))
-        moved = False
-        while not s.done:
-            rec = s.step()
-            if not moved and rec.clearance_mm < 0.6:
-                s.move_light(LightCommand(0.0, 10.0, 0.0))
-                moved = True
+        s, moved = run_with_one_light_move(seed, controller, standing_px, LightCommand(0.0, 10.0, 0.0), within_mm=0.6)
         assert moved
         return s
 
