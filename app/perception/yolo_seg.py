@@ -5,8 +5,9 @@ downscaled to its input; then the fine model on a 1:1 crop of the frame round th
 the light ray beyond it (:func:`app.geometry.crop.fine_crop_box`), whose masks replace the coarse
 ones inside the crop (the shadow only where the fine one goes on from the coarse one at the crop's
 edge, :func:`continues_at_edge`). With tracked needle and shadow tips in the :class:`Focus`, the
-crop is placed there and the coarse pass is skipped while the crop shows both (:func:`_track_holds`);
-otherwise the coarse pass looks.
+crop is placed there and the coarse pass is skipped while the crop holds the tracked shadow tip
+(:func:`_crop_holds_track`) and its pass sees both (:func:`_fine_sees_both`); otherwise the coarse
+pass looks, and the fine pass runs once, on the crop the coarse masks place.
 """
 
 from __future__ import annotations
@@ -116,10 +117,13 @@ class YoloSegmenter:
         if self.skip_coarse_when_tracked and focus.needle_tip_px is not None:
             box = fine_crop_box(focus.needle_tip_px, focus.light_px, hw, FINE_CROP_PX, focus.shadow_tip_px,
                                 focus.needle_dir)
-            fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
-            if _track_holds(fine, box, focus):  # no coarse pass
-                self.last_crop, self.coarse_skipped = box, True
-                return pasted(Segmentation.empty(hw), fine, box)
+            # Where the crop cannot hold the tracked shadow tip, the coarse pass must look whatever the
+            # fine one sees: it is not run on this crop (the coarse pass places its own).
+            if _crop_holds_track(box, focus):
+                fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
+                if _fine_sees_both(fine):  # no coarse pass
+                    self.last_crop, self.coarse_skipped = box, True
+                    return pasted(Segmentation.empty(hw), fine, box)
         self.coarse_skipped = False
         coarse = self._model_masks(image)
         needle, shadow = extract_needle_and_shadow(coarse, None, light_tip_px=focus.light_px, image=image)
@@ -186,13 +190,17 @@ def continues_at_edge(coarse: np.ndarray, fine: np.ndarray, box: CropBox) -> boo
     return n == 0 or np.count_nonzero(crossing & fine) >= EDGE_CONTINUED_SHARE * n
 
 
-def _track_holds(fine: Segmentation, box: CropBox, focus: Focus) -> bool:
-    """Whether a crop placed on the tracked tips may stand for the whole frame: the fine pass sees
-    the needle, and a shadow, and the tracked shadow tip lies inside the crop, clear of its edge.
-    Without a tracked shadow tip the shadow may be anywhere on the light ray beyond the crop, and
-    a crop cuts a shadow running out of it, so the coarse pass must look."""
-    return (fine.masks["needle"].any() and fine.masks["needle_shadow"].any()
-            and focus.shadow_tip_px is not None and box.contains(focus.shadow_tip_px, SHADOW_PAST_PX))
+def _crop_holds_track(box: CropBox, focus: Focus) -> bool:
+    """Whether a crop placed on the tracked tips may stand for the whole frame, as far as known before
+    its pass: the tracked shadow tip lies inside it, clear of its edge. Without a tracked shadow tip
+    the shadow may be anywhere on the light ray beyond the crop, and a crop cuts a shadow running out
+    of it, so the coarse pass must look."""
+    return focus.shadow_tip_px is not None and box.contains(focus.shadow_tip_px, SHADOW_PAST_PX)
+
+
+def _fine_sees_both(fine: Segmentation) -> bool:
+    """And after it: the fine pass sees the needle and a shadow."""
+    return bool(fine.masks["needle"].any() and fine.masks["needle_shadow"].any())
 
 
 def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, threads: int = 1):

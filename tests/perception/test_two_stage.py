@@ -71,6 +71,29 @@ def test_without_a_tracked_shadow_tip_in_the_crop_the_coarse_pass_looks(two, fra
     assert not two.coarse_skipped
 
 
+def test_a_crop_that_cannot_hold_the_tracked_shadow_is_not_segmented_before_the_coarse_pass(two, frame,
+                                                                                            monkeypatch) -> None:
+    kp = frame.keypoints
+    light, tip = kp["light_tip"].px, kp["needle_tip"].px
+    inputs: list[tuple[int, int]] = []
+    predict = YoloSegmenter._predict
+
+    def counted(self, model, image, imgsz, out_hw=None):
+        inputs.append(image.shape[:2])
+        return predict(self, model, image, imgsz, out_hw)
+
+    monkeypatch.setattr(YoloSegmenter, "_predict", counted)
+    untracked = two._two_stage_masks(frame.image, Focus(light, tip))
+    assert len(inputs) == 2  # the coarse pass, then the fine one on the crop it places: not three
+    inputs.clear()
+    placed = two._two_stage_masks(frame.image, Focus(light))  # no track at all: the same two passes
+    assert len(inputs) == 2
+    assert all(np.array_equal(untracked.masks[c], placed.masks[c]) for c in placed.masks)
+    inputs.clear()
+    two._two_stage_masks(frame.image, Focus(light, tip, shadow_tip_px=kp["needle_shadow_tip"].px))
+    assert two.coarse_skipped and inputs == [(FINE_CROP_PX, FINE_CROP_PX)]  # a holding track: the fine pass only
+
+
 def test_a_lost_track_falls_back_to_the_coarse_pass(two, frame) -> None:
     kp = frame.keypoints
     tip = kp["needle_tip"].px
