@@ -54,9 +54,10 @@ def _device() -> str:
 class YoloSegmenter:
     name = "yolo"
     # Shipped weights, `eyels feat-eval --n 600 --seed 9003 --phase near_shadow --segmenter yolo`: the
-    # near-retina gap excess with the shadow tip in view reads p95 3.12 px (n 212, median -1.67), but a
-    # shadow tip hidden under the needle needs more: at 6.0 px, 7 of the 314 reported read unflagged
-    # beyond σ_app (9 at 5.5 px; 8 at 7.3 px with the tip estimate before the shadow's axis,
+    # near-retina gap excess with the shadow tip in view reads p95 3.12 px single stage (n 212, median
+    # -1.67) and 2.35 px two-stage, but a shadow tip hidden under the needle needs more: at 6.0 px, 7 of
+    # the 314 reported read unflagged beyond σ_app single stage and 8 of 318 two-stage (single stage: 9
+    # at 5.5 px; 8 at 7.3 px with the tip estimate before the shadow's axis,
     # app.perception.extract.on_light_ray, whose in-view p95 was 7.28 px). The figure is the larger of
     # the two (models/README.md); other weights need their own.
     gap_excess_px = 6.0

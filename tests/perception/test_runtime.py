@@ -1,5 +1,6 @@
-"""The shipped CPU runtime export of the YOLO weights: chosen by default, loaded offline, pinned to
-the threads asked for, and its masks the ``.pt``'s on fresh renders."""
+"""The shipped CPU runtime exports of the YOLO weights (the coarse model and the fine pass's): chosen
+by default, loaded offline, pinned to the threads asked for, and their masks the ``.pt``'s on fresh
+renders."""
 
 from __future__ import annotations
 
@@ -10,9 +11,10 @@ import pytest
 
 from app.errors import UserError
 from app.eval.feat_eval import mask_iou
+from app.geometry.crop import fine_crop_box
 from app.perception.runtime import DEFAULT_RUNTIME, RUNTIME_ENV, chosen_runtime, exported_path
-from app.perception.segmentation import DEFAULT_WEIGHTS, SEG_CLASSES
-from app.perception.yolo_seg import YoloSegmenter
+from app.perception.segmentation import DEFAULT_FINE_WEIGHTS, DEFAULT_WEIGHTS, SEG_CLASSES
+from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter
 from app.sim.approach import PHASES, sample_approach_state
 from app.sim.render import Randomization, Renderer
 from app.sim.sampling import sample_scenario
@@ -22,8 +24,9 @@ HELD_OUT_SEED = 515150  # not a training scenario seed
 MIN_IOU = 0.98
 
 
-def test_the_default_export_is_shipped_beside_the_weights_and_small() -> None:
-    path = exported_path(DEFAULT_WEIGHTS, DEFAULT_RUNTIME)
+@pytest.mark.parametrize("weights", [DEFAULT_WEIGHTS, DEFAULT_FINE_WEIGHTS], ids=["coarse", "fine"])
+def test_the_default_export_is_shipped_beside_the_weights_and_small(weights) -> None:
+    path = exported_path(weights, DEFAULT_RUNTIME)
     assert path.exists(), f"{path} missing: make it with `eyels seg-runtime --export`"
     size = sum(f.stat().st_size for f in ([path] if path.is_file() else path.rglob("*")))
     assert size < 30_000_000
@@ -67,6 +70,31 @@ def test_export_masks_match_the_pt_s_on_fresh_renders(both) -> None:
     assert compared >= len(PHASES)  # the needle at least, in every phase
 
 
+def test_the_fine_export_s_masks_match_the_pt_s_on_fresh_crops() -> None:
+    pt = YoloSegmenter(DEFAULT_FINE_WEIGHTS, runtime="torch")
+    ex = YoloSegmenter(DEFAULT_FINE_WEIGHTS, runtime=DEFAULT_RUNTIME)
+    renderer = Renderer(randomization=Randomization())
+    rng = np.random.default_rng(12)
+    compared = 0
+    for k, phase in enumerate(PHASES):
+        state, _ = sample_approach_state(reset(sample_scenario(HELD_OUT_SEED + 50 + k)), rng, phase=phase)
+        frame = renderer.render(state, rng)
+        kp = frame.keypoints
+        if not kp["needle_tip"].visible:
+            continue
+        box = fine_crop_box(kp["needle_tip"].px, kp["light_tip"].px, frame.image.shape[:2], FINE_CROP_PX,
+                            kp["needle_shadow_tip"].px if kp["needle_shadow_tip"].visible else None)
+        crop = frame.image[box.slices]  # the fine pass's input: a 1:1 crop round the tip
+        a, b = pt._predict(pt.model, crop, FINE_CROP_PX), ex._predict(ex.model, crop, FINE_CROP_PX)
+        for c in SEG_CLASSES:
+            assert a.masks[c].any() == b.masks[c].any(), (phase, c)
+            if a.masks[c].any():
+                assert mask_iou(a.masks[c], b.masks[c]) >= MIN_IOU, (phase, c)
+                assert abs(a.confidence[c] - b.confidence[c]) < 0.02, (phase, c)
+                compared += 1
+    assert compared >= len(PHASES) - 1
+
+
 def test_the_export_runs_on_the_threads_asked_for(both) -> None:
     backend = both[1].model.predictor.model.backend
     if DEFAULT_RUNTIME == "onnx":
@@ -76,8 +104,9 @@ def test_the_export_runs_on_the_threads_asked_for(both) -> None:
         assert int(backend.ov_compiled_model.get_property("INFERENCE_NUM_THREADS")) == 1
 
 
-def test_the_export_loads_and_predicts_offline(segment_offline) -> None:
-    result = segment_offline(DEFAULT_WEIGHTS, DEFAULT_RUNTIME)
+@pytest.mark.parametrize("weights", [DEFAULT_WEIGHTS, DEFAULT_FINE_WEIGHTS], ids=["coarse", "fine"])
+def test_the_export_loads_and_predicts_offline(segment_offline, weights) -> None:
+    result = segment_offline(weights, DEFAULT_RUNTIME)
     assert result == {"attempts": [], "runtime": DEFAULT_RUNTIME, "classes": list(SEG_CLASSES)}
 
 
