@@ -60,14 +60,22 @@ def test_export_masks_match_the_pt_s_on_fresh_renders(both) -> None:
     for k, phase in enumerate(PHASES):
         state, _ = sample_approach_state(reset(sample_scenario(HELD_OUT_SEED + k)), rng, phase=phase)
         image = renderer.render(state, rng).image
-        a, b = pt._model_masks(image), ex._model_masks(image)  # the models' own masks, before the redraw
-        for c in SEG_CLASSES:
-            assert a.masks[c].any() == b.masks[c].any(), (phase, c)
-            if a.masks[c].any():
-                assert mask_iou(a.masks[c], b.masks[c]) >= MIN_IOU, (phase, c)
-                assert abs(a.confidence[c] - b.confidence[c]) < 0.02, (phase, c)
-                compared += 1
+        # the models' own masks, before the redraw
+        compared += _masks_agree(pt._model_masks(image), ex._model_masks(image), phase)
     assert compared >= len(PHASES)  # the needle at least, in every phase
+
+
+def _masks_agree(a, b, phase: str) -> int:
+    """Asserts two segmentations find the same classes, with mask IoU ≥ MIN_IOU and confidences
+    within 0.02; returns how many classes were compared."""
+    compared = 0
+    for c in SEG_CLASSES:
+        assert a.masks[c].any() == b.masks[c].any(), (phase, c)
+        if a.masks[c].any():
+            assert mask_iou(a.masks[c], b.masks[c]) >= MIN_IOU, (phase, c)
+            assert abs(a.confidence[c] - b.confidence[c]) < 0.02, (phase, c)
+            compared += 1
+    return compared
 
 
 def test_the_fine_export_s_masks_match_the_pt_s_on_fresh_crops() -> None:
@@ -85,13 +93,8 @@ def test_the_fine_export_s_masks_match_the_pt_s_on_fresh_crops() -> None:
         box = fine_crop_box(kp["needle_tip"].px, kp["light_tip"].px, frame.image.shape[:2], FINE_CROP_PX,
                             kp["needle_shadow_tip"].px if kp["needle_shadow_tip"].visible else None)
         crop = frame.image[box.slices]  # the fine pass's input: a 1:1 crop round the tip
-        a, b = pt._predict(pt.model, crop, FINE_CROP_PX), ex._predict(ex.model, crop, FINE_CROP_PX)
-        for c in SEG_CLASSES:
-            assert a.masks[c].any() == b.masks[c].any(), (phase, c)
-            if a.masks[c].any():
-                assert mask_iou(a.masks[c], b.masks[c]) >= MIN_IOU, (phase, c)
-                assert abs(a.confidence[c] - b.confidence[c]) < 0.02, (phase, c)
-                compared += 1
+        compared += _masks_agree(pt._predict(pt.model, crop, FINE_CROP_PX), ex._predict(ex.model, crop, FINE_CROP_PX),
+                                 phase)
     assert compared >= len(PHASES) - 1
 
 
