@@ -64,8 +64,10 @@ def export(weights: Path, runtime: str, imgsz: int) -> Path:
     return want
 
 
-def load(weights: Path, runtime: str, imgsz: int, threads: int = 1):
-    """The Ultralytics model of ``weights`` run by ``runtime``, warmed up and pinned to ``threads``."""
+def load(weights: Path, runtime: str, imgsz: int, threads: int = 1, pinned: bool = True):
+    """The Ultralytics model of ``weights`` run by ``runtime``, warmed up and pinned to ``threads``.
+    ``pinned``: OpenVINO's threads pinned to cores, its own default (two models so pinned share one
+    core; unpinned, two run beside each other on two cores)."""
     model = ultralytics().YOLO(str(exported_path(weights, runtime)), task="segment")
     if runtime == "torch":
         return model
@@ -87,8 +89,9 @@ def load(weights: Path, runtime: str, imgsz: int, threads: int = 1):
     else:
         core = backend.ov.Core()
         xml = next(exported_path(weights, runtime).glob("*.xml"))
-        backend.ov_compiled_model = core.compile_model(
-            core.read_model(str(xml)), "CPU", {"PERFORMANCE_HINT": "LATENCY", "INFERENCE_NUM_THREADS": max(1, threads)})
+        config = {"PERFORMANCE_HINT": "LATENCY", "INFERENCE_NUM_THREADS": max(1, threads)}
+        backend.ov_compiled_model = core.compile_model(core.read_model(str(xml)), "CPU",
+                                                       config if pinned else {**config, "ENABLE_CPU_PINNING": False})
     return model
 
 

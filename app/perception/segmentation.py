@@ -26,6 +26,9 @@ DEFAULT_WEIGHTS = MODELS_DIR / "eyels-seg-p.pt"
 # environment variable names another file, or "off" for single stage.
 DEFAULT_FINE_WEIGHTS = MODELS_DIR / "eyels-seg-fine.pt"
 FINE_ENV = "EYELS_SEG_FINE"
+# "on": the fine pass on the tracked crop runs beside the coarse pass (yolo_seg's docstring); off by
+# default until judged on the test split.
+FINE_BESIDE_ENV = "EYELS_SEG_FINE_BESIDE"
 
 
 @dataclass(frozen=True)
@@ -110,6 +113,14 @@ def fine_weights(choice: str | Path | None = None) -> Path | None:
     return Path(choice)
 
 
+def fine_beside() -> bool:
+    """Whether $EYELS_SEG_FINE_BESIDE asks for the fine pass beside the coarse one (default off)."""
+    value = os.environ.get(FINE_BESIDE_ENV, "off")
+    if value not in ("on", "off"):
+        raise UserError(f"{FINE_BESIDE_ENV}: {value!r} (allowed: on, off)")
+    return value == "on"
+
+
 def make_segmenter(kind: str, weights: str | Path | None = None, fine: str | Path | None = None,
                    off: frozenset[str] = frozenset()) -> Segmenter:
     """The segmenter of ``kind``; for ``yolo``, ``weights`` defaults to the shipped model and
@@ -124,9 +135,10 @@ def make_segmenter(kind: str, weights: str | Path | None = None, fine: str | Pat
         if path.is_file():
             from app.perception.yolo_seg import YoloSegmenter
 
-            fine_path = fine_weights(fine)
+            fine_path, beside = fine_weights(fine), fine_beside()
             try:
-                return YoloSegmenter(path, fine_weights=fine_path, refine_edges="redraw" not in off,
+                return YoloSegmenter(path, fine_weights=fine_path, fine_beside=beside,
+                                     refine_edges="redraw" not in off,
                                      cut_probe="probe_cut" not in off, needle_fallback="needle_fallback" not in off)
             except Exception as e:  # corrupt, truncated or foreign files fail in many ways inside ultralytics
                 why = (str(e).strip().splitlines() or [type(e).__name__])[0][:160]

@@ -8,18 +8,26 @@ edge, :func:`continues_at_edge`). With tracked needle and shadow tips in the :cl
 crop is placed there and the coarse pass is skipped while the crop holds the tracked shadow tip
 (:func:`_crop_holds_track`) and its pass sees both (:func:`_fine_sees_both`); otherwise the coarse
 pass looks, and the fine pass runs once, on the crop the coarse masks place.
+
+With ``fine_beside`` (opt-in, ``EYELS_SEG_FINE_BESIDE=on``), where the coarse pass must look the fine
+pass on the crop the track places runs beside it on the helper thread (the two models unpinned, so
+that the two cores share them); it is kept where that crop holds as much as the one the coarse masks
+place (:func:`holds_as_much`), else the fine pass runs again there.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
+from concurrent.futures import Future
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from app.geometry.crop import (
+    FINE_TIP_MARGIN_PX,
     SHADOW_PAST_PX,
+    SHAFT_BEHIND_PX,
     CropBox,
     downscale,
     fine_crop_box,
@@ -65,15 +73,19 @@ class YoloSegmenter:
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
                  threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True,
                  fine_weights: str | Path | None = None, skip_coarse_when_tracked: bool = True,
+                 fine_beside: bool = False,
                  runtime: str | None = None, cut_probe: bool = True) -> None:
         ultralytics()  # configured offline before anything of it is imported
         set_cpu_threads(threads)
         self.weights = Path(weights)
-        self.model, self.imgsz, self.runtime = load_model(self.weights, imgsz, runtime, threads)
+        pinned = not (fine_beside and fine_weights is not None)  # pinned models share one core
+        self.model, self.imgsz, self.runtime = load_model(self.weights, imgsz, runtime, threads, pinned)
         # The fine pass (None: single stage): its crop is its input, 1:1.
         self.fine_weights = None if fine_weights is None else Path(fine_weights)
-        self.fine = None if self.fine_weights is None else load_model(self.fine_weights, FINE_CROP_PX, runtime, threads)[0]
+        self.fine = None if self.fine_weights is None else load_model(self.fine_weights, FINE_CROP_PX, runtime,
+                                                                        threads, pinned)[0]
         self.skip_coarse_when_tracked = skip_coarse_when_tracked
+        self.fine_beside = fine_beside
         self.last_crop: CropBox | None = None  # the last frame's fine crop (None: single stage)
         self.coarse_skipped = False  # whether the last frame's coarse pass was skipped
         self.conf = conf
@@ -115,24 +127,31 @@ class YoloSegmenter:
         """Coarse masks with the fine pass's pasted in its crop (raw, before the redraw); None where
         the coarse pass finds no needle to place the crop on."""
         hw = image.shape[:2]
+        tried: tuple[CropBox, Segmentation | Future] | None = None  # a pass on the crop the track places
         if self.skip_coarse_when_tracked and focus.needle_tip_px is not None:
             box = fine_crop_box(focus.needle_tip_px, focus.light_px, hw, FINE_CROP_PX, focus.shadow_tip_px,
                                 focus.needle_dir)
             # Where the crop cannot hold the tracked shadow tip, the coarse pass must look whatever the
-            # fine one sees: it is not run on this crop (the coarse pass places its own).
+            # fine one sees: the crop is segmented beside it (fine_beside), or not at all.
             if _crop_holds_track(box, focus):
                 fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
                 if _fine_sees_both(fine):  # no coarse pass
                     self.last_crop, self.coarse_skipped = box, True
                     return pasted(Segmentation.empty(hw), fine, box)
+                tried = (box, fine) if self.fine_beside else None
+            elif self.fine_beside:
+                tried = box, self._helper.submit(self._predict, self.fine, image[box.slices], FINE_CROP_PX)
         self.coarse_skipped = False
         coarse = self._model_masks(image)
         needle, shadow = extract_needle_and_shadow(coarse, None, light_tip_px=focus.light_px, image=image)
         if needle is None:
             return None
-        box = fine_crop_box(needle.tip_px, focus.light_px, hw, FINE_CROP_PX,
-                            None if shadow is None else shadow.tip_px, needle.line.direction)
-        fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
+        shadow_tip = None if shadow is None else shadow.tip_px
+        box = fine_crop_box(needle.tip_px, focus.light_px, hw, FINE_CROP_PX, shadow_tip, needle.line.direction)
+        if tried is not None and holds_as_much(tried[0], box, needle.tip_px, needle.line.direction, shadow_tip):
+            box, fine = tried[0], tried[1] if isinstance(tried[1], Segmentation) else tried[1].result()
+        else:
+            fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
         if not fine.masks["needle"].any():
             return None  # the fine model sees no needle where the coarse one put it: keep the coarse
         taken = SEG_CLASSES
@@ -204,7 +223,19 @@ def _fine_sees_both(fine: Segmentation) -> bool:
     return bool(fine.masks["needle"].any() and fine.masks["needle_shadow"].any())
 
 
-def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, threads: int = 1):
+def holds_as_much(box: CropBox, placed: CropBox, tip_px: np.ndarray, needle_dir: np.ndarray,
+                  shadow_tip_px: np.ndarray | None) -> bool:
+    """Whether ``box`` holds each of the needle tip (:data:`FINE_TIP_MARGIN_PX` in), the shaft
+    :data:`SHAFT_BEHIND_PX` behind it and the shadow tip (:data:`SHADOW_PAST_PX` in) that the crop
+    ``placed`` on them holds: a pass made on ``box`` may then stand for one on ``placed``."""
+    d = np.asarray(needle_dir, float) / max(float(np.linalg.norm(needle_dir)), 1e-9)
+    wanted = [(tip_px, FINE_TIP_MARGIN_PX), (np.asarray(tip_px, float) - d * SHAFT_BEHIND_PX, 0.0)]
+    if shadow_tip_px is not None:
+        wanted.append((shadow_tip_px, SHADOW_PAST_PX))
+    return all(box.contains(p, m) or not placed.contains(p, m) for p, m in wanted)
+
+
+def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, threads: int = 1, pinned: bool = True):
     """An Ultralytics model of ``weights`` (a ``.pt``) run by ``runtime`` (default: its export where
     one lies beside it, :func:`app.perception.runtime.chosen_runtime`), and its input size in px:
     ``imgsz``, else the size it was trained at (default 320); an export must have been made at it."""
@@ -212,7 +243,7 @@ def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, thr
     torch_model = load_runtime(weights, "torch", 0)
     train_args = (getattr(torch_model, "ckpt", None) or {}).get("train_args", {})
     size = int(imgsz or train_args.get("imgsz", 320))
-    return (torch_model if rt == "torch" else load_runtime(weights, rt, size, threads)), size, rt
+    return (torch_model if rt == "torch" else load_runtime(weights, rt, size, threads, pinned)), size, rt
 
 
 def class_names(model, weights: Path) -> dict[int, str]:

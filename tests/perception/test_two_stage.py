@@ -7,11 +7,12 @@ import numpy as np
 import pytest
 
 from app.errors import UserError
-from app.geometry.crop import FINE_TIP_MARGIN_PX, paste
+from app.geometry.crop import FINE_TIP_MARGIN_PX, CropBox, fine_crop_box, paste
 from app.perception import segmentation
+from app.perception.extract import extract_needle_and_shadow
 from app.perception.memo import MemoSegmenter
 from app.perception.segmentation import DEFAULT_WEIGHTS, Focus, fine_weights
-from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter, continues_at_edge
+from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter, continues_at_edge, holds_as_much
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer
 from app.sim.sampling import sample_scenario
@@ -24,6 +25,25 @@ SEED = 424245  # not a training scenario seed
 def two() -> YoloSegmenter:
     fine = segmentation.DEFAULT_FINE_WEIGHTS
     return YoloSegmenter(DEFAULT_WEIGHTS, fine_weights=fine if fine.is_file() else DEFAULT_WEIGHTS)
+
+
+@pytest.fixture(scope="module")
+def beside() -> YoloSegmenter:
+    fine = segmentation.DEFAULT_FINE_WEIGHTS
+    return YoloSegmenter(DEFAULT_WEIGHTS, fine_weights=fine if fine.is_file() else DEFAULT_WEIGHTS, fine_beside=True)
+
+
+def _model_inputs(monkeypatch) -> list[tuple[int, int]]:
+    """The input shape of every model call from now on."""
+    inputs: list[tuple[int, int]] = []
+    predict = YoloSegmenter._predict
+
+    def counted(self, model, image, imgsz, out_hw=None):
+        inputs.append(image.shape[:2])
+        return predict(self, model, image, imgsz, out_hw)
+
+    monkeypatch.setattr(YoloSegmenter, "_predict", counted)
+    return inputs
 
 
 @pytest.fixture(scope="module")
@@ -75,14 +95,7 @@ def test_a_crop_that_cannot_hold_the_tracked_shadow_is_not_segmented_before_the_
                                                                                             monkeypatch) -> None:
     kp = frame.keypoints
     light, tip = kp["light_tip"].px, kp["needle_tip"].px
-    inputs: list[tuple[int, int]] = []
-    predict = YoloSegmenter._predict
-
-    def counted(self, model, image, imgsz, out_hw=None):
-        inputs.append(image.shape[:2])
-        return predict(self, model, image, imgsz, out_hw)
-
-    monkeypatch.setattr(YoloSegmenter, "_predict", counted)
+    inputs = _model_inputs(monkeypatch)
     untracked = two._two_stage_masks(frame.image, Focus(light, tip))
     assert len(inputs) == 2  # the coarse pass, then the fine one on the crop it places: not three
     inputs.clear()
@@ -149,3 +162,47 @@ def test_a_fine_shadow_that_stops_short_of_the_crops_edge_is_not_pasted() -> Non
     fine[20:40, 30:50] = True  # sees it in the middle only: pasted, the shadow would end at the edge
     assert not continues_at_edge(coarse, fine, box)
     assert continues_at_edge(np.zeros((300, 300), bool), fine, box)  # nothing crosses: the fine pass's own
+
+
+def test_beside_the_coarse_pass_the_tracked_crop_is_segmented_and_kept_where_it_holds_as_much(beside, frame,
+                                                                                              monkeypatch) -> None:
+    kp = frame.keypoints
+    light, tip, hw = kp["light_tip"].px, kp["needle_tip"].px, frame.image.shape[:2]
+    needle, _ = extract_needle_and_shadow(beside._model_masks(frame.image), None, light_tip_px=light, image=frame.image)
+    tracked = Focus(light, tip, needle.line.direction)  # no shadow tracked: the coarse pass must look
+    inputs = _model_inputs(monkeypatch)
+    raw = beside._two_stage_masks(frame.image, tracked)
+    assert not beside.coarse_skipped and len(inputs) == 2  # the crop's pass beside the coarse one: no third
+    assert beside.last_crop == fine_crop_box(tip, light, hw, FINE_CROP_PX, needle_dir=needle.line.direction)
+    assert raw.masks["needle"][beside.last_crop.slices].any()
+    # A track that has lost the needle: its crop does not hold the tip, so the fine pass runs again on
+    # the crop the coarse masks place, and the masks are those of no track at all.
+    far_off = np.array([60.0 if tip[0] > 512 else 960.0, 60.0 if tip[1] > 512 else 960.0])
+    inputs.clear()
+    lost = beside._two_stage_masks(frame.image, Focus(light, far_off))
+    assert len(inputs) == 3
+    placed = beside._two_stage_masks(frame.image, Focus(light))
+    assert all(np.array_equal(lost.masks[c], placed.masks[c]) for c in placed.masks)
+
+
+def test_holds_as_much() -> None:
+    placed = CropBox(100, 100, 320)
+    tip, down = np.array([300.0, 300.0]), np.array([0.0, 1.0])  # the shaft behind the tip: up to y = 204
+    shadow = np.array([350.0, 380.0])
+    assert holds_as_much(placed, placed, tip, down, shadow)
+    assert holds_as_much(CropBox(110, 90, 320), placed, tip, down, shadow)
+    assert not holds_as_much(CropBox(270, 100, 320), placed, tip, down, shadow)  # the tip 30 px in: short of the margin
+    assert not holds_as_much(CropBox(100, 210, 320), placed, tip, down, shadow)  # the shaft's far end is out
+    assert not holds_as_much(CropBox(90, 100, 320), placed, tip, down, np.array([395.0, 380.0]))  # the shadow's cap
+    far = np.array([300.0, 900.0])  # a shadow tip the placed crop does not hold either asks for nothing
+    assert holds_as_much(CropBox(90, 100, 320), placed, tip, down, far)
+
+
+def test_fine_beside_is_opt_in(monkeypatch) -> None:
+    monkeypatch.delenv(segmentation.FINE_BESIDE_ENV, raising=False)
+    assert segmentation.fine_beside() is False
+    monkeypatch.setenv(segmentation.FINE_BESIDE_ENV, "on")
+    assert segmentation.fine_beside() is True
+    monkeypatch.setenv(segmentation.FINE_BESIDE_ENV, "yes")
+    with pytest.raises(UserError, match="EYELS_SEG_FINE_BESIDE.*allowed: on, off"):
+        segmentation.fine_beside()
