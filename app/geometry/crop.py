@@ -106,6 +106,21 @@ def fine_crop_box(tip_px: np.ndarray, light_px: np.ndarray | None, frame_hw: tup
     return box_at(_keep_tip_inside(center, tip, size_px, FINE_TIP_MARGIN_PX), size_px, frame_hw)
 
 
+def holds_as_much(box: CropBox, placed: CropBox, tip_px: np.ndarray, needle_dir: np.ndarray | None,
+                  shadow_tip_px: np.ndarray | None) -> bool:
+    """Whether ``box`` holds each of what :func:`fine_crop_box` placed ``placed`` on and ``placed``
+    holds: the needle tip (``FINE_TIP_MARGIN_PX`` in), the shaft ``SHAFT_BEHIND_PX`` behind it and the
+    shadow tip (``SHADOW_PAST_PX`` in); a pass made on ``box`` may then stand for one on ``placed``."""
+    tip = np.asarray(tip_px, float)
+    wanted = [(tip, FINE_TIP_MARGIN_PX)]
+    d = None if needle_dir is None else _unit(np.asarray(needle_dir, float))
+    if d is not None:
+        wanted.append((tip - d * SHAFT_BEHIND_PX, 0.0))
+    if shadow_tip_px is not None:
+        wanted.append((shadow_tip_px, SHADOW_PAST_PX))
+    return all(box.contains(p, m) or not placed.contains(p, m) for p, m in wanted)
+
+
 def crop(image: np.ndarray, box: CropBox) -> np.ndarray:
     return image[box.slices]
 

@@ -25,12 +25,11 @@ from pathlib import Path
 import numpy as np
 
 from app.geometry.crop import (
-    FINE_TIP_MARGIN_PX,
     SHADOW_PAST_PX,
-    SHAFT_BEHIND_PX,
     CropBox,
     downscale,
     fine_crop_box,
+    holds_as_much,
     paste,
     upscaled_above,
 )
@@ -221,18 +220,6 @@ def _crop_holds_track(box: CropBox, focus: Focus) -> bool:
 def _fine_sees_both(fine: Segmentation) -> bool:
     """And after it: the fine pass sees the needle and a shadow."""
     return bool(fine.masks["needle"].any() and fine.masks["needle_shadow"].any())
-
-
-def holds_as_much(box: CropBox, placed: CropBox, tip_px: np.ndarray, needle_dir: np.ndarray,
-                  shadow_tip_px: np.ndarray | None) -> bool:
-    """Whether ``box`` holds each of the needle tip (:data:`FINE_TIP_MARGIN_PX` in), the shaft
-    :data:`SHAFT_BEHIND_PX` behind it and the shadow tip (:data:`SHADOW_PAST_PX` in) that the crop
-    ``placed`` on them holds: a pass made on ``box`` may then stand for one on ``placed``."""
-    d = np.asarray(needle_dir, float) / max(float(np.linalg.norm(needle_dir)), 1e-9)
-    wanted = [(tip_px, FINE_TIP_MARGIN_PX), (np.asarray(tip_px, float) - d * SHAFT_BEHIND_PX, 0.0)]
-    if shadow_tip_px is not None:
-        wanted.append((shadow_tip_px, SHADOW_PAST_PX))
-    return all(box.contains(p, m) or not placed.contains(p, m) for p, m in wanted)
 
 
 def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, threads: int = 1, pinned: bool = True):

@@ -7,12 +7,12 @@ import numpy as np
 import pytest
 
 from app.errors import UserError
-from app.geometry.crop import FINE_TIP_MARGIN_PX, CropBox, fine_crop_box, paste
+from app.geometry.crop import FINE_TIP_MARGIN_PX, CropBox, fine_crop_box, holds_as_much, paste
 from app.perception import segmentation
 from app.perception.extract import extract_needle_and_shadow
 from app.perception.memo import MemoSegmenter
 from app.perception.segmentation import DEFAULT_WEIGHTS, Focus, fine_weights
-from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter, continues_at_edge, holds_as_much
+from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter, continues_at_edge
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer
 from app.sim.sampling import sample_scenario
@@ -21,16 +21,19 @@ from app.sim.state import reset
 SEED = 424245  # not a training scenario seed
 
 
+def _two_stage(**kw) -> YoloSegmenter:
+    fine = segmentation.DEFAULT_FINE_WEIGHTS
+    return YoloSegmenter(DEFAULT_WEIGHTS, fine_weights=fine if fine.is_file() else DEFAULT_WEIGHTS, **kw)
+
+
 @pytest.fixture(scope="module")
 def two() -> YoloSegmenter:
-    fine = segmentation.DEFAULT_FINE_WEIGHTS
-    return YoloSegmenter(DEFAULT_WEIGHTS, fine_weights=fine if fine.is_file() else DEFAULT_WEIGHTS)
+    return _two_stage()
 
 
 @pytest.fixture(scope="module")
 def beside() -> YoloSegmenter:
-    fine = segmentation.DEFAULT_FINE_WEIGHTS
-    return YoloSegmenter(DEFAULT_WEIGHTS, fine_weights=fine if fine.is_file() else DEFAULT_WEIGHTS, fine_beside=True)
+    return _two_stage(fine_beside=True)
 
 
 def _model_inputs(monkeypatch) -> list[tuple[int, int]]:
