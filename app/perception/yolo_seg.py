@@ -110,8 +110,9 @@ class YoloSegmenter:
     def segment(self, image: np.ndarray, truth: Mapping[str, np.ndarray] | None = None,
                 focus: Focus | None = None) -> Segmentation:
         views = FrameViews(image, self._helper)  # found while the model runs
-        seg = self._two_stage_masks(image, focus) if self.fine is not None and focus is not None else None
-        if seg is None:
+        if self.fine is not None and focus is not None:
+            seg = self._two_stage_masks(image, focus)
+        else:
             self.last_crop, self.coarse_skipped = None, False
             seg = self._model_masks(image)
         seg = self._finish(seg, image, views)
@@ -122,9 +123,9 @@ class YoloSegmenter:
             seg = replace(seg, masks={**seg.masks, "needle": needle}, confidence={**seg.confidence, "needle": conf})
         return seg
 
-    def _two_stage_masks(self, image: np.ndarray, focus: Focus) -> Segmentation | None:
-        """Coarse masks with the fine pass's pasted in its crop (raw, before the redraw); None where
-        the coarse pass finds no needle to place the crop on."""
+    def _two_stage_masks(self, image: np.ndarray, focus: Focus) -> Segmentation:
+        """Coarse masks with the fine pass's pasted in its crop (raw, before the redraw); the coarse
+        ones alone where they show no needle to place the crop on, or the fine pass sees none there."""
         hw = image.shape[:2]
         tried: tuple[CropBox, Segmentation | Future] | None = None  # a pass on the crop the track places
         if self.skip_coarse_when_tracked and focus.needle_tip_px is not None:
@@ -140,11 +141,11 @@ class YoloSegmenter:
                 tried = (box, fine) if self.fine_beside else None
             elif self.fine_beside:
                 tried = box, self._helper.submit(self._predict, self.fine, image[box.slices], FINE_CROP_PX)
-        self.coarse_skipped = False
+        self.coarse_skipped, self.last_crop = False, None
         coarse = self._model_masks(image)
         needle, shadow = extract_needle_and_shadow(coarse, None, light_tip_px=focus.light_px, image=image)
         if needle is None:
-            return None
+            return coarse
         shadow_tip = None if shadow is None else shadow.tip_px
         box = fine_crop_box(needle.tip_px, focus.light_px, hw, FINE_CROP_PX, shadow_tip, needle.line.direction)
         if tried is not None and holds_as_much(tried[0], box, needle.tip_px, needle.line.direction, shadow_tip):
@@ -152,7 +153,7 @@ class YoloSegmenter:
         else:
             fine = self._predict(self.fine, image[box.slices], FINE_CROP_PX)
         if not fine.masks["needle"].any():
-            return None  # the fine model sees no needle where the coarse one put it: keep the coarse
+            return coarse  # the fine model sees no needle where the coarse one put it: keep the coarse
         taken = SEG_CLASSES
         if not continues_at_edge(coarse.masks["needle_shadow"], fine.masks["needle_shadow"], box):
             taken = tuple(c for c in SEG_CLASSES if c != "needle_shadow")

@@ -120,6 +120,14 @@ def test_a_lost_track_falls_back_to_the_coarse_pass(two, frame) -> None:
     assert all(np.array_equal(raw.masks[c], again.masks[c]) for c in raw.masks)
 
 
+def test_a_frame_without_a_needle_takes_one_coarse_pass(two, frame, monkeypatch) -> None:
+    inputs = _model_inputs(monkeypatch)
+    blank = np.zeros_like(frame.image)
+    out = two.segment(blank, focus=Focus(frame.keypoints["light_tip"].px))
+    assert inputs == [(two.imgsz, two.imgsz)]  # the coarse pass, once: nothing to place a crop on
+    assert two.last_crop is None and not out.masks["needle"].any()
+
+
 def test_no_focus_is_single_stage(two, frame) -> None:
     single = YoloSegmenter(DEFAULT_WEIGHTS)
     a, b = two.segment(frame.image), single.segment(frame.image)
