@@ -226,7 +226,8 @@ def _fine_sees_both(fine: Segmentation) -> bool:
 def load_model(weights: Path, imgsz: int | None, runtime: str | None = None, threads: int = 1, pinned: bool = True):
     """An Ultralytics model of ``weights`` (a ``.pt``) run by ``runtime`` (default: its export where
     one lies beside it, :func:`app.perception.runtime.chosen_runtime`), and its input size in px:
-    ``imgsz``, else the size it was trained at (default 320); an export must have been made at it."""
+    ``imgsz``, else the size it was trained at (default 320); an export must have been made at it.
+    ``pinned``: OpenVINO's threads pinned to cores (:func:`app.perception.runtime.load`)."""
     rt = chosen_runtime(weights, runtime)
     torch_model = load_runtime(weights, "torch", 0)
     train_args = (getattr(torch_model, "ckpt", None) or {}).get("train_args", {})
