@@ -26,8 +26,8 @@ DEFAULT_WEIGHTS = MODELS_DIR / "eyels-seg-p.pt"
 # environment variable names another file, or "off" for single stage.
 DEFAULT_FINE_WEIGHTS = MODELS_DIR / "eyels-seg-fine.pt"
 FINE_ENV = "EYELS_SEG_FINE"
-# "on": the fine pass on the tracked crop runs beside the coarse pass (yolo_seg's docstring); off by
-# default until judged on the test split.
+# "on" (the default): the fine pass on the tracked crop runs beside the coarse pass (yolo_seg's
+# docstring); "off": it waits for the crop the coarse masks place.
 FINE_BESIDE_ENV = "EYELS_SEG_FINE_BESIDE"
 
 
@@ -114,8 +114,8 @@ def fine_weights(choice: str | Path | None = None) -> Path | None:
 
 
 def fine_beside() -> bool:
-    """Whether $EYELS_SEG_FINE_BESIDE asks for the fine pass beside the coarse one (default off)."""
-    value = os.environ.get(FINE_BESIDE_ENV, "off")
+    """Whether the fine pass runs beside the coarse one: $EYELS_SEG_FINE_BESIDE, "on" (the default) or "off"."""
+    value = os.environ.get(FINE_BESIDE_ENV, "on")
     if value not in ("on", "off"):
         raise UserError(f"{FINE_BESIDE_ENV}: {value!r} (allowed: on, off)")
     return value == "on"

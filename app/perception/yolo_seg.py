@@ -9,7 +9,7 @@ crop is placed there and the coarse pass is skipped while the crop holds the tra
 (:func:`_crop_holds_track`) and its pass sees both (:func:`_fine_sees_both`); otherwise the coarse
 pass looks, and the fine pass runs once, on the crop the coarse masks place.
 
-With ``fine_beside`` (opt-in, ``EYELS_SEG_FINE_BESIDE=on``), where the coarse pass must look the fine
+With ``fine_beside`` (the default; ``EYELS_SEG_FINE_BESIDE=off`` leaves it out), where the coarse pass must look the fine
 pass on the crop the track places runs beside it on the helper thread (the two models unpinned, so
 that the two cores share them); it is kept where that crop holds as much as the one the coarse masks
 place (:func:`holds_as_much`), else the fine pass runs again there.
@@ -72,7 +72,7 @@ class YoloSegmenter:
     def __init__(self, weights: str | Path, imgsz: int | None = None, conf: float = MIN_CONF,
                  threads: int = 1, refine_edges: bool = True, needle_fallback: bool = True,
                  fine_weights: str | Path | None = None, skip_coarse_when_tracked: bool = True,
-                 fine_beside: bool = False,
+                 fine_beside: bool = True,
                  runtime: str | None = None, cut_probe: bool = True) -> None:
         ultralytics()  # configured offline before anything of it is imported
         set_cpu_threads(threads)

@@ -11,7 +11,7 @@ from app.geometry.crop import FINE_TIP_MARGIN_PX, CropBox, fine_crop_box, holds_
 from app.perception import segmentation
 from app.perception.extract import extract_needle_and_shadow
 from app.perception.memo import MemoSegmenter
-from app.perception.segmentation import DEFAULT_WEIGHTS, Focus, fine_weights
+from app.perception.segmentation import DEFAULT_WEIGHTS, Focus, fine_weights, make_segmenter
 from app.perception.yolo_seg import FINE_CROP_PX, YoloSegmenter, continues_at_edge
 from app.sim.approach import sample_approach_state
 from app.sim.render import Renderer
@@ -28,12 +28,13 @@ def _two_stage(**kw) -> YoloSegmenter:
 
 @pytest.fixture(scope="module")
 def two() -> YoloSegmenter:
-    return _two_stage()
+    """The fine pass in turn: after the coarse pass where that must look."""
+    return _two_stage(fine_beside=False)
 
 
 @pytest.fixture(scope="module")
 def beside() -> YoloSegmenter:
-    return _two_stage(fine_beside=True)
+    return _two_stage()
 
 
 def _model_inputs(monkeypatch) -> list[tuple[int, int]]:
@@ -209,11 +210,13 @@ def test_holds_as_much() -> None:
     assert holds_as_much(CropBox(90, 100, 320), placed, tip, down, far)
 
 
-def test_fine_beside_is_opt_in(monkeypatch) -> None:
+def test_fine_beside_is_the_default(monkeypatch) -> None:
     monkeypatch.delenv(segmentation.FINE_BESIDE_ENV, raising=False)
-    assert segmentation.fine_beside() is False
-    monkeypatch.setenv(segmentation.FINE_BESIDE_ENV, "on")
     assert segmentation.fine_beside() is True
+    assert make_segmenter("yolo").fine_beside
+    monkeypatch.setenv(segmentation.FINE_BESIDE_ENV, "off")
+    assert segmentation.fine_beside() is False
+    assert not make_segmenter("yolo").fine_beside
     monkeypatch.setenv(segmentation.FINE_BESIDE_ENV, "yes")
     with pytest.raises(UserError, match="EYELS_SEG_FINE_BESIDE.*allowed: on, off"):
         segmentation.fine_beside()
