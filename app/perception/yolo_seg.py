@@ -9,10 +9,10 @@ crop is placed there and the coarse pass is skipped while the crop holds the tra
 (:func:`_crop_holds_track`) and its pass sees both (:func:`_fine_sees_both`); otherwise the coarse
 pass looks, and the fine pass runs once, on the crop the coarse masks place.
 
-With ``fine_beside`` (the default; ``EYELS_SEG_FINE_BESIDE=off`` leaves it out), where the coarse pass must look the fine
-pass on the crop the track places runs beside it on the helper thread (the two models unpinned, so
-that the two cores share them); it is kept where that crop holds as much as the one the coarse masks
-place (:func:`holds_as_much`), else the fine pass runs again there.
+With ``fine_beside`` (the default; ``EYELS_SEG_FINE_BESIDE=off`` leaves it out), where the coarse
+pass must look the fine pass on the crop the track places runs beside it on the helper thread (the
+two models unpinned, so that the two cores share them); it is kept where that crop holds as much as
+the one the coarse masks place (:func:`holds_as_much`), else the fine pass runs again there.
 """
 
 from __future__ import annotations
