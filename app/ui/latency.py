@@ -1,9 +1,9 @@
 """Live step rate and per-step latency: render, perceive, decide (medians over recent steps).
 
 Perceive and decide are timed where the session calls them: the session's perceiver and
-controller get an instance-level timing wrapper around ``perceive`` and ``decide`` (put back on
-after the dashboard switches either). Render is the dashboard's microscope frame (render and
-overlays), timed by the dashboard itself.
+controller get an instance-level timing wrapper around ``perceive`` (``perceive_image`` for an image
+perception) and ``decide`` (put back on after the dashboard switches either). Render is the
+dashboard's microscope frame (render and overlays), timed by the dashboard itself.
 """
 
 from __future__ import annotations
@@ -34,11 +34,14 @@ class StepTimes:
             self._ms[what].append(ms)
 
     def instrument(self, session: Session) -> None:
-        """Time the perceiver's ``perceive`` and the controller's ``decide`` from now on."""
-        self._wrap(session.perceiver, "perceive")
+        """Time the perceiver's ``perceive`` (``perceive_image`` for an image perception: the
+        camera's frame is rendered before it) and the controller's ``decide`` from now on."""
+        p = session.perceiver
+        self._wrap(p, "perceive_image" if getattr(p, "needs_image", False) else "perceive", "perceive")
         self._wrap(session.controller, "decide")
 
-    def _wrap(self, obj: object, name: str) -> None:
+    def _wrap(self, obj: object, name: str, what: str | None = None) -> None:
+        """``obj.name`` timed from now on, its samples under ``what`` (default ``name``)."""
         method = getattr(obj, name)
         if getattr(method, "_eyels_timed", False):
             return
@@ -49,7 +52,7 @@ class StepTimes:
             try:
                 return method(*args, **kwargs)
             finally:
-                self.add(name, 1e3 * (time.perf_counter() - t0))
+                self.add(what or name, 1e3 * (time.perf_counter() - t0))
 
         timed._eyels_timed = True  # type: ignore[attr-defined]
         setattr(obj, name, timed)

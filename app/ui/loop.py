@@ -90,8 +90,12 @@ class SessionLoop:
             self.stopped = False
             if self.running:
                 return True
+            # A fresh flag per run: a thread of an earlier run, still sleeping out its last step's
+            # share of a second, sees its own flag cleared and ends, and never steps beside this one.
+            self._running = threading.Event()
             self._running.set()
-            self._thread = threading.Thread(target=self._autorun, name="eyels-autorun", daemon=True)
+            self._thread = threading.Thread(target=self._autorun, args=(self._running,), name="eyels-autorun",
+                                            daemon=True)
             self._thread.start()
         self._notify("run")
         return True
@@ -109,18 +113,18 @@ class SessionLoop:
             self.stopped = True
         self._notify("stop")
 
-    def _autorun(self) -> None:
-        while self._running.is_set():
+    def _autorun(self, running: threading.Event) -> None:
+        while running.is_set():
             t0 = time.perf_counter()
             with self.lock:
-                if not self._running.is_set():
+                if not running.is_set():
                     break
                 if self.session.done:
-                    self._running.clear()
+                    running.clear()
                     break
                 rec = self.times.step(self.session)
                 if rec is not None and rec.decision.phase == LIGHT_NEEDED:
-                    self._running.clear()  # the operator's turn: move the light, then Run again
+                    running.clear()  # the operator's turn: move the light, then Run again
             self._notify("step")
             time.sleep(max(0.0, 1.0 / self._steps_per_s - (time.perf_counter() - t0)))
         self._notify("pause")

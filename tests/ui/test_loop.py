@@ -1,3 +1,4 @@
+import threading
 import time
 
 import pytest
@@ -36,6 +37,40 @@ def test_stop_halts_autorun_at_once():
     time.sleep(0.2)  # 20 steps' worth at this speed
     assert len(loop.session.history) == n
     loop.join(1.0)
+
+
+def test_stop_then_run_at_once_leaves_one_autorun_thread_at_the_set_speed():
+    # The first run's thread sleeps out its step's share of a second while STOP and Run come; it
+    # must not go on stepping beside the new one (twice the set speed).
+    loop = make_loop(speed=10.0)
+    assert loop.run()
+    time.sleep(0.05)  # inside its first step's 0.1 s
+    loop.stop()
+    assert loop.run()
+    time.sleep(0.3)  # the first thread has woken by now
+    try:
+        alive = [t for t in threading.enumerate() if t.name == "eyels-autorun" and t.is_alive()]
+        assert len(alive) == 1
+        n = len(loop.session.history)
+        time.sleep(1.0)
+        assert len(loop.session.history) - n <= 12  # 10 steps/s, and some slack for the clock
+    finally:
+        loop.stop()
+        loop.join(1.0)
+
+
+def test_the_latency_line_times_perceive_for_image_perception_too():
+    loop = make_loop()
+    loop.step_once()
+    assert loop.times.median_ms("perceive") is not None and loop.times.median_ms("decide") is not None
+    oracle_ms = loop.times.median_ms("perceive")
+    loop.set_perception("classical")  # an image perception: the session calls its perceive_image
+    loop.step_once()
+    loop.step_once()
+    assert loop.times.median_ms("perceive") > max(1.0, 10 * oracle_ms)  # the median of 3: a classical one
+    fresh = SessionLoop(Session(ScenarioConfig(), perception="classical", stop_on_light_correction=False))
+    fresh.step_once()
+    assert fresh.times.median_ms("perceive") is not None
 
 
 def test_step_is_refused_while_autorun_is_on():
