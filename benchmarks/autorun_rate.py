@@ -73,6 +73,7 @@ def main() -> int:
             browser.close()
     finally:
         dash.close()
+        loop.join(10.0)  # out of its last step before the interpreter ends
         server.stop()
     if len(stepped) < 2:
         raise SystemExit("autorun_rate: fewer than 2 steps in the measured time")

@@ -211,3 +211,4 @@ class Dashboard:
         self._closed.set()
         self.episode.player.stop()
         self.loop.stop()
+        self._thread.join(2.0)

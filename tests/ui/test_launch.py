@@ -2,6 +2,7 @@ import argparse
 import socket
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pytest
@@ -62,3 +63,17 @@ def test_a_port_in_use_moves_to_the_next_free_one_and_says_so(capsys):
         finally:
             dash.close()
             server.stop()
+
+
+def test_closing_the_dashboard_waits_for_its_redraw_thread():
+    # A redraw still running while the interpreter ends aborts the process (seen with yolo: exit 134).
+    p = argparse.ArgumentParser()
+    add_serve_args(p)
+    server, dash = start_dashboard(p.parse_args(["--port", "0"]))
+    try:
+        dash.loop.step_once()
+        dash.mark_dirty()
+    finally:
+        dash.close()
+        server.stop()
+    assert not any(t.name == "eyels-ui" and t.is_alive() for t in threading.enumerate())
