@@ -19,9 +19,8 @@ import argparse
 import os
 import time
 
-from app.ui.dashboard import MICROSCOPE_VIEW
 from app.ui.server import add_serve_args, start_dashboard
-from benchmarks.jog_latency import CHROMIUM, CHROMIUM_ARGS
+from benchmarks.dashboard_page import open_dashboard
 
 
 def main() -> int:
@@ -47,15 +46,7 @@ def main() -> int:
     loop.subscribe(lambda what: stepped.append(time.perf_counter()) if what == "step" and loop.running else None)
     try:
         with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-            page = browser.new_page(viewport={"width": 1400, "height": 900})
-            page.goto(f"http://127.0.0.1:{server.get_port()}/{args.query}")
-            page.get_by_role("button", name="Step").wait_for(timeout=90_000)
-            page.wait_for_function("[...document.querySelectorAll('img')].some(e => e.naturalWidth === 640)",
-                                   timeout=60_000)
-            if args.main_view:
-                dash.main_view.value = MICROSCOPE_VIEW
-                dash._show_main_view()
+            browser, _ = open_dashboard(pw, server, dash, args.query, args.main_view)
             t_start = time.perf_counter()
             loop.run()
             time.sleep(args.warmup_s)
@@ -73,7 +64,6 @@ def main() -> int:
             browser.close()
     finally:
         dash.close()
-        loop.join(10.0)  # out of its last step before the interpreter ends
         server.stop()
     if len(stepped) < 2:
         raise SystemExit("autorun_rate: fewer than 2 steps in the measured time")

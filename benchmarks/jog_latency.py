@@ -20,12 +20,9 @@ import os
 import statistics
 import time
 
-from app.ui.dashboard import MICROSCOPE_VIEW
 from app.ui.server import add_serve_args, start_dashboard
+from benchmarks.dashboard_page import open_dashboard
 
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 # Before the page loads: the page-clock times of every message from viser's websocket worker
 # (``msgs``) and, for every WebGL frame, when it began and when the GPU process had finished it
 # (``frames``: a fence inserted once the task that drew it ends, polled, so nothing here waits on it).
@@ -131,17 +128,8 @@ def main() -> int:
     dash.scene3d.show = show
     try:
         with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-            page = browser.new_page(viewport={"width": 1400, "height": 900})
-            page.add_init_script(FRAME_JS)
-            page.goto(f"http://127.0.0.1:{server.get_port()}/{args.query}")
-            page.get_by_role("button", name="Step").wait_for(timeout=90_000)
-            page.wait_for_function("[...document.querySelectorAll('img')].some(e => e.naturalWidth === 640)",
-                                   timeout=60_000)
+            browser, page = open_dashboard(pw, server, dash, args.query, args.main_view, FRAME_JS)
             dash.loop.set_mode("manual")
-            if args.main_view:
-                dash.main_view.value = MICROSCOPE_VIEW
-                dash._show_main_view()
             buttons = [page.get_by_role("button", name=n) for n in ("θh +", "θh −")]
             for i in range(args.jogs + 2):  # the first two warm up
                 time.sleep(args.pause_s)
